@@ -1,12 +1,15 @@
-"""Fitting benchmark: block count and time of the biarc fitter against a greedy arc welder.
+"""Fitting benchmark: block count and time of camtool's fitters against a greedy arc welder.
 
     python bench/fitting.py
 
-A smooth plate cam (base radius 40 mm, 12 mm harmonic rise and return) milled with a 16 mm cutter:
-the tool-centre contour is sampled at 10^5 points for camtool's biarc fitter, and as a 0.05 mm
-polyline for the baseline, a greedy arc welder of the ArcWelder kind (each arc through the first,
-middle and last point of a run, extended while every point of the run stays within the
-tolerance). Both run in this process; the ratio of their block counts and times is what compares.
+Two smooth plate-cam tool-centre contours, milled with a 16 mm cutter at 0.01 mm:
+- a disc cam (base radius 40 mm, 12 mm harmonic rise and return), sampled at 10^5 points;
+- plate 1 of specs/parallel-4stop.yaml (modified-sine parallel cam), offset by the cutter radius.
+camtool's arc spline (the default fit) and biarcs fit the dense samples. The baseline is a
+greedy arc welder of the ArcWelder kind (camtool/fitting/weld.py) on a 0.05 mm polyline of the
+same contour: each arc through the first, middle and last point of a run, extended while every
+point of the run stays within the tolerance; it is not tangent-continuous. Everything runs in this process, and every
+deviation is measured against the true contour, so the block counts and the time ratios compare.
 """
 
 import math
@@ -14,10 +17,11 @@ import time
 
 import numpy as np
 
+from camtool.fitting.arcspline import fit_arc_spline
 from camtool.fitting.biarc import fit_biarcs
-from camtool.fitting.path import Arc, Line
-from camtool.verify.backplot import distance_to_polyline
 from camtool.fitting.path import sample_path
+from camtool.fitting.weld import weld_arcs
+from camtool.verify.backplot import distance_to_polyline
 
 
 def cam_contour(n, cutter_radius=8.0):
@@ -34,57 +38,52 @@ def cam_contour(n, cutter_radius=8.0):
     return Q, TQ
 
 
-def _circle(a, b, c):
-    ax, ay, bx, by, cx, cy = *a, *b, *c
-    d = 2 * (ax * (by - cy) + bx * (cy - ay) + cx * (ay - by))
-    if abs(d) < 1e-12:
-        return None
-    ux = ((ax * ax + ay * ay) * (by - cy) + (bx * bx + by * by) * (cy - ay) + (cx * cx + cy * cy) * (ay - by)) / d
-    uy = ((ax * ax + ay * ay) * (cx - bx) + (bx * bx + by * by) * (ax - cx) + (cx * cx + cy * cy) * (bx - ax)) / d
-    return np.array([ux, uy])
+def parallel_cam_contour(cutter_radius=8.0):
+    """Plate 1 of specs/parallel-4stop.yaml, offset outwards by the cutter radius (mm)."""
+    from pathlib import Path
+
+    from camtool.cli.gcode import _contour
+    from camtool.nc.plate import offset_contour
+    from camtool.spec.load import load_spec
+    from camtool.spec.model import Machining
+
+    path = Path(__file__).resolve().parent.parent / "specs" / "parallel-4stop.yaml"
+    m = Machining(cutter_diameter_mm=2 * cutter_radius, contour={"source": "cam1"})
+    c = offset_contour(_contour(load_spec(path), m, path.parent), cutter_radius)
+    Q = np.vstack([c.points, c.points[:1]])
+    return Q, np.vstack([c.tangents, c.tangents[:1]])
 
 
-def arc_welder(P, tol):
-    """Greedy arcs through (first, middle, last) of the longest run within tol (the baseline)."""
-    out, i, n = [], 0, len(P)
-    while i < n - 1:
-        best = i + 1
-        j = i + 2
-        while j < n:
-            c = _circle(P[i], P[(i + j) // 2], P[j])
-            if c is None:
-                break
-            R = np.hypot(*(P[i] - c))
-            if np.max(np.abs(np.hypot(*(P[i : j + 1] - c).T) - R)) > tol:
-                break
-            best = j
-            j += 1
-        if best > i + 1:
-            c = _circle(P[i], P[(i + best) // 2], P[best])
-            ccw = (P[(i + best) // 2] - P[i])[0] * (P[best] - P[i])[1] - (P[(i + best) // 2] - P[i])[1] * (P[best] - P[i])[0] > 0
-            out.append(Arc(tuple(P[i]), tuple(P[best]), tuple(c), ccw))
-        else:
-            out.append(Line(tuple(P[i]), tuple(P[best])))
-        i = best
-    return out
+def resample(P, step):
+    """The closed curve P as a polyline of chords `step` long."""
+    S = np.concatenate([[0.0], np.cumsum(np.linalg.norm(np.diff(P, axis=0), axis=1))])
+    s = np.linspace(0.0, S[-1], int(S[-1] / step) + 1)
+    return np.stack([np.interp(s, S, P[:, 0]), np.interp(s, S, P[:, 1])], -1)
+
+
+def compare(title, dense, tang, ref, tol=0.01):
+    print(title)
+    rows = []
+    for name, fit in (("camtool arc spline", lambda: fit_arc_spline(dense, tang, tol, closed=True)),
+                      ("camtool biarcs", lambda: fit_biarcs(dense, tang, tol)),
+                      ("greedy arc welder, 0.05 mm", lambda: weld_arcs(resample(dense, 0.05), tol))):
+        t0 = time.perf_counter()
+        els = fit()
+        t = time.perf_counter() - t0
+        dev = distance_to_polyline(sample_path(els, tol / 10), ref).max()
+        rows.append((name, len(els), dev, t))
+        print(f"  {name:28s} blocks {len(els):4d}  max deviation {dev:.4f} mm  time {t:.2f} s")
+    (_, n_ours, _, t_ours), (_, n_bi, _, t_bi), (_, n_base, _, t_base) = rows
+    print(f"  arc spline / welder: blocks {n_ours / n_base:.2f}, time {t_ours / t_base:.2f}; "
+          f"arc spline / biarcs: blocks {n_ours / n_bi:.2f}, time {t_ours / t_bi:.2f}")
 
 
 def main():
-    tol = 0.01
     dense, tang = cam_contour(100_000)
-    ref, _ = cam_contour(400_000)
-    t0 = time.perf_counter()
-    ours = fit_biarcs(dense, tang, tol)
-    t_ours = time.perf_counter() - t0
-    length = float(np.sum(np.linalg.norm(np.diff(dense, axis=0), axis=1)))
-    poly, _ = cam_contour(int(length / 0.05) + 1)
-    t0 = time.perf_counter()
-    base = arc_welder(poly, tol)
-    t_base = time.perf_counter() - t0
-    for name, els, t in (("camtool biarcs (1e5 points)", ours, t_ours), ("greedy arc welder (0.05 mm)", base, t_base)):
-        dev = distance_to_polyline(sample_path(els, tol / 10), ref).max()
-        print(f"{name:30s} blocks {len(els):4d}  max deviation {dev:.4f} mm  time {t:.2f} s")
-    print(f"block ratio camtool/baseline: {len(ours) / len(base):.2f}; time ratio {t_ours / t_base:.2f}")
+    ref = cam_contour(400_001)[0][:-1]  # the closed reference without its repeated end point
+    compare("disc cam, 10^5 points", dense, tang, ref)
+    Q, TQ = parallel_cam_contour()
+    compare(f"parallel cam plate 1 (specs/parallel-4stop.yaml), {len(Q)} points", Q, TQ, Q[:-1])
 
 
 if __name__ == "__main__":

@@ -118,13 +118,16 @@ def test_parallel_cam_programs(runner, cli, tmp_path, plate, comp, tol, fit):
         assert d["rs274"]["accepted"] and d["rs274"]["tool_centre_deviation_mm"] <= tol * 1.001
 
 
-def test_fit_that_would_gouge_is_refused(runner, cli, tmp_path):
-    """A fitted concave arc tighter than the cutter is caught before any control sees it."""
-    spec = tmp_path / "s.yaml"
-    spec.write_text(CAM_SPEC.format(plate=2, comp="g41", tol=0.01).replace("dialect: fanuc", "dialect: fanuc\n  fit: arc_spline"))
-    r = runner.invoke(cli, ["gcode", str(spec)])
-    assert r.exit_code == 3
-    assert "concave arc of radius" in r.output and "tighter than the cutter radius 8 mm" in r.output
+def test_fit_that_would_gouge_is_refused():
+    """A fitted concave arc as tight as the cutter is caught before any control sees it."""
+    from camtool.errors import CheckFailed
+    from camtool.fitting.path import Arc
+    from camtool.nc.plate import refuse_tight_concave_arcs
+
+    convex, concave = Arc((10, 0), (0, 10), (0, 0), True), Arc((0, 10), (-7.9, 17.9), (-7.9, 10), False)
+    refuse_tight_concave_arcs([convex, Arc((0, 10), (-8.1, 18.1), (-8.1, 10), False)], 8.0, "arc_spline")
+    with pytest.raises(CheckFailed, match="concave arc of radius 7.900 mm at \\(0.000, 10.000\\).*cutter radius 8 mm"):
+        refuse_tight_concave_arcs([convex, concave], 8.0, "arc_spline")
 
 
 def test_gouge_refused(runner, cli, tmp_path):
@@ -192,7 +195,7 @@ def test_biarcs_meet_the_tolerance(shape, tol, fitter):
         P = np.stack([r * np.cos(t), r * np.sin(t)], -1)
     T = np.gradient(P, axis=0)
     T /= np.linalg.norm(T, axis=1)[:, None]
-    from camtool.fitting.biarc import fit_arc_spline
+    from camtool.fitting.arcspline import fit_arc_spline
 
     els = (fit_biarcs if fitter == "biarc" else fit_arc_spline)(P, T, tol)
     # the true curve, four times denser
@@ -207,12 +210,11 @@ def test_biarcs_meet_the_tolerance(shape, tol, fitter):
     d = distance_to_polyline(sample_path(els, tol / 10), Q)
     assert d.max() <= tol * 1.001
     # G1: each element starts where the last ended, in its direction
-    from camtool.fitting.biarc import _end_tangent
-    from camtool.nc.plate import _start_tangent
+    from camtool.fitting.path import end_tangent, start_tangent
 
     for a, b in zip(els, els[1:]):
         assert math.dist(a.end, b.start) < 1e-9
-        assert float(np.dot(_end_tangent(a), _start_tangent(b))) > 1 - 1e-9  # tangent-continuous
+        assert float(np.dot(end_tangent(a), start_tangent(b))) > 1 - 1e-9  # tangent-continuous
 
 
 @needs_rs274

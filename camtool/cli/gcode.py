@@ -59,7 +59,8 @@ def gcode(spec, output, dialect, arc_format, integer_units, as_json, force):
     """Write the NC program that mills a plate cam (book 11.2) and verify it.
 
     The contour comes from the machining section: the parallel-cam synthesis (source: cam1 or
-    cam2), a point list, or lines and arcs. It is fitted with biarcs within machining.tolerance_mm;
+    cam2), a point list, or lines and arcs. It is fitted within machining.tolerance_mm (machining.fit:
+    arc_spline, the fewest G1 arcs, by default; biarc; lines);
     the program is read back and its path measured against the true profile (and, where LinuxCNC's
     rs274 is installed, run through it). Exits 3 if the deviation exceeds the tolerance, if the
     cutter would gouge, or if rs274 rejects the program.

@@ -84,8 +84,13 @@ class _Curve:
             return np.linalg.norm(q - self.p[lo], axis=1)
         d = seg_b - seg_a
         L2 = np.einsum("ij,ij->i", d, d)
-        # nearest sample, then its two segments
-        _, i = self.tree.query(q)
+        # nearest sample within lo..hi (a closed curve's seam has two samples at one place),
+        # then its two segments
+        k = min(4, len(self.p))
+        _, near = self.tree.query(q, k=k)
+        near = near.reshape(len(q), k)
+        inside = (near >= lo) & (near <= hi)
+        i = np.where(inside.any(axis=1), near[np.arange(len(q)), np.argmax(inside, axis=1)], near[:, 0])
         i = np.clip(i, lo, hi)
         best = np.linalg.norm(q - self.p[i], axis=1)
         for j in (i - 1, i):
@@ -215,48 +220,3 @@ def tangents_of(points, closed: bool = False) -> np.ndarray:
     else:
         d = np.gradient(p, axis=0)
     return d / np.linalg.norm(d, axis=1)[:, None]
-
-
-def _end_tangent(e) -> np.ndarray:
-    if isinstance(e, Line):
-        d = np.asarray(e.end) - np.asarray(e.start)
-    else:
-        r = np.asarray(e.end) - np.asarray(e.center)
-        d = np.array([-r[1], r[0]]) if e.ccw else np.array([r[1], -r[0]])
-    return d / np.hypot(*d)
-
-
-def fit_arc_spline(points, tangents, tolerance: float, max_radius: float = 1e4, breaks=(), closed: bool = False):
-    """A G1 chain of single arcs (a circular-arc spline, appendix 2) within the tolerance.
-
-    Each arc leaves along the end tangent of the one before and reaches as far along the curve
-    as the tolerance allows. Where the inherited tangent lets no arc reach farther than a biarc
-    would, and for the last step of every stretch between corners, a biarc takes the curve's own
-    tangent again, so the chain stays G1 and arrives along the curve.
-    """
-    curve = _Curve(points, tangents)
-    stops = _stops(len(curve.p), breaks)
-    t_start, t_end = _corner_tangents(curve, stops)
-    out = []
-    for a, b in zip(stops[:-1], stops[1:]):
-        i, t = a, t_start(a)
-        while i < b:
-            def arc_to(j, i=i, t=t):
-                e = arc_from_tangent(curve.p[i], t, curve.p[j], max_radius)
-                return [e] if e is not None and _deviation(curve, [e], i, j, tolerance) <= tolerance else None
-
-            def biarc_to(j, i=i, t=t):
-                els = biarc(curve.p[i], t, curve.p[j], t_end(j), max_radius)
-                return els if _deviation(curve, els, i, j, tolerance) <= tolerance else None
-
-            arc, j_arc = _longest(arc_to, i, b)
-            if arc is not None and j_arc < b:
-                out.extend(arc)
-                i, t = j_arc, _end_tangent(arc[-1])
-                continue
-            two, j_two = _longest(biarc_to, i, b)
-            if two is None:
-                two, j_two = biarc(curve.p[i], t, curve.p[i + 1], t_end(i + 1), max_radius), i + 1
-            out.extend(two)
-            i, t = j_two, t_end(j_two)
-    return _merge_lines(out)

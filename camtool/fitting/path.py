@@ -74,6 +74,26 @@ class Arc:
         return np.where(inside, radial, ends)
 
 
+def reversed_element(e):
+    """The same element run the other way."""
+    return Line(e.end, e.start) if isinstance(e, Line) else Arc(e.end, e.start, e.center, not e.ccw)
+
+
+def start_tangent(e) -> np.ndarray:
+    """Unit direction of travel at the start of a line or arc."""
+    if isinstance(e, Line):
+        d = np.asarray(e.end) - np.asarray(e.start)
+        return d / np.hypot(*d)
+    r = np.asarray(e.start) - np.asarray(e.center)
+    t = np.array([-r[1], r[0]]) if e.ccw else np.array([r[1], -r[0]])
+    return t / np.hypot(*t)
+
+
+def end_tangent(e) -> np.ndarray:
+    """Unit direction of travel at the end of a line or arc."""
+    return -start_tangent(reversed_element(e))
+
+
 def turn_angles_deg(points) -> np.ndarray:
     """Turning angle [deg] of a closed polyline at each vertex."""
     P = np.asarray(points, float)

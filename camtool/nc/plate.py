@@ -15,8 +15,9 @@ import numpy as np
 
 from ..dialects.base import ArcMove, Comment, CompOff, CompOn, Coolant, Feed, Program, Rapid, Spindle
 from ..errors import BadInput, CheckFailed
-from ..fitting.biarc import fit_arc_spline, fit_biarcs, tangents_of
-from ..fitting.path import Arc, Line, turn_angles_deg
+from ..fitting.arcspline import fit_arc_spline
+from ..fitting.biarc import fit_biarcs, tangents_of
+from ..fitting.path import Arc, Line, end_tangent, reversed_element, start_tangent, turn_angles_deg
 
 CLEARANCE_Z_MM = 5.0
 #: Share of the tolerance the fit may use; the rest covers word rounding and the control's offset.
@@ -74,15 +75,11 @@ def contour_from_elements(start, elements) -> Contour:
     pts = np.concatenate([e.sample(max(8, int(e.length / 0.01))) [:-1] for e in exact])
     area = 0.5 * np.sum(pts[:, 0] * np.roll(pts[:, 1], -1) - np.roll(pts[:, 0], -1) * pts[:, 1])
     if area < 0:
-        exact = [_reverse(e) for e in reversed(exact)]
+        exact = [reversed_element(e) for e in reversed(exact)]
         pts = np.concatenate([e.sample(max(8, int(e.length / 0.01)))[:-1] for e in exact])
     c = Contour.from_points(pts)
     c.exact = exact
     return c
-
-
-def _reverse(e):
-    return Line(e.end, e.start) if isinstance(e, Line) else Arc(e.end, e.start, e.center, not e.ccw)
 
 
 def concave_radii(c: Contour) -> tuple[float, int]:
@@ -189,6 +186,18 @@ def _rotate(c: Contour, k: int) -> Contour:
     return Contour(P, T, sorted((i - k) % n for i in c.corners), c.exact)
 
 
+def refuse_tight_concave_arcs(elements, cutter_radius: float, fit: str):
+    """The fitted path must stay millable under cutter compensation: no concave (clockwise, on a
+    ccw contour) arc as tight as the cutter."""
+    for e in elements:
+        if isinstance(e, Arc) and not e.ccw and e.radius <= cutter_radius:
+            raise CheckFailed(
+                f"the {fit} fit made a concave arc of radius {e.radius:.3f} mm at "
+                f"({e.start[0]:.3f}, {e.start[1]:.3f}), "
+                f"tighter than the cutter radius {cutter_radius:g} mm; use compensation: none"
+            )
+
+
 def build_plate_job(name: str, contour: Contour, m, arcs: bool = True, resolution: float = 1e-4) -> PlateJob:
     """The program for milling `contour` (mm) with the machining section `m`; `arcs=False`
     (a control that moves in straight increments only) takes straight leads. `resolution` is the
@@ -225,20 +234,13 @@ def build_plate_job(name: str, contour: Contour, m, arcs: bool = True, resolutio
         )
     elements = _fit(target, m.fit, fit_tol)
     if m.compensation != "none":
-        # the fitted path must stay millable: no concave (clockwise, on a ccw contour) arc tighter than the cutter
-        for e in elements:
-            if isinstance(e, Arc) and not e.ccw and e.radius <= R:
-                raise CheckFailed(
-                    f"the {m.fit} fit made a concave arc of radius {e.radius:.3f} mm at "
-                    f"({e.start[0]:.3f}, {e.start[1]:.3f}), "
-                    f"tighter than the cutter radius {R:g} mm; use fit: biarc or compensation: none"
-                )
+        refuse_tight_concave_arcs(elements, R, m.fit)
     # climb milling outside the part: clockwise with the tool on the left (G41); G42 runs ccw
     ccw = m.compensation == "g42"
     if not ccw:
-        elements = [_reverse(e) for e in reversed(elements)]
+        elements = [reversed_element(e) for e in reversed(elements)]
     p0 = np.asarray(elements[0].start)
-    t0 = _start_tangent(elements[0])
+    t0 = start_tangent(elements[0])
     n_out = np.array([t0[1], -t0[0]]) if ccw else np.array([-t0[1], t0[0]])
     # tangent lead arcs (radius r_lead) outside the part, reached by straight lines longer than
     # the cutter radius: the control then offsets a smooth path and cuts the whole contour
@@ -250,7 +252,7 @@ def build_plate_job(name: str, contour: Contour, m, arcs: bool = True, resolutio
     r0 = p0 - centre  # at p0 the lead arc runs along t0
     arc_in = Arc(tuple(q_in), tuple(p0), tuple(centre), bool(r0[0] * t0[1] - r0[1] * t0[0] > 0))
     # the lead-out leaves along the last element's end tangent (a chord path need not close smoothly)
-    t1 = _end_tangent(elements[-1])
+    t1 = end_tangent(elements[-1])
     n1 = np.array([t1[1], -t1[0]]) if ccw else np.array([-t1[1], t1[0]])
     centre_out = p0 + r_lead * n1
     q_out = centre_out + r_lead * t1
@@ -319,19 +321,6 @@ def _approach(point, takeup, feed):
     over = point + takeup
     return [Comment("backlash take-up"), Rapid(float(over[0]), float(over[1])),
             Feed(float(point[0]), float(point[1]), feed=feed)]
-
-
-def _end_tangent(e) -> np.ndarray:
-    return -_start_tangent(_reverse(e))
-
-
-def _start_tangent(e) -> np.ndarray:
-    if isinstance(e, Line):
-        d = np.asarray(e.end) - np.asarray(e.start)
-        return d / np.hypot(*d)
-    r = np.asarray(e.start) - np.asarray(e.center)
-    t = np.array([-r[1], r[0]]) if e.ccw else np.array([r[1], -r[0]])
-    return t / np.hypot(*t)
 
 
 def _offset_exact(exact, R):

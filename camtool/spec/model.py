@@ -372,7 +372,7 @@ class Machining(Section):
 
     dialect: Literal["fanuc", "bk211"] = "fanuc"
     tolerance_mm: Positive = 0.01
-    fit: Literal["biarc", "arc_spline", "lines"] = "biarc"
+    fit: Literal["arc_spline", "biarc", "lines"] = "arc_spline"
     cutter_diameter_mm: Positive
     compensation: Literal["g41", "g42", "none"] = "g41"
     feed_mm_min: Positive = 200.0

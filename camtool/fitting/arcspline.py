@@ -1,0 +1,379 @@
+"""The fewest-arc G1 circular-arc spline within a tolerance (book appendix 2, joints placed by
+optimisation).
+
+A chain of single arcs that touch each other and join at points of the curve is fixed by its
+joints and its first tangent. Each arc leaves joint i along the tangent it inherits and reaches
+joint i+1; an arc meets its chord at equal angles at both ends, so it leaves there along the
+inherited tangent reflected in the chord. The chain needs no tangents of the curve. It uses
+the whole tolerance band on both sides of the curve, where a biarc chain through the curve's
+points and tangents uses only part of it, so it needs about half the blocks of biarcs.
+
+Where the joints go decides how many arcs are needed, and the problem has many local optima.
+The chain starts from an arc welder's split of the stretch: greedy arcs through three points of
+the curve each, every one as long as the tolerance allows, which shows where the curve is
+hard. For a given count SLSQP minimises the largest deviation in epigraph form (minimise e with
+|d_j| <= e at every grid sample j) over the joints' arc lengths and, where it is free, the first
+tangent. The Jacobian is exact: it carries the tangent through the chain of reflections. Where
+the stretch must meet its neighbour tangentially, the end tangent is an equality constraint; a
+closed curve must return to its own first tangent. The optimiser stops as soon as the chain is
+within 97 % of the tolerance. If no chain passes, the weld is made finer. Then the count goes
+down: a joint between two well-fitting arcs is dropped, or the joints are spread anew in the
+integral of |k'|^(1/3) ds, and the chain is optimised again while it still passes. On a curve
+whose curvature changes at the rate k', the best arc of length L in such a chain deviates by
+k'L^3/(36 sqrt 12), so arcs as long as |k'|^(-1/3) share the deviation evenly.
+
+Every chain is verified on the dense samples before it is taken, both ways as in the biarc
+fitter: the curve's samples against the arcs, and the arcs' samples against the curve. A
+stretch where no chain passes keeps its biarcs, so the tolerance holds either way.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from .biarc import _Curve, _corner_tangents, _merge_lines, _stops, arc_from_tangent, fit_biarcs
+from .weld import weld_joints
+
+#: the optimiser aims below this share of the tolerance, so the check on the dense samples passes
+_AIM = 0.97
+
+
+class _Stretch:
+    """A smooth stretch of the curve between samples a and b, with the grid the optimiser sees."""
+
+    def __init__(self, curve: _Curve, S, a: int, b: int):
+        self.curve, self.S, self.a, self.b = curve, S, a, b
+        self.grid(300)
+        self._s = np.ascontiguousarray(S[a : b + 1])
+        self._x = np.ascontiguousarray(curve.p[a : b + 1, 0])
+        self._y = np.ascontiguousarray(curve.p[a : b + 1, 1])
+
+    def grid(self, samples: int):
+        """Let the optimiser see `samples` points of the stretch, evenly spread in arc length."""
+        a, b = self.a, self.b
+        idx = np.searchsorted(self.S[a : b + 1], np.linspace(self.S[a], self.S[b], samples)) + a
+        self.idx = np.unique(np.clip(idx, a, b))
+        self.Q, self.SQ = self.curve.p[self.idx], self.S[self.idx]
+
+    def joints(self, s):
+        """Points of the (polyline) curve at arc lengths s, and its unit directions there."""
+        J = np.stack([np.interp(s, self._s, self._x), np.interp(s, self._s, self._y)], -1)
+        k = np.clip(np.searchsorted(self._s, s, side="right") - 1, 0, len(self._s) - 2)
+        d = np.stack([self._x[k + 1] - self._x[k], self._y[k + 1] - self._y[k]], -1)
+        return J, d / np.linalg.norm(d, axis=1)[:, None]
+
+    def density(self):
+        """|k'|^(1/3) along the grid (the error model's measure of how short arcs must be)."""
+        t = self.curve.t[self.idx]
+        theta = np.unwrap(np.arctan2(t[:, 1], t[:, 0]))
+        if len(theta) < 5:
+            return np.ones(len(theta))
+        k = np.gradient(theta, self.SQ)
+        dk = np.abs(np.gradient(k, self.SQ))
+        rho = np.cbrt(dk)
+        return rho + 0.05 * max(float(rho.mean()), 1e-12)
+
+
+def _measure(st: _Stretch):
+    """The running integral of |k'|^(1/3) ds over the grid."""
+    rho = st.density()
+    return np.concatenate([[0.0], np.cumsum(0.5 * (rho[1:] + rho[:-1]) * np.diff(st.SQ))])
+
+
+def _equidistributed(st: _Stretch, n: int):
+    """Joint arc lengths that split the integral of |k'|^(1/3) ds into n equal parts."""
+    cum = _measure(st)
+    return np.interp(np.linspace(0.0, cum[-1], n + 1), cum, st.SQ)
+
+
+def _angle(t):
+    return math.atan2(t[1], t[0])
+
+
+class _Chain:
+    """n arcs over a stretch as an optimisation problem in z = [s_1 .. s_(n-1), theta_0, e]:
+    the inner joints' arc lengths, the first tangent's angle (only when it is free) and the bound
+    e on the deviation. Values and exact derivatives, the last z's kept."""
+
+    def __init__(self, st: _Stretch, n: int, theta_start, end):
+        self.st, self.n = st, n
+        self.free = theta_start is None
+        self.theta_start = theta_start
+        self.end = end  # None, "closure" or a fixed angle
+        self.nv = n - 1 + self.free + 1
+        self._key = None
+
+    def unpack(self, z):
+        s = np.concatenate([[self.st.SQ[0]], z[: self.n - 1], [self.st.SQ[-1]]])
+        return s, (z[self.n - 1] if self.free else self.theta_start)
+
+    def evaluate(self, z):
+        """(d, D, theta, Theta): the grid's signed deviations and their Jacobian, the tangent
+        angles at the joints and theirs; None where two joints meet."""
+        key = z.tobytes()
+        if key == self._key:
+            return self._value
+        self._key, self._value = key, self._evaluate(z)
+        return self._value
+
+    def _evaluate(self, z):
+        st, n, nv = self.st, self.n, self.nv
+        s, th0 = self.unpack(z)
+        J, T = st.joints(s)
+        th, Th = np.empty(n + 1), np.zeros((n + 1, nv))
+        th[0] = th0
+        if self.free:
+            Th[0, n - 1] = 1.0
+        phi, Phi = np.empty(n), np.zeros((n, nv))
+        C = J[1:] - J[:-1]
+        r2 = np.einsum("ij,ij->i", C, C)
+        if np.any(r2 <= 0.0):
+            return None
+        cross_a = C[:, 0] * T[:-1, 1] - C[:, 1] * T[:-1, 0]  # c x T_i
+        cross_b = C[:, 0] * T[1:, 1] - C[:, 1] * T[1:, 0]  # c x T_(i+1)
+        for i in range(n):
+            ti = (math.cos(th[i]), math.sin(th[i]))
+            phi[i] = th[i] + math.atan2(ti[0] * C[i, 1] - ti[1] * C[i, 0], ti[0] * C[i, 0] + ti[1] * C[i, 1])
+            if i >= 1:
+                Phi[i, i - 1] -= cross_a[i] / r2[i]
+            if i + 1 <= n - 1:
+                Phi[i, i] += cross_b[i] / r2[i]
+            th[i + 1] = 2.0 * phi[i] - th[i]
+            Th[i + 1] = 2.0 * Phi[i] - Th[i]
+        # each grid point against its arc: d = A / (1 + sqrt(1 + k A)), A = k |w|^2 - 2 w.n
+        i = np.clip(np.searchsorted(s, st.SQ, side="right") - 1, 0, n - 1)
+        rho = np.sqrt(r2)
+        k_arc = 2.0 * np.sin(phi - th[:-1]) / rho
+        cos_arc = np.cos(phi - th[:-1])
+        t = np.stack([np.cos(th[i]), np.sin(th[i])], -1)
+        nrm = np.stack([-t[:, 1], t[:, 0]], -1)
+        w = st.Q - J[i]
+        W = np.einsum("ij,ij->i", w, w)
+        wn = np.einsum("ij,ij->i", w, nrm)
+        wt = np.einsum("ij,ij->i", w, t)
+        k, r, c, cs = k_arc[i], rho[i], C[i], cos_arc[i]
+        A = k * W - 2.0 * wn
+        R = np.sqrt(np.maximum(1.0 + k * A, 1e-300))
+        d = A / (1.0 + R)
+        dA = ((1.0 + R) - A * k / (2.0 * R)) / (1.0 + R) ** 2
+        dk = -A * A / (2.0 * R * (1.0 + R) ** 2)
+        Gk = dA * W + dk  # the derivative in k through A and directly
+        # k = 2 sin(phi - theta) / rho; phi and rho move with both joints, w with the first
+        Ti, Tj = T[i], T[i + 1]
+        dot_a = np.einsum("ij,ij->i", c, Ti)
+        dot_b = np.einsum("ij,ij->i", c, Tj)
+        coef_th = Gk * (-2.0 * cs / r) + dA * 2.0 * wt
+        coef_a = Gk * ((2.0 * cs / r) * (-cross_a[i] / r**2) + (k / r) * (dot_a / r)) \
+            - dA * np.einsum("ij,ij->i", 2.0 * k[:, None] * w - 2.0 * nrm, Ti)
+        coef_b = Gk * ((2.0 * cs / r) * (cross_b[i] / r**2) - (k / r) * (dot_b / r))
+        D = coef_th[:, None] * Th[i]
+        rows = np.arange(len(i))
+        inner_a = i >= 1
+        D[rows[inner_a], i[inner_a] - 1] += coef_a[inner_a]
+        inner_b = i + 1 <= n - 1
+        D[rows[inner_b], i[inner_b]] += coef_b[inner_b]
+        return d, D, th, Th
+
+
+def _optimise(st: _Stretch, s_init, theta_start, end, th_init=None, aim=None):
+    """Joints and first tangent angle of n = len(s_init) - 1 arcs of least largest deviation.
+
+    theta_start: the fixed first tangent angle, or None (free); end: None (free), "closure" (the
+    first tangent again) or a fixed angle; th_init: where a free first angle starts; aim: stop
+    once the deviation is below it. Returns
+    (s, theta_0, e, largest deviation of each arc) or None."""
+    from scipy.optimize import minimize
+
+    n = len(s_init) - 1
+    if end is not None and n - 1 + (theta_start is None) < 1:
+        return None  # nothing left to move to meet the end tangent
+    ch = _Chain(st, n, theta_start, end)
+    nv, e_col = ch.nv, ch.nv - 1
+    gap = 1e-3 * (st.SQ[-1] - st.SQ[0]) / n
+    th0 = theta_start if theta_start is not None else th_init if th_init is not None else _angle(st.curve.t[st.a])
+    z0 = np.array([*s_init[1:-1], *([th0] if theta_start is None else []), 0.0])
+    first = ch.evaluate(z0)
+    if first is None:
+        return None
+    z0[-1] = float(np.abs(first[0]).max())
+    m = len(st.Q)
+
+    def dev(z):
+        v = ch.evaluate(z)
+        return np.full(2 * m, -1.0) if v is None else np.concatenate([z[-1] - v[0], z[-1] + v[0]])
+
+    def dev_jac(z):
+        v = ch.evaluate(z)
+        G = np.zeros((2 * m, nv))
+        if v is not None:
+            G[:m], G[m:] = -v[1], v[1]
+        G[:, e_col] = 1.0
+        return G
+
+    def tangent(z):
+        v = ch.evaluate(z)
+        if v is None:
+            return np.array([1.0])
+        target = v[2][0] if end == "closure" else end
+        return np.array([math.sin(v[2][-1] - target)])
+
+    def tangent_jac(z):
+        v = ch.evaluate(z)
+        if v is None:
+            return np.zeros((1, nv))
+        th, Th = v[2], v[3]
+        target, Tt = (th[0], Th[0]) if end == "closure" else (end, 0.0)
+        return (math.cos(th[-1] - target) * (Th[-1] - Tt))[None, :]
+
+    order_jac = np.zeros((n, nv))
+    for j in range(n):  # s_(j+1) - s_j >= gap
+        if j <= n - 2:
+            order_jac[j, j] = 1.0
+        if j >= 1:
+            order_jac[j, j - 1] = -1.0
+
+    def order(z):
+        s, _ = ch.unpack(z)
+        return np.diff(s) - gap
+
+    cons = [{"type": "ineq", "fun": dev, "jac": dev_jac}]
+    if n > 1:
+        cons.append({"type": "ineq", "fun": order, "jac": lambda z: order_jac})
+    if end is not None:
+        cons.append({"type": "eq", "fun": tangent, "jac": tangent_jac})
+    objective_grad = np.zeros(nv)
+    objective_grad[e_col] = 1.0
+    good, history = [], []
+
+    def enough(z):
+        """Stop as soon as the chain is inside the aim with its end tangent met, or once the
+        deviation has not fallen by 1 % in 40 iterations."""
+        v = ch.evaluate(z)
+        if v is None:
+            return
+        e = float(np.abs(v[0]).max())
+        if e <= aim and (end is None or abs(tangent(z)[0]) <= 1e-7) and np.all(order(z) > 0):
+            good.append(np.array(z))
+            raise StopIteration
+        history.append(e)
+        if len(history) > 40 and min(history[-40:]) > 0.99 * min(history[:-40]):
+            raise StopIteration
+
+    r = minimize(lambda z: z[-1], z0, jac=lambda z: objective_grad, method="SLSQP", constraints=cons,
+                 callback=enough if aim is not None else None, options={"maxiter": 200, "ftol": 1e-12})
+    x = good[0] if good else r.x
+    v = ch.evaluate(x)
+    s, th0 = ch.unpack(x)
+    if v is None or np.any(np.diff(s) <= 0):
+        return None
+    if end is not None and abs(tangent(x)[0]) > 1e-6:
+        return None
+    arc = np.clip(np.searchsorted(s, st.SQ, side="right") - 1, 0, n - 1)
+    per_arc = np.zeros(n)
+    np.maximum.at(per_arc, arc, np.abs(v[0]))
+    return s, th0, float(per_arc.max()), per_arc
+
+
+def _elements(st: _Stretch, s, theta0, tol, max_radius):
+    """The chain's lines and arcs, verified two-sided against the dense samples; None if any
+    leaves the tolerance. The joints lie on the sampled curve, between samples."""
+    curve, S = st.curve, st.S
+    J, _ = st.joints(s)
+    t = np.array([math.cos(theta0), math.sin(theta0)])
+    out = []
+    for i in range(len(s) - 1):
+        e = arc_from_tangent(J[i], t, J[i + 1], max_radius)
+        if e is None:
+            return None
+        lo = int(np.searchsorted(S, s[i], side="right"))  # first sample after the joint
+        hi = int(np.searchsorted(S, s[i + 1], side="left")) - 1  # last sample before the next
+        inner = curve.p[lo : hi + 1]
+        far = float(e.distance(inner).max()) if len(inner) else 0.0
+        m = max(3, int(math.ceil(e.length / tol)) + 1)
+        back = float(curve.distance(e.sample(m), max(lo - 1, 0), min(hi + 1, len(S) - 1)).max())
+        if max(far, back) > tol:
+            return None
+        out.append(e)
+        c = J[i + 1] - J[i]
+        u = c / np.hypot(*c)
+        t = 2.0 * float(t @ u) * u - t
+    return out
+
+
+def _fit_stretch(st: _Stretch, tol, theta_start, end, max_radius):
+    """The fewest arcs found for the stretch, or None if no chain passes."""
+    n_min = 2 if end is not None else 1
+
+    def solve(init, th_init=None):
+        """(elements, s, theta0, per-arc deviation) if the chain from `init` passes, else None;
+        and the optimiser's result."""
+        res = _optimise(st, init, theta_start, end, th_init, aim=_AIM * tol)
+        if res is None or res[2] > _AIM * tol:
+            return None, res
+        els = _elements(st, *res[:2], tol, max_radius)
+        return (els, *res[:2], res[3]) if els is not None else None, res
+
+    # start from an arc welder's split of the stretch, finer until the G1 chain passes
+    found = None
+    for share in (1.0, 0.8, 0.6, 0.45):
+        st.grid(min(st.b - st.a + 1, 4000))
+        init = st.SQ[weld_joints(st.Q, share * tol)]
+        if len(init) - 1 < n_min:
+            init = np.linspace(init[0], init[-1], n_min + 1)
+        st.grid(max(200, 25 * (len(init) - 1)))
+        found, _ = solve(init)
+        if found is not None:
+            break
+    else:
+        return None
+    n = len(found[1]) - 1
+    # downwards: drop the joint between the two best-fitting arcs (two tries), or spread the
+    # joints anew by the error model, and start from there
+    while n > n_min:
+        els, s, th0, per_arc = found
+        worst = np.maximum(per_arc[:-1], per_arc[1:])
+        starts = [(np.delete(s, j), th0) for j in np.argsort(worst)[:2] + 1]
+        starts.append((_equidistributed(st, n - 1), None))
+        for init, th in starts:
+            fewer, _ = solve(init, th)
+            if fewer is not None:
+                break
+        if fewer is None:
+            break
+        found, n = fewer, n - 1
+    return found[0]
+
+
+def fit_arc_spline(points, tangents, tolerance: float, max_radius: float = 1e4, breaks=(), closed: bool = False):
+    """The G1 chain of fewest single arcs (lines where flat) within the tolerance of a densely
+    sampled curve; parameters as `biarc.fit_biarcs`. Each smooth stretch between corners is
+    fitted on its own; where it meets a neighbour without a corner (the start of a closed curve)
+    its end tangent is held, so the whole chain stays G1 there; list 0 in `breaks` if a closed
+    curve has a corner where it closes. A stretch where no optimised chain passes keeps its
+    biarcs."""
+    curve = _Curve(points, tangents)
+    N = len(curve.p)
+    S = np.concatenate([[0.0], np.cumsum(np.linalg.norm(np.diff(curve.p, axis=0), axis=1))])
+    stops = _stops(N, breaks)
+    t_first, t_last = _corner_tangents(curve, stops)
+    out = []
+    spans = list(zip(stops[:-1], stops[1:]))
+    seam = closed and not {0, N - 1} & {int(b) for b in breaks}  # a closed curve, smooth where it closes
+    for a, b in spans:
+        smooth_start = seam and a == 0 and len(spans) > 1
+        smooth_end = seam and b == N - 1 and len(spans) > 1
+        theta_start = _angle(curve.t[a]) if smooth_start else None
+        if seam and len(spans) == 1:
+            end = "closure"
+        elif smooth_end:
+            end = _angle(curve.t[b])
+        else:
+            end = None
+        fitted = _fit_stretch(_Stretch(curve, S, a, b), tolerance, theta_start, end, max_radius) if b - a > 2 else None
+        if fitted is None:
+            tangents_ab = np.array([t_first(a), *curve.t[a + 1 : b], t_last(b)])
+            fitted = fit_biarcs(curve.p[a : b + 1], tangents_ab, tolerance, max_radius)
+        out.extend(fitted)
+    return _merge_lines(out)

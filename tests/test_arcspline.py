@@ -1,0 +1,120 @@
+"""The fewest-arc G1 arc spline and the arc welder it starts from (camtool/fitting/arcspline.py, weld.py)."""
+
+import math
+
+import numpy as np
+import pytest
+
+from camtool.fitting.arcspline import _Chain, _equidistributed, _Stretch, fit_arc_spline
+from camtool.fitting.biarc import _Curve, tangents_of
+from camtool.fitting.path import end_tangent, sample_path, start_tangent
+from camtool.fitting.weld import weld_arcs
+from camtool.verify.backplot import distance_to_polyline
+
+
+def disc_cam_tool_centre(n, cutter_radius=8.0):
+    """Base radius 40 mm, 12 mm harmonic rise and return, offset outwards by the cutter radius:
+    a closed ccw curve whose last sample repeats the first."""
+    t = np.linspace(0.0, 2.0 * math.pi, n)
+    r, dr = 40.0 + 6.0 * (1.0 - np.cos(t)), 6.0 * np.sin(t)
+    P = np.stack([r * np.cos(t), r * np.sin(t)], -1)
+    T = np.stack([dr * np.cos(t) - r * np.sin(t), dr * np.sin(t) + r * np.cos(t)], -1)
+    T /= np.linalg.norm(T, axis=1)[:, None]
+    return P + cutter_radius * np.stack([T[:, 1], -T[:, 0]], -1)
+
+
+def resample(P, step):
+    S = np.concatenate([[0.0], np.cumsum(np.linalg.norm(np.diff(P, axis=0), axis=1))])
+    s = np.linspace(0.0, S[-1], int(S[-1] / step) + 1)
+    return np.stack([np.interp(s, S, P[:, 0]), np.interp(s, S, P[:, 1])], -1)
+
+
+def _stretch(n_samples=20001, grid=400):
+    P = disc_cam_tool_centre(n_samples)
+    S = np.concatenate([[0.0], np.cumsum(np.linalg.norm(np.diff(P, axis=0), axis=1))])
+    st = _Stretch(_Curve(P, tangents_of(P)), S, 0, len(P) - 1)
+    st.grid(grid)
+    return st
+
+
+def test_chain_deviations_are_distances_to_the_arcs():
+    """The chain's signed deviations against the distance of each grid point from its arc's
+    circle, computed from the centres (positive outside a left-turning arc)."""
+    from camtool.fitting.biarc import arc_from_tangent
+
+    st, n = _stretch(), 6
+    ch = _Chain(st, n, None, None)
+    z = np.array([*_equidistributed(st, n)[1:-1], 1.2, 0.0])
+    d, _, th, _ = ch.evaluate(z)
+    s, _ = ch.unpack(z)
+    J, _ = st.joints(s)
+    arc_of = np.clip(np.searchsorted(s, st.SQ, side="right") - 1, 0, n - 1)
+    for i in range(n):
+        e = arc_from_tangent(J[i], (math.cos(th[i]), math.sin(th[i])), J[i + 1], 1e9)
+        q = st.Q[arc_of == i]
+        exact = (np.linalg.norm(q - np.asarray(e.center), axis=1) - e.radius) * (1 if e.ccw else -1)
+        assert d[arc_of == i] == pytest.approx(exact, abs=1e-9)
+        # the arc leaves the next joint along the tangent the chain carries on
+        assert end_tangent(e) == pytest.approx((math.cos(th[i + 1]), math.sin(th[i + 1])), abs=1e-9)
+
+
+@pytest.mark.parametrize("free_start", [True, False])
+def test_chain_jacobian_matches_finite_differences(free_start):
+    """The analytic derivatives of the deviations and joint tangents (carried through the chain
+    of reflections) against central differences."""
+    st, n = _stretch(), 5
+    ch = _Chain(st, n, None if free_start else 0.3, "closure")
+    z = np.array([*_equidistributed(st, n)[1:-1], *([1.5] if free_start else []), 0.01])
+    d, D, th, Th = ch.evaluate(z)
+    h = 1e-6
+    for j in range(len(z)):
+        up, down = z.copy(), z.copy()
+        up[j] += h
+        down[j] -= h
+        a, b = ch._evaluate(up), ch._evaluate(down)
+        assert D[:, j] == pytest.approx((a[0] - b[0]) / (2 * h), abs=1e-6 * max(1.0, np.abs(D[:, j]).max()))
+        assert Th[:, j] == pytest.approx((a[2] - b[2]) / (2 * h), abs=1e-7)
+
+
+@pytest.mark.parametrize("tol", [0.01, 0.002])
+def test_closed_arc_spline_is_g1_within_tolerance_and_beats_welding(tol):
+    P = disc_cam_tool_centre(40001)
+    truth = disc_cam_tool_centre(160001)[:-1]
+    els = fit_arc_spline(P, tangents_of(P), tol, closed=True)
+    assert distance_to_polyline(sample_path(els, tol / 10), truth).max() <= tol
+    # every joint tangent, the closing one too
+    for a, b in zip(els, els[1:] + els[:1]):
+        assert math.dist(a.end, b.start) < 1e-9
+        assert float(end_tangent(a) @ start_tangent(b)) > 1 - 1e-10
+    welded = weld_arcs(resample(P, 0.05), tol)
+    assert distance_to_polyline(sample_path(welded, tol / 10), truth).max() <= tol * 1.01
+    assert len(els) <= len(welded)
+    # half the biarcs' count or better (10 against 5 at 0.01 mm)
+    from camtool.fitting.biarc import fit_biarcs
+
+    assert len(els) <= 0.6 * len(fit_biarcs(P, tangents_of(P), tol))
+
+
+def test_arc_spline_keeps_corners():
+    """A D shape: a half circle and its diameter. The fit has a corner at each end of the
+    diameter and the half circle comes out as one arc of the true radius."""
+    t = np.linspace(0.0, math.pi, 2001)
+    arc = np.stack([30 * np.cos(t), 30 * np.sin(t)], -1)
+    line = np.stack([np.linspace(-30, 30, 1001)[1:], np.zeros(1000)], -1)
+    P = np.vstack([arc, line])
+    els = fit_arc_spline(P, tangents_of(P), 0.005, breaks=[0, 2000], closed=True)
+    assert len(els) == 2
+    assert els[0].radius == pytest.approx(30.0, abs=0.005) and els[0].ccw
+    assert els[1].start == pytest.approx((-30, 0), abs=1e-9) and els[1].end == pytest.approx((30, 0), abs=1e-9)
+
+
+def test_welder_on_a_circle_and_a_wave():
+    t = np.linspace(0.0, 1.5 * math.pi, 3001)
+    circle = np.stack([20 * np.cos(t), 20 * np.sin(t)], -1)
+    (one,) = weld_arcs(circle, 1e-4)
+    assert one.radius == pytest.approx(20.0, rel=1e-9) and one.ccw
+    x = np.linspace(0.0, 100.0, 5001)
+    wave = np.stack([x, 5 * np.sin(x / 8)], -1)
+    els = weld_arcs(wave, 0.01)
+    assert distance_to_polyline(sample_path(els, 0.001), wave, closed=False).max() <= 0.0101
+    assert 3 < len(els) < 60
