@@ -9,7 +9,7 @@ from camtool.spec.model import Cylinder
 from conftest import printed
 
 BOOK_CAM = Cylinder(lift_mm=55, lift_angle_deg=80, rollers=18, roller_pitch_radius_mm=158.366,
-                    cam_diameter_mm=150, groove_width_mm=22, step_deg=1, linear_unit_mm=0.01,
+                    cam_diameter_mm=150, groove_width_mm=22, groove_depth_mm=16, step_deg=1, linear_unit_mm=0.01,
                     rotary_pulses_per_deg=80)
 LAW = get_law("simple_harmonic")
 

@@ -53,10 +53,15 @@ def _piece_corners(pts, piece, min_turn_deg: float = 0.5):
 @click.option("--arc-format", type=click.Choice(["ij", "r"]), default="ij", show_default=True, help="Arc centre words.")
 @click.option("--integer-units", type=float, default=None, metavar="UNIT",
               help="Integer least-increment words, e.g. 0.001 (FANUC 3MA style).")
+@click.option("--table", "table_csv", type=click.Path(dir_okay=False), default=None, metavar="FILE.csv",
+              help="Cylindrical cams: write the node table (Table 11-1) here.")
 @json_option
 @force_option
-def gcode(spec, output, dialect, arc_format, integer_units, as_json, force):
+def gcode(spec, output, dialect, arc_format, integer_units, table_csv, as_json, force):
     """Write the NC program that mills a plate cam (book 11.2) and verify it.
+
+    With a machining.cylinder section it mills a cylindrical cam's groove on X and a rotary
+    table instead (book 11.1): see docs/cylinder.md.
 
     The contour comes from the machining section: the parallel-cam synthesis (source: cam1 or
     cam2), a point list, or lines and arcs. It is fitted within machining.tolerance_mm (machining.fit:
@@ -80,12 +85,21 @@ def gcode(spec, output, dialect, arc_format, integer_units, as_json, force):
     from ..spec import load_spec
     from .options import about
 
-    if output:
-        check_writable(output, force)
+    for path in (output, table_csv):
+        if path:
+            check_writable(path, force)
     spec_obj = load_spec(spec)
     with about(spec):
         m = spec_obj.require("machining", command="gcode")
     name = dialect or m.dialect
+    if m.cylinder is not None:
+        from .gcode_cylinder import run_cylinder
+
+        return run_cylinder(spec, spec_obj, m, name, output, table_csv, integer_units, as_json, force)
+    if table_csv:
+        from ..errors import BadInput
+
+        raise BadInput("--table: node tables are for cylindrical cams (machining.cylinder); this spec mills a plate cam")
     with about(spec):
         if name == "bk211" and (m.fit != "lines" or m.compensation != "none"):
             from ..errors import BadInput

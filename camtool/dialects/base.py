@@ -25,6 +25,18 @@ class Feed:
 
 
 @dataclass(frozen=True)
+class StretchedFeed:
+    """A straight move along X whose programmed length is `short_by` less than the move: the
+    control lengthens it by the radius offset it holds (BK211 G39 with G41, the "micro
+    compensation" of 11.1.7 item 4), so the tool lands `offset - short_by` beyond x and every
+    later position is shifted by that much. Dialects without it program the whole move."""
+
+    x: float
+    short_by: float
+    feed: float | None = None
+
+
+@dataclass(frozen=True)
 class ArcMove:
     """Circular move in the XY plane to (x, y) about the centre offset (i, j) from the start."""
 

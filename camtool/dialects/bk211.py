@@ -9,7 +9,10 @@ shows and nothing more:
 - F feed codes (F7 for moves in the air, F6 for plunging, F1 for cutting in the listing);
 - G17 for moves in the XY plane and G18 around Z moves;
 - G39 with G41 on an approach block for the tool-radius "micro compensation" (11.1.7 item 4),
-  cancelled by G40;
+  cancelled by G40; the block's word is the move less the real cutter radius (N003: 2000 - 1100
+  = 900 pulses), and the control adds the radius offset it holds;
+- a rotary table on Y in its own pulses (1/80 deg on the book's XK5040) when `rotary_unit` is set:
+  Y positions are then table angles in degrees;
 - M02 to end.
 
 The listing moves only in straight increments, so this writer refuses arcs: use `fit: lines`.
@@ -17,7 +20,7 @@ The listing moves only in straight increments, so this writer refuses arcs: use 
 
 from __future__ import annotations
 
-from .base import ArcMove, Comment, CompOff, CompOn, Coolant, Dialect, Feed, Program, Rapid, Spindle, register
+from .base import ArcMove, Comment, CompOff, CompOn, Coolant, Dialect, Feed, Program, Rapid, Spindle, StretchedFeed, register
 
 MAX_BLOCKS = 999
 
@@ -26,13 +29,15 @@ MAX_BLOCKS = 999
 class BK211(Dialect):
     name = "bk211"
 
-    def __init__(self, unit: float = 0.01, feed_codes: dict | None = None, arc_format=None, integer_unit=None):
+    def __init__(self, unit: float = 0.01, feed_codes: dict | None = None, arc_format=None, integer_unit=None,
+                 rotary_unit: float | None = None):
         self.unit = integer_unit or unit
+        self.units = (self.unit, rotary_unit or self.unit, self.unit)
         self.codes = {"rapid": 7, "plunge": 6, "cut": 1, **(feed_codes or {})}
 
     def render(self, program: Program) -> str:
         pos = [0, 0, 0]  # absolute position in counts
-        out, plane, feed_code, pending = [], "G17", None, []
+        out, plane, feed_code, pending = [], None, None, []  # the first block names its plane (N001 G01 G17)
 
         def emit(words):
             out.append(" ".join(w for w in words if w))
@@ -51,15 +56,23 @@ class BK211(Dialect):
                 continue
             if isinstance(b, (Spindle, Coolant, Comment)):
                 continue  # the listing carries no spindle, coolant or comment words
+            stretched = isinstance(b, StretchedFeed)
+            if stretched:
+                pending = ["G39", "G41"]
+            ux, uy, uz = self.units
             target = [
-                pos[0] if b.x is None else round(b.x / self.unit),
-                pos[1] if b.y is None else round(b.y / self.unit),
-                pos[2] if b.z is None else round(b.z / self.unit),
+                pos[0] if b.x is None else round(b.x / ux),
+                pos[1] if getattr(b, "y", None) is None else round(b.y / uy),
+                pos[2] if getattr(b, "z", None) is None else round(b.z / uz),
             ]
             d = [t - p for t, p in zip(target, pos)]
+            words_d = list(d)
+            if stretched and d[0]:  # the word is the move less the real cutter radius
+                short = round(b.short_by / ux)
+                words_d[0] = d[0] - short if d[0] > 0 else d[0] + short
             if not any(d):
                 continue
-            code = self.codes["rapid"] if isinstance(b, Rapid) else (
+            code = self.codes["rapid"] if isinstance(b, (Rapid, StretchedFeed)) else (
                 self.codes["plunge"] if d[2] and not (d[0] or d[1]) else self.codes["cut"])
             words = ["G01"] if not out else []
             if d[2] and (d[0] or d[1]):
@@ -70,7 +83,7 @@ class BK211(Dialect):
                 plane = want
             words += pending
             pending = []
-            words += [word("X", d[0]), word("Y", d[1]), word("Z", d[2])]
+            words += [word("X", words_d[0]), word("Y", words_d[1]), word("Z", words_d[2])]
             if code != feed_code:
                 words.append(f"F{code}")
                 feed_code = code

@@ -5,11 +5,18 @@ Words are decimal-point by default (X12.5); `integer_unit` writes integer least-
 words instead (X12500 for 0.001 mm), as on the book's FANUC 3MA and BESK-5M listings. Arcs
 use I/J by default; with `arc_format="r"`, R, negative beyond 180 deg, and I/J for arcs within
 1 deg of a half circle, where R is ill-conditioned.
+
+With `incremental=True` the program runs in G91: every word is the difference of two absolute
+positions rounded to the least increment (0.001, or `integer_unit`), so the words of a program
+add up to its closure exactly. `rotary="A"` writes the second axis as a rotary axis A in degrees
+(a cylindrical cam on an NC rotary table, book 11.1). A stretched approach (BK211's G39 micro
+compensation) is programmed at its whole length: on FANUC the shift of the two flank passes is
+the work offset's.
 """
 
 from __future__ import annotations
 
-from .base import ArcMove, Coolant, Comment, CompOff, CompOn, Dialect, Feed, Program, Rapid, Spindle, register
+from .base import ArcMove, Coolant, Comment, CompOff, CompOn, Dialect, Feed, Program, Rapid, Spindle, StretchedFeed, register
 
 HALF_CIRCLE_GUARD_DEG = 1.0
 
@@ -18,12 +25,16 @@ HALF_CIRCLE_GUARD_DEG = 1.0
 class Fanuc(Dialect):
     name = "fanuc"
 
-    def __init__(self, arc_format: str = "ij", integer_unit: float | None = None, decimals: int = 4):
+    def __init__(self, arc_format: str = "ij", integer_unit: float | None = None, decimals: int = 4,
+                 incremental: bool = False, rotary: str | None = None):
         if arc_format not in ("ij", "r"):
             raise ValueError("arc_format must be 'ij' or 'r'")
         self.arc_format = arc_format
         self.integer_unit = integer_unit
         self.decimals = decimals
+        self.incremental = incremental
+        self.second = rotary or "Y"
+        self.unit = integer_unit or 0.001
 
     def num(self, value: float) -> str:
         if self.integer_unit:
@@ -36,15 +47,35 @@ class Fanuc(Dialect):
         return "" if value is None else f"{letter}{self.num(value)}"
 
     def render(self, program: Program) -> str:
+        mode = "G91" if self.incremental else "G90"
         lines = ["%", f"O{program.number:04d}", f"({program.title[:60].upper()})",
-                 "G21 G90 G17 G40 G49 G80", program.work_offset]
+                 f"G21 {mode} G17 G40 G49 G80", program.work_offset]
+        pos = [0, 0, 0]  # counts, for incremental words
+        Y = self.second
+
+        def axes(b):
+            xyz = [b.x, getattr(b, "y", None), getattr(b, "z", None)]
+            if not self.incremental:
+                return [self.word(a, v) for a, v in zip(("X", Y, "Z"), xyz)]
+            out = []
+            for k, (a, v) in enumerate(zip(("X", Y, "Z"), xyz)):
+                if v is None:
+                    continue
+                t = round(v / self.unit)
+                if t != pos[k]:
+                    out.append(self.word(a, (t - pos[k]) * self.unit))
+                pos[k] = t
+            return out
+
         for b in program.blocks:
-            if isinstance(b, Rapid):
-                lines.append(" ".join(w for w in ("G00", self.word("X", b.x), self.word("Y", b.y), self.word("Z", b.z)) if w))
-            elif isinstance(b, Feed):
-                lines.append(" ".join(w for w in ("G01", self.word("X", b.x), self.word("Y", b.y), self.word("Z", b.z),
-                                                  f"F{b.feed:g}" if b.feed else "") if w))
+            if isinstance(b, (Rapid, Feed, StretchedFeed)):
+                words = [w for w in axes(b) if w]
+                if words or not self.incremental:
+                    feed = f"F{b.feed:g}" if not isinstance(b, Rapid) and b.feed else ""
+                    lines.append(" ".join(w for w in ("G00" if isinstance(b, Rapid) else "G01", *words, feed) if w))
             elif isinstance(b, ArcMove):
+                if self.incremental:
+                    raise ValueError("incremental FANUC programs here move in straight lines only")
                 g = "G02" if b.cw else "G03"
                 if self.arc_format == "r" and abs(b.sweep_deg - 180.0) > HALF_CIRCLE_GUARD_DEG:
                     r = b.radius if b.sweep_deg < 180.0 else -b.radius

@@ -49,16 +49,43 @@ class NodeTable:
         return self.rows[-1]["table_pulses"] - self.rows[0]["table_pulses"]
 
 
+def _developed_curve(cyl, law, phi_deg):
+    """The corrected cam curve in the developed plane [mm]: (lift S, y_lin + dy)."""
+    S = cyl.lift_mm * law(np.asarray(phi_deg, float) / cyl.lift_angle_deg).S
+    dy = arc_correction(S, cyl.lift_mm, cyl.roller_pitch_radius_mm, cyl.rollers)
+    return S, math.pi * cyl.cam_diameter_mm / 360.0 * np.asarray(phi_deg, float) + dy
+
+
+def cam_angles_deg(cyl, law) -> np.ndarray:
+    """Cam angles of the nodes: every step_deg (node_step: angle, the book's 1 deg), or (chord)
+    each chord as long as it stays within chord_tolerance_mm of the corrected curve."""
+    if cyl.node_step == "angle":
+        return np.linspace(0.0, cyl.lift_angle_deg, int(round(cyl.lift_angle_deg / cyl.step_deg)) + 1)
+    fine = np.linspace(0.0, cyl.lift_angle_deg, int(math.ceil(cyl.lift_angle_deg / 0.005)) + 1)
+    P = np.stack(_developed_curve(cyl, law, fine), -1)
+    out, i = [0], 0
+    while i < len(fine) - 1:
+        lo, hi = i + 1, len(fine) - 1
+        while lo < hi:  # the farthest node whose chord keeps every sample between within the tolerance
+            mid = (lo + hi + 1) // 2
+            a, d = P[i], P[mid] - P[i]
+            sag = np.abs(d[0] * (P[i : mid + 1, 1] - a[1]) - d[1] * (P[i : mid + 1, 0] - a[0])) / np.hypot(*d)
+            lo, hi = (mid, hi) if sag.max() <= cyl.chord_tolerance_mm else (lo, mid - 1)
+        i = lo
+        out.append(i)
+    return fine[out]
+
+
 def cam_curve_nodes(cyl, law, x_start_mm: float = 0.0, table_start_deg: float = 0.0, direction: float = -1.0,
                     prefix: str = "D") -> NodeTable:
-    """Nodes of the corrected cam curve (Table 11-1, D1 ... F), one per `cyl.step_deg` of cam.
+    """Nodes of the corrected cam curve (Table 11-1, D1 ... F), at `cam_angles_deg`.
 
     cyl: the spec's machining.cylinder (lift_mm, lift_angle_deg, rollers, roller_pitch_radius_mm,
     cam_diameter_mm, step_deg, linear_unit_mm, rotary_pulses_per_deg); law: the MotionLaw.
     direction -1 runs, as the book does, towards negative X and table angle.
     """
-    n = int(round(cyl.lift_angle_deg / cyl.step_deg))
-    phi = np.linspace(0.0, cyl.lift_angle_deg, n + 1)
+    phi = cam_angles_deg(cyl, law)
+    n = len(phi) - 1
     S = cyl.lift_mm * law(phi / cyl.lift_angle_deg).S
     dy = arc_correction(S, cyl.lift_mm, cyl.roller_pitch_radius_mm, cyl.rollers)
     mm_per_deg = math.pi * cyl.cam_diameter_mm / 360.0  # developed length of one degree
@@ -99,3 +126,138 @@ def width_gain(phi_deg, offset_mm: float, cyl, law, groove_bottom_diameter_mm: f
 def arc_width_gain(theta_deg, offset_mm: float):
     """Widening of an arc groove shifted by `offset_mm` along X: delta |cos(theta)| (11.1.7 item 4)."""
     return offset_mm * np.abs(np.cos(np.radians(theta_deg)))
+
+
+@dataclass
+class GuideNode:
+    """A node of an entry guide arc, relative to the start of the first dwell groove (C):
+    dx along the cam axis (towards the end face), dy developed (before C), and the node's angle
+    seen from its arc's centre (for the width gain, 11.1.7 item 4)."""
+
+    name: str
+    dx: float
+    dy: float
+    theta_deg: float
+
+
+def _n_left(psi):
+    return np.array([-math.sin(psi), math.cos(psi)])
+
+
+def guide_nodes(ga, cam_diameter_mm: float, chord_tolerance_mm: float):
+    """The entry guide nodes A1 ... C of the S curve (11.1.6 (2), Fig 11-9), and its two sweeps
+    [deg]; (None, None) if the arcs cannot make it.
+
+    An arc of radius radii_mm[0] turning right, then one of radii_mm[1] turning left onto the dwell
+    groove (direction -y at C), the start A1 lying axial_mm along X and angle_deg of developed
+    length before C. The nodes come by chord approximation: steps of the whole degrees of
+    2 arccos((R - delta)/R), and the remainder as the last step, as the book takes them
+    (2 deg on R96 and 3 deg on R44 for delta = 0.02 mm). dx, dy and the angles are in mm and
+    degrees, relative to C."""
+    from scipy.optimize import least_squares
+
+    R1, R2 = ga.radii_mm
+    dy_total = math.pi * cam_diameter_mm / 360.0 * ga.angle_deg
+
+    def geometry(theta):
+        t1, t2 = theta
+        psi_c = 1.5 * math.pi  # along -y at C
+        c2 = R2 * _n_left(psi_c)
+        psi_b = psi_c - t2
+        B = c2 - R2 * _n_left(psi_b)
+        c1 = B - R1 * _n_left(psi_b)
+        return c1 + R1 * _n_left(psi_b + t1), B, c1, c2
+
+    def miss(theta):
+        A = geometry(theta)[0]
+        return [A[0] - ga.axial_mm, A[1] - dy_total]
+
+    fit = least_squares(miss, [math.radians(40.0)] * 2, bounds=([1e-6] * 2, [math.pi] * 2),
+                        xtol=1e-15, ftol=1e-15, gtol=1e-15)
+    if max(abs(v) for v in fit.fun) > 1e-7:
+        return None, None
+    t1, t2 = fit.x
+    A, B, c1, c2 = geometry(fit.x)
+    nodes = []
+
+    def steps(R, sweep):
+        exact = math.radians(chord_step_deg(R, chord_tolerance_mm))
+        step = math.radians(math.floor(math.degrees(exact))) if exact >= math.radians(1.0) else exact
+        out = [i * step for i in range(int(math.floor(sweep / step + 1e-9)) + 1)]
+        if sweep - out[-1] > 1e-9:
+            # a remainder that the last whole step can take within the chord tolerance joins it
+            # (the book's B14 -> C: 3.18 deg on R44), a longer one is a step of its own (A20 -> B1)
+            if len(out) > 1 and sweep - out[-2] <= exact:
+                out[-1] = sweep
+            else:
+                out.append(sweep)
+        return out
+
+    a0 = math.atan2(*(A - c1)[::-1])  # angle of A1 seen from the first centre; the arc runs clockwise
+    for k, s in enumerate(steps(R1, t1)[:-1]):
+        p = c1 + R1 * np.array([math.cos(a0 - s), math.sin(a0 - s)])
+        nodes.append(GuideNode(f"A{k + 1}", float(p[0]), float(p[1]), math.degrees(a0 - s)))
+    b0 = math.atan2(*(B - c2)[::-1])  # counter-clockwise about the second centre
+    for k, s in enumerate(steps(R2, t2)):
+        p = c2 + R2 * np.array([math.cos(b0 + s), math.sin(b0 + s)])
+        name = f"B{k + 1}" if s < t2 else "C"
+        nodes.append(GuideNode(name, float(p[0]), float(p[1]), math.degrees(b0 + s)))
+    nodes[-1] = GuideNode("C", 0.0, 0.0, 180.0)
+    return nodes, (math.degrees(t1), math.degrees(t2))
+
+
+def groove_table(cyl, law) -> NodeTable:
+    """Every node of the groove path (Table 11-1): the entry guide arcs A, B to C, the straight
+    dwell groove to D1, the corrected cam curve D1 ... F, the second dwell groove to G1, and the
+    exit arcs G, H to I, which mirror the entry through the cam's middle.
+
+    The path starts at A1 (X = track_x_mm + axial_mm, table 0) and turns the table negative, as
+    in the book. Each row also carries `section` and `gain`: the share of a shift along X that
+    widens the groove there (|cos theta| on an arc, cos alpha on the cam curve at the groove
+    bottom, 1 along a dwell groove; 11.1.7 item 4)."""
+    mm_per_deg = math.pi * cyl.cam_diameter_mm / 360.0
+    x0, x1 = cyl.track_x_mm, cyl.track_x_mm - cyl.lift_mm
+    ga = cyl.guide_arcs
+    entry = [GuideNode("C", 0.0, 0.0, 180.0)]  # without guide arcs the path starts at the dwell groove
+    if ga is not None:
+        entry, _ = guide_nodes(ga, cyl.cam_diameter_mm, cyl.chord_tolerance_mm)
+        if entry is None:
+            raise ValueError("the guide arcs cannot reach axial_mm within angle_deg; use larger radii or a larger angle")
+    entry_deg = ga.angle_deg if ga is not None else 0.0
+    table_d1 = -entry_deg - cyl.dwell_deg
+    rows = []
+
+    def add(name, section, x, table, gain):
+        rows.append({"node": name, "phi_deg": None, "lift_mm": None, "dy_mm": None, "y_lin_mm": None,
+                     "y_corr_mm": None, "x_mm": float(x), "table_deg": float(table), "section": section,
+                     "gain": float(gain)})
+
+    for g in entry:
+        add(g.name, "entry", x0 + g.dx, -entry_deg + g.dy / mm_per_deg, abs(math.cos(math.radians(g.theta_deg))))
+    cam = cam_curve_nodes(cyl, law, x_start_mm=x0, table_start_deg=table_d1).rows
+    bottom = cyl.cam_diameter_mm - 2.0 * cyl.groove_depth_mm  # the slope is steepest at the groove bottom
+    gains = width_gain(-np.array([r["phi_deg"] for r in cam]), 1.0, cyl, law, bottom)
+    for r, gain in zip(cam, gains):
+        rows.append({**{k: r[k] for k in ("node", "phi_deg", "lift_mm", "dy_mm", "y_lin_mm", "y_corr_mm",
+                                            "x_mm", "table_deg")}, "section": "cam", "gain": float(gain)})
+    table_g1 = rows[-1]["table_deg"] - cyl.dwell_deg
+    exit_nodes = list(reversed(entry))  # C, B_n ... B1, A_m ... A1 become G1 ..., H1 ..., I
+    g = h = 0
+    for k, e in enumerate(exit_nodes):
+        if k == len(exit_nodes) - 1 and len(exit_nodes) > 1:
+            name = "I"
+        elif e.name == "C" or (e.name.startswith("B") and e.name != "B1"):
+            g += 1
+            name = f"G{g}"
+        else:
+            h += 1
+            name = f"H{h}"
+        add(name, "exit", x1 - e.dx, table_g1 - e.dy / mm_per_deg, abs(math.cos(math.radians(e.theta_deg))))
+    for i, r in enumerate(rows):
+        turn = 360.0 * math.ceil(round(r["table_deg"] / 360.0, 6))
+        r["y_mm"] = mm_per_deg * (r["table_deg"] - turn)  # developed, within the current turn
+        r["x_pulses"] = int(round(r["x_mm"] / cyl.linear_unit_mm))
+        r["table_pulses"] = int(round(r["table_deg"] * cyl.rotary_pulses_per_deg))
+        r["dx_pulses"] = r["x_pulses"] - rows[i - 1]["x_pulses"] if i else 0
+        r["dtable_pulses"] = r["table_pulses"] - rows[i - 1]["table_pulses"] if i else 0
+    return NodeTable(rows)

@@ -63,3 +63,57 @@ def verify_plate(text, job, integer_unit, tolerance, dialect: str = "fanuc", uni
             entry["tool_centre_deviation_mm"] = deviation(tool, job.tool_centre_true, step=max(tolerance / 4, 1e-4))
         report["rs274"] = entry
     return report
+
+
+def program_increments(text: str, dialect: str, units) -> list[dict]:
+    """The axis words of every block of an incremental program, in counts: {"X": n, "Y": n, "Z": n}
+    (a FANUC program's A is its rotary axis, counted as Y). `units` = (x, rotary, z) for BK211,
+    the least increment for FANUC. Read from the text alone, not from the job."""
+    import re
+
+    out = []
+    for raw in text.splitlines():
+        line = raw.strip().upper()
+        if not line or line in ("%",) or line.startswith("("):
+            continue
+        if dialect == "bk211":
+            words = re.findall(r"([XYZ])([-+]\d+)", line)
+            counts = {a: int(v) for a, v in words}
+        else:
+            words = re.findall(r"([XAZ])(-?\d+\.?\d*)", line.split("(")[0])
+            counts = {("Y" if a == "A" else a): round(float(v) / units) for a, v in words}
+        if counts:
+            out.append(counts)
+    return out
+
+
+def verify_barrel(text, job, dialect: str, units, tool_diameter_mm: float) -> dict:
+    """Closure of every axis, the nodes the cut passes through, and (FANUC) rs274."""
+    blocks = program_increments(text, dialect, units)
+    sums = {a: sum(b.get(a, 0) for b in blocks) for a in "XYZ"}
+    # walk the program; the blocks at the cutting depth must pass through every node in turn
+    pos, visited = {"X": 0, "Y": 0, "Z": 0}, []
+    for b in blocks:
+        for a in "XYZ":
+            pos[a] += b.get(a, 0)
+        if pos["Z"] < 0:
+            visited.append((pos["X"], pos["Y"]))
+    rows = job.table.rows
+    if dialect == "bk211":
+        want = [(r["x_pulses"], r["table_pulses"]) for r in rows]
+    else:
+        want = [(round(r["x_mm"] / units), round(r["table_deg"] / units)) for r in rows]
+    shift = (visited[0][0] - want[0][0], visited[0][1] - want[0][1]) if visited else (0, 0)
+    nodes_ok = [(x - shift[0], y - shift[1]) for x, y in visited] == want
+    cam = [r for r in rows if r["section"] == "cam"]
+    report = {
+        "closure": sums,
+        "nodes_reached": nodes_ok,
+        "x_pulses_total": cam[-1]["x_pulses"] - cam[0]["x_pulses"],
+        "table_pulses_total": cam[-1]["table_pulses"] - cam[0]["table_pulses"],
+        "rs274": None,
+    }
+    if dialect != "bk211" and shutil.which("rs274"):
+        ok, message, _ = run_rs274(text, tool_diameter_mm)
+        report["rs274"] = {"accepted": ok, "message": message}
+    return report

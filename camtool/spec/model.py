@@ -349,6 +349,16 @@ class Backlash(Section):
     rotary_deg: NonNegative | None = None
 
 
+class GuideArcs(Section):
+    """Entry and exit of a cylindrical-cam groove (book 11.1.6 (2), Fig 11-9): two tangent arcs,
+    an S curve, from outside the cam's end face into the first dwell groove; the exit mirrors it
+    out of the other end."""
+
+    radii_mm: tuple[Positive, Positive]
+    axial_mm: Positive
+    angle_deg: Annotated[float, Field(gt=0, lt=360)]
+
+
 class Cylinder(Section):
     """A cylindrical (barrel) cam groove to mill on X + rotary table (book 11.1)."""
 
@@ -359,12 +369,17 @@ class Cylinder(Section):
     roller_pitch_radius_mm: Positive
     cam_diameter_mm: Positive
     groove_width_mm: Positive
-    groove_tolerance_mm: tuple[float, float] | None = None
+    groove_depth_mm: Positive
+    groove_tolerance_mm: tuple[float, float] | None = None  # width deviations allowed (22F8: 0.020, 0.053)
     step_deg: Positive = 1.0
     linear_unit_mm: Positive = 0.01
     rotary_pulses_per_deg: Positive = 80.0
     chord_tolerance_mm: Positive = 0.02
-    guide_arcs: list[dict[str, Any]] | None = None
+    node_step: Literal["angle", "chord"] = "angle"  # every step_deg, or as few as chord_tolerance_mm allows
+    track_x_mm: float = 0.0  # X of the first dwell groove's centre line (book: -21.50)
+    dwell_deg: NonNegative = 0.0  # each straight dwell groove, before and after the cam curve (book: 292)
+    approach_mm: Positive = 20.0  # X feed onto the first node, after the take-up (book: 20)
+    guide_arcs: GuideArcs | None = None
 
 
 class Machining(Section):

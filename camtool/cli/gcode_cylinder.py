@@ -1,0 +1,105 @@
+"""`camtool gcode` for a cylindrical cam (machining.cylinder, book 11.1): the groove program,
+its node table, and its checks."""
+
+from __future__ import annotations
+
+import click
+
+from .options import console, emit_json
+
+
+def _table_csv(rows) -> str:
+    """Table 11-1 as CSV; lift, dy, y_lin and y_corr as magnitudes, as the book prints them."""
+    import csv
+    import io
+
+    from ..nc.cylinder import COLUMNS
+
+    buf = io.StringIO()
+    w = csv.writer(buf, lineterminator="\n")
+    w.writerow(COLUMNS)
+    for r in rows:
+        out = []
+        for c in COLUMNS:
+            v = r[c]
+            if v is None:
+                out.append("")
+            elif c in ("lift_mm", "dy_mm", "y_lin_mm", "y_corr_mm"):
+                out.append(f"{abs(v):.4f}")
+            elif isinstance(v, float):
+                out.append(f"{v:.4f}")
+            else:
+                out.append(str(v))
+        w.writerow(out)
+    return buf.getvalue()
+
+
+def run_cylinder(spec, spec_obj, m, name, output, table_csv, integer_units, as_json, force):
+    from ..atomic import write_text
+    from ..dialects.base import get_dialect
+    from ..errors import EXIT_CHECK_FAILED, BadInput
+    from ..nc.barrel import build_barrel_job
+    from ..nc.verify_job import verify_barrel
+    from .options import about
+
+    cyl = m.cylinder
+    with about(spec):
+        try:
+            job = build_barrel_job(spec_obj.name, m, cyl.motion.build())
+        except ValueError as exc:
+            raise BadInput(f"machining.cylinder.guide_arcs: {exc}") from None
+        if name == "bk211":
+            writer = get_dialect("bk211", unit=cyl.linear_unit_mm, rotary_unit=1.0 / cyl.rotary_pulses_per_deg)
+            units = (cyl.linear_unit_mm, 1.0 / cyl.rotary_pulses_per_deg, cyl.linear_unit_mm)
+        else:
+            writer = get_dialect("fanuc", integer_unit=integer_units, incremental=True, rotary="A")
+            units = integer_units or 0.001
+        try:
+            text = writer.render(job.program)
+        except ValueError as exc:
+            raise BadInput(f"machining.dialect: {exc}") from None
+    report = verify_barrel(text, job, name, units, m.cutter_diameter_mm)
+    failures = [f"axis {a} does not return to zero ({n:+d} counts)" for a, n in report["closure"].items() if n]
+    if not report["nodes_reached"]:
+        failures.append("the program's cut does not pass through the node table")
+    rs = report["rs274"]
+    if rs is not None and not rs["accepted"]:
+        failures.append(f"rs274 rejects the program: {rs['message']}")
+    blocks = sum(1 for ln in text.splitlines() if ln and ln != "%" and not ln.startswith("("))
+    if not failures:
+        if output:
+            write_text(output, text, force)
+        if table_csv:
+            write_text(table_csv, _table_csv(job.table.rows), force)
+    result = {
+        "dialect": name,
+        "blocks": blocks,
+        "nodes": len(job.table.rows),
+        "x_pulses_total": report["x_pulses_total"],
+        "table_pulses_total": report["table_pulses_total"],
+        "closure": report["closure"],
+        "width_gain_min_mm": job.gain_min_mm,
+        "width_gain_max_mm": job.gain_max_mm,
+        "groove_width_min_mm": job.width_min_mm,
+        "groove_width_max_mm": job.width_max_mm,
+        "passes": job.passes,
+        "rs274": rs,
+        "output": output,
+        "table": table_csv,
+        "failures": failures,
+    }
+    if as_json:
+        emit_json(result if output else {**result, "program": text})
+    elif not output:
+        click.echo(text, nl=False)
+    else:
+        out = console()
+        out.print(f"wrote {output}: {blocks} blocks over {len(job.table.rows)} nodes; cam curve "
+                  f"{report['x_pulses_total']:+d} X and {report['table_pulses_total']:+d} table pulses; "
+                  f"every axis returns to zero")
+        if m.cutter_radius_offset_mm > 0:
+            out.print(f"micro compensation {m.cutter_radius_offset_mm:g} mm: groove {job.width_min_mm:.3f} ... "
+                      f"{job.width_max_mm:.3f} mm; offsets " + ", ".join(f"{p['flank']} {p['offset_mm']:.3f}" for p in job.passes))
+    if failures:
+        click.echo("camtool gcode: " + "; ".join(failures), err=True)
+        raise SystemExit(EXIT_CHECK_FAILED)

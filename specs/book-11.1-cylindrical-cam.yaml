@@ -1,0 +1,31 @@
+# Book 11.1: the cylindrical (barrel) cam milled on an XK5040 vertical mill with an NC rotary
+# table, programmed for the BK211 control (Table 11-1 nodes, Table 11-2 program).
+#   camtool gcode specs/book-11.1-cylindrical-cam.yaml -o groove.bk --table nodes.csv
+name: book 11.1 cylindrical cam
+machining:
+  dialect: bk211
+  cutter_diameter_mm: 22          # the finishing cutter, R_f = 11 mm
+  cutter_radius_offset_mm: 0.02   # delta of the micro compensation (11.1.7 item 4)
+  feed_mm_min: 60
+  backlash_takeup_mm: {x: 5.37, rotary_deg: 2.0}
+  cylinder:
+    lift_mm: 55                   # h0
+    lift_angle_deg: 80            # phi0
+    motion: {law: simple_harmonic}  # the book's "cosine acceleration" law
+    rollers: 18                   # z
+    roller_pitch_radius_mm: 158.366   # R0
+    cam_diameter_mm: 150
+    groove_width_mm: 22
+    groove_depth_mm: 16
+    groove_tolerance_mm: [0.020, 0.053]   # 22F8
+    step_deg: 1
+    linear_unit_mm: 0.01
+    rotary_pulses_per_deg: 80
+    chord_tolerance_mm: 0.02      # delta of the chord approximation of the guide arcs
+    track_x_mm: -21.50            # the first dwell groove (C - D1)
+    dwell_deg: 292                # C - D1 and F - G1 (Table 11-1: -68 -> -360 and -440 -> -732 deg)
+    approach_mm: 20               # Q -> A1 (Table 11-2 N003: 2000 pulses less R_f)
+    guide_arcs:
+      radii_mm: [96, 44]          # entry R96 then R44; the exit mirrors them
+      axial_mm: 36.13             # A1 at X +14.63 to C at X -21.50
+      angle_deg: 68               # A1 at 0 deg to C at -68 deg
