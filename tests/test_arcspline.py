@@ -118,3 +118,24 @@ def test_welder_on_a_circle_and_a_wave():
     els = weld_arcs(wave, 0.01)
     assert distance_to_polyline(sample_path(els, 0.001), wave, closed=False).max() <= 0.0101
     assert 3 < len(els) < 60
+
+
+def test_parallel_cam_plate_needs_no_more_blocks_than_welding():
+    """The issue's criterion on a real plate-cam contour: plate 1 of specs/parallel-4stop.yaml,
+    tool-centre path of a 16 mm cutter, at 0.01 mm, against the welder on a 0.05 mm polyline."""
+    from camtool.cli.gcode import _contour
+    from camtool.nc.plate import offset_contour
+    from camtool.spec.load import load_spec
+    from camtool.spec.model import Machining
+    from conftest import SPECS
+
+    spec = SPECS / "parallel-4stop.yaml"
+    c = offset_contour(_contour(load_spec(spec), Machining(cutter_diameter_mm=16, contour={"source": "cam1"}), SPECS), 8.0)
+    Q = np.vstack([c.points, c.points[:1]])
+    T = np.vstack([c.tangents, c.tangents[:1]])
+    els = fit_arc_spline(Q, T, 0.01, breaks=c.corners, closed=True)
+    welded = weld_arcs(resample(Q, 0.05), 0.01)
+    truth = c.points
+    assert distance_to_polyline(sample_path(els, 0.001), truth).max() <= 0.01
+    assert distance_to_polyline(sample_path(welded, 0.001), truth).max() <= 0.0101
+    assert len(els) <= len(welded)

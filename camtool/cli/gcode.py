@@ -146,7 +146,7 @@ def gcode(spec, output, dialect, arc_format, integer_units, table_csv, as_json, 
             click.echo(text, nl=False)
         else:
             out = console()
-            out.print(f"wrote {output}: {blocks} blocks, {report['arcs']} arcs and {report['lines']} lines per pass, "
+            out.print(f"{'wrote ' + output if not failures else 'not written: ' + output}: {blocks} blocks, {report['arcs']} arcs and {report['lines']} lines per pass, "
                       f"{len(job.depths)} passes; deviation {report['max_deviation_mm']:.5f} mm "
                       f"(tolerance {m.tolerance_mm:g}); path {report['path_length_mm']:.1f} mm, "
                       f"{report['machining_time_s']:.0f} s")

@@ -3,6 +3,8 @@ its node table, and its checks."""
 
 from __future__ import annotations
 
+import math
+
 import click
 
 from .options import console, emit_json
@@ -62,6 +64,12 @@ def run_cylinder(spec, spec_obj, m, name, output, table_csv, integer_units, as_j
     failures = [f"axis {a} does not return to zero ({n:+d} counts)" for a, n in report["closure"].items() if n]
     if not report["nodes_reached"]:
         failures.append("the program's cut does not pass through the node table")
+    # chords within the chord tolerance, plus half a diagonal of the least increments for the rounding
+    table_mm = math.pi * cyl.cam_diameter_mm / 360.0 * (1.0 / cyl.rotary_pulses_per_deg if name == "bk211" else units)
+    bound = cyl.chord_tolerance_mm + 0.5 * math.hypot(cyl.linear_unit_mm if name == "bk211" else units, table_mm)
+    if report["max_deviation_mm"] > bound:
+        failures.append(f"the cut deviates {report['max_deviation_mm']:.4f} mm from the groove path, more than the "
+                        f"chord tolerance and the rounding allow ({bound:.4f} mm); use a smaller step_deg or node_step: chord")
     rs = report["rs274"]
     if rs is not None and not rs["accepted"]:
         failures.append(f"rs274 rejects the program: {rs['message']}")
@@ -78,6 +86,8 @@ def run_cylinder(spec, spec_obj, m, name, output, table_csv, integer_units, as_j
         "x_pulses_total": report["x_pulses_total"],
         "table_pulses_total": report["table_pulses_total"],
         "closure": report["closure"],
+        "max_deviation_mm": report["max_deviation_mm"],
+        "deviation_bound_mm": bound,
         "width_gain_min_mm": job.gain_min_mm,
         "width_gain_max_mm": job.gain_max_mm,
         "groove_width_min_mm": job.width_min_mm,
@@ -94,12 +104,14 @@ def run_cylinder(spec, spec_obj, m, name, output, table_csv, integer_units, as_j
         click.echo(text, nl=False)
     else:
         out = console()
-        out.print(f"wrote {output}: {blocks} blocks over {len(job.table.rows)} nodes; cam curve "
+        out.print(f"{'wrote ' + output if not failures else 'not written: ' + output}: {blocks} blocks over {len(job.table.rows)} nodes; cam curve "
                   f"{report['x_pulses_total']:+d} X and {report['table_pulses_total']:+d} table pulses; "
-                  f"every axis returns to zero")
+                  f"closure X {report['closure']['X']:+d}, table {report['closure']['Y']:+d}, Z {report['closure']['Z']:+d}; "
+                  f"deviation {report['max_deviation_mm']:.4f} mm (bound {bound:.4f})")
         if m.cutter_radius_offset_mm > 0:
             out.print(f"micro compensation {m.cutter_radius_offset_mm:g} mm: groove {job.width_min_mm:.3f} ... "
                       f"{job.width_max_mm:.3f} mm; offsets " + ", ".join(f"{p['flank']} {p['offset_mm']:.3f}" for p in job.passes))
     if failures:
-        click.echo("camtool gcode: " + "; ".join(failures), err=True)
-        raise SystemExit(EXIT_CHECK_FAILED)
+        for f in failures:
+            click.echo(f"camtool: {f}", err=True)
+        raise click.exceptions.Exit(EXIT_CHECK_FAILED)

@@ -32,6 +32,8 @@ from .cylinder import NodeTable, groove_table
 class BarrelJob:
     program: Program
     table: NodeTable
+    cylinder: object  # the spec's machining.cylinder
+    law: object  # its MotionLaw
     passes: list[dict]
     gain_min_mm: float
     gain_max_mm: float
@@ -83,13 +85,12 @@ def build_barrel_job(name: str, m, law) -> BarrelJob:
         blocks.append(Feed(x=r["x_mm"], y=r["table_deg"], feed=m.feed_mm_min))
     blocks.append(Rapid(z=0.0))
     # return: X past the origin against the feed direction, then back to it with the feed
-    back = tx if tx > 0 else 0.0
     if delta > 0:
         blocks += [StretchedFeed(x=P, short_by=R_f, feed=m.feed_mm_min), CompOff()]
     else:
         blocks.append(Rapid(x=P))
-    if back > 0:
-        blocks.append(Rapid(x=back))
+    if tx > 0:
+        blocks.append(Rapid(x=tx))
     blocks.append(Rapid(x=0.0))
     if tr > 0:
         blocks += [Rapid(y=tr), Rapid(y=tr / 2.0)]
@@ -98,7 +99,7 @@ def build_barrel_job(name: str, m, law) -> BarrelJob:
     prog.blocks = blocks
     passes = ([{"flank": "M", "offset_mm": R_f + delta}, {"flank": "N", "offset_mm": R_f - delta}] if delta > 0
               else [{"flank": "both", "offset_mm": R_f}])
-    return BarrelJob(prog, table, passes, gain_min, gain_max, width_min, width_max)
+    return BarrelJob(prog, table, cyl, law, passes, gain_min, gain_max, width_min, width_max)
 
 
 def _delta_range(m, gains, lo, hi) -> str:

@@ -104,11 +104,13 @@ def verify_barrel(text, job, dialect: str, units, tool_diameter_mm: float) -> di
     else:
         want = [(round(r["x_mm"] / units), round(r["table_deg"] / units)) for r in rows]
     shift = (visited[0][0] - want[0][0], visited[0][1] - want[0][1]) if visited else (0, 0)
-    nodes_ok = [(x - shift[0], y - shift[1]) for x, y in visited] == want
+    cut = [(x - shift[0], y - shift[1]) for x, y in visited]
+    nodes_ok = cut == want
     cam = [r for r in rows if r["section"] == "cam"]
     report = {
         "closure": sums,
         "nodes_reached": nodes_ok,
+        "max_deviation_mm": _groove_deviation(cut, job, dialect, units),
         "x_pulses_total": cam[-1]["x_pulses"] - cam[0]["x_pulses"],
         "table_pulses_total": cam[-1]["table_pulses"] - cam[0]["table_pulses"],
         "rs274": None,
@@ -117,3 +119,24 @@ def verify_barrel(text, job, dialect: str, units, tool_diameter_mm: float) -> di
         ok, message, _ = run_rs274(text, tool_diameter_mm)
         report["rs274"] = {"accepted": ok, "message": message}
     return report
+
+
+def _groove_deviation(cut, job, dialect, units) -> float:
+    """Largest distance [mm, developed at the cam diameter] between the cut's straight blocks and
+    the true groove centre path (the node table at 0.01 deg and 1e-6 mm chords)."""
+    import math
+
+    import numpy as np
+
+    from ..fitting.path import Line, sample_path
+    from .cylinder import groove_table
+
+    cyl = job.cylinder
+    mm_per_deg = math.pi * cyl.cam_diameter_mm / 360.0
+    fine = groove_table(cyl.model_copy(update={"node_step": "angle", "step_deg": 0.01, "chord_tolerance_mm": 1e-6}),
+                        job.law).rows
+    truth = np.array([(r["x_mm"], r["table_deg"] * mm_per_deg) for r in fine])
+    ux, ut = (units[0], units[1]) if dialect == "bk211" else (units, units)
+    pts = [(x * ux, y * ut * mm_per_deg) for x, y in cut]
+    path = [Line(a, b) for a, b in zip(pts[:-1], pts[1:]) if a != b]
+    return float(distance_to_polyline(sample_path(path, 0.01), truth, closed=False).max()) if path else 0.0
