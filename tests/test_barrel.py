@@ -127,7 +127,7 @@ def test_delta_out_of_groove_tolerance_is_refused(runner, cli, tmp_path, delta, 
 
 
 @pytest.mark.parametrize("dialect", ["bk211", "fanuc"])
-@pytest.mark.parametrize("change", ["", "no_delta", "no_takeup", "chord", "no_guides"])
+@pytest.mark.parametrize("change", ["", "no_delta", "no_takeup", "chord", "no_guides", "no_dwell"])
 def test_every_program_closes(runner, cli, tmp_path, dialect, change):
     text = BOOK.read_text()
     if change == "no_delta":
@@ -138,6 +138,8 @@ def test_every_program_closes(runner, cli, tmp_path, dialect, change):
         text = text.replace("    step_deg: 1\n", "    node_step: chord\n")
     elif change == "no_guides":
         text = text.split("    guide_arcs:")[0]
+    elif change == "no_dwell":
+        text = re.sub(r"dwell_deg: 292.*", "dwell_deg: 0", text)
     spec = tmp_path / "c.yaml"
     spec.write_text(text)
     r, d = run(runner, cli, spec, "--dialect", dialect)

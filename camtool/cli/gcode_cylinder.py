@@ -3,8 +3,6 @@ its node table, and its checks."""
 
 from __future__ import annotations
 
-import math
-
 import click
 
 from .options import console, emit_json
@@ -64,9 +62,7 @@ def run_cylinder(spec, spec_obj, m, name, output, table_csv, integer_units, as_j
     failures = [f"axis {a} does not return to zero ({n:+d} counts)" for a, n in report["closure"].items() if n]
     if not report["nodes_reached"]:
         failures.append("the program's cut does not pass through the node table")
-    # chords within the chord tolerance, plus half a diagonal of the least increments for the rounding
-    table_mm = math.pi * cyl.cam_diameter_mm / 360.0 * (1.0 / cyl.rotary_pulses_per_deg if name == "bk211" else units)
-    bound = cyl.chord_tolerance_mm + 0.5 * math.hypot(cyl.linear_unit_mm if name == "bk211" else units, table_mm)
+    bound = report["deviation_bound_mm"]
     if report["max_deviation_mm"] > bound:
         failures.append(f"the cut deviates {report['max_deviation_mm']:.4f} mm from the groove path, more than the "
                         f"chord tolerance and the rounding allow ({bound:.4f} mm); use a smaller step_deg or node_step: chord")

@@ -103,6 +103,7 @@ def verify_barrel(text, job, dialect: str, units, tool_diameter_mm: float) -> di
         want = [(r["x_pulses"], r["table_pulses"]) for r in rows]
     else:
         want = [(round(r["x_mm"] / units), round(r["table_deg"] / units)) for r in rows]
+    want = [p for i, p in enumerate(want) if i == 0 or p != want[i - 1]]  # a zero-length step writes no block
     shift = (visited[0][0] - want[0][0], visited[0][1] - want[0][1]) if visited else (0, 0)
     cut = [(x - shift[0], y - shift[1]) for x, y in visited]
     nodes_ok = cut == want
@@ -111,6 +112,7 @@ def verify_barrel(text, job, dialect: str, units, tool_diameter_mm: float) -> di
         "closure": sums,
         "nodes_reached": nodes_ok,
         "max_deviation_mm": _groove_deviation(cut, job, dialect, units),
+        "deviation_bound_mm": _deviation_bound(job.cylinder, dialect, units),
         "x_pulses_total": cam[-1]["x_pulses"] - cam[0]["x_pulses"],
         "table_pulses_total": cam[-1]["table_pulses"] - cam[0]["table_pulses"],
         "rs274": None,
@@ -119,6 +121,15 @@ def verify_barrel(text, job, dialect: str, units, tool_diameter_mm: float) -> di
         ok, message, _ = run_rs274(text, tool_diameter_mm)
         report["rs274"] = {"accepted": ok, "message": message}
     return report
+
+
+def _deviation_bound(cyl, dialect, units) -> float:
+    """What the cut may deviate [mm]: the chord tolerance plus half a diagonal of the least
+    increments (X, and the table's developed at the cam diameter), for the rounding."""
+    import math
+
+    x_unit, table_unit_deg = (units[0], units[1]) if dialect == "bk211" else (units, units)
+    return cyl.chord_tolerance_mm + 0.5 * math.hypot(x_unit, math.pi * cyl.cam_diameter_mm / 360.0 * table_unit_deg)
 
 
 def _groove_deviation(cut, job, dialect, units) -> float:
