@@ -151,8 +151,8 @@ def test_every_program_closes(runner, cli, tmp_path, dialect, change):
     else:
         sums = {a: round(sum(float(v) for v in re.findall(rf"{a}(-?\d+\.?\d*)", d["program"])) / 0.001) for a in "XAZ"}
         assert sums == {"X": 0, "A": 0, "Z": 0}
-        if shutil.which("rs274"):
-            assert d["rs274"]["accepted"], d["rs274"]
+        if shutil.which("rs274"):  # LinuxCNC reads the cut through every node, A in degrees, and returns home
+            assert d["rs274"] == {"accepted": True, "message": "", "nodes_reached": True, "returns_home": True}
     if change == "chord":
         assert d["nodes"] < 151
 

@@ -69,6 +69,9 @@ def run_cylinder(spec, spec_obj, m, name, output, table_csv, integer_units, as_j
     rs = report["rs274"]
     if rs is not None and not rs["accepted"]:
         failures.append(f"rs274 rejects the program: {rs['message']}")
+    elif rs is not None and not (rs["nodes_reached"] and rs["returns_home"]):
+        failures.append("rs274 reads the program differently: " + ("its cut misses nodes of the table"
+                        if not rs["nodes_reached"] else "the tool does not return to the origin"))
     blocks = sum(1 for ln in text.splitlines() if ln and ln != "%" and not ln.startswith("("))
     if not failures:
         if output:

@@ -5,7 +5,7 @@ from __future__ import annotations
 import shutil
 
 from ..fitting.path import Arc, Line, offset_path, path_length
-from ..verify.backplot import deviation, distance_to_polyline, elements, parse, parse_bk211, run_rs274
+from ..verify.backplot import deviation, distance_to_polyline, elements, parse, parse_bk211, rs274_positions, run_rs274
 
 
 def contour_moves(moves, z):
@@ -118,8 +118,15 @@ def verify_barrel(text, job, dialect: str, units, tool_diameter_mm: float) -> di
         "rs274": None,
     }
     if dialect != "bk211" and shutil.which("rs274"):
-        ok, message, _ = run_rs274(text, tool_diameter_mm)
-        report["rs274"] = {"accepted": ok, "message": message}
+        # LinuxCNC's own reading of the program: the cut through every node, and home again
+        ok, message, ends = rs274_positions(text, tool_diameter_mm)
+        at_depth = [(round(e[0] / units), round(e[3] / units)) for e in ends if e[2] < 0]
+        report["rs274"] = {
+            "accepted": ok,
+            "message": message,
+            "nodes_reached": at_depth == want,
+            "returns_home": bool(ends) and all(abs(v) < 0.5 * units for v in ends[-1]),
+        }
     return report
 
 

@@ -137,13 +137,11 @@ def elements(moves, z=None):
     return out
 
 
-def run_rs274(text: str, tool_diameter_mm: float, tool_number: int = 1) -> tuple[bool, str, list]:
-    """Run LinuxCNC's standalone interpreter on the program.
+def _rs274(text: str, tool_diameter_mm: float, tool_number: int = 1) -> tuple[bool, str, str]:
+    """LinuxCNC's standalone interpreter on the program: (accepted, message, canonical output).
 
-    Returns (accepted, message, tool-centre moves from the canonical output). The tool table
-    of the standalone interpreter is in inches. rs274 exits 0 even on errors; a program is
-    accepted when the interpreter reaches PROGRAM_END.
-    """
+    The tool table of the standalone interpreter is in inches. rs274 exits 0 even on errors; a
+    program is accepted when the interpreter reaches PROGRAM_END."""
     exe = shutil.which("rs274")
     if exe is None:
         raise FileNotFoundError("rs274")
@@ -159,7 +157,22 @@ def run_rs274(text: str, tool_diameter_mm: float, tool_number: int = 1) -> tuple
     if not ok:
         lines = [ln for ln in out.splitlines() if "N....." not in ln and ln.strip() and not ln.startswith("executing")]
         message = lines[0] if lines else "rs274 did not reach the end of the program"
+    return ok, message, out
+
+
+def run_rs274(text: str, tool_diameter_mm: float, tool_number: int = 1) -> tuple[bool, str, list]:
+    """Run rs274 on the program: (accepted, message, tool-centre moves from the canonical output)."""
+    ok, message, out = _rs274(text, tool_diameter_mm, tool_number)
     return ok, message, _canon_moves(out)
+
+
+def rs274_positions(text: str, tool_diameter_mm: float) -> tuple[bool, str, list[tuple]]:
+    """Run rs274 on the program: (accepted, message, the end of every straight move as
+    rs274 reports it, all axes: x, y, z, a, b, c)."""
+    ok, message, out = _rs274(text, tool_diameter_mm)
+    ends = [tuple(float(v) for v in re.findall(_NUM, ln.split("(", 1)[1]))
+            for ln in out.splitlines() if "STRAIGHT_FEED(" in ln or "STRAIGHT_TRAVERSE(" in ln]
+    return ok, message, ends
 
 
 _NUM = r"([-+]?\d+\.?\d*(?:[eE][-+]?\d+)?)"
