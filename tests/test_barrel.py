@@ -232,3 +232,11 @@ def test_no_block_is_more_than_one_count_off(rows):
     for a, b in zip(table[:-1], table[1:]):
         assert abs(b["dx_pulses"] - (b["x_mm"] - a["x_mm"]) / 0.01) < 1.0
         assert abs(b["dtable_pulses"] - (b["table_deg"] - a["table_deg"]) * 80) < 1.0
+
+
+def test_fanuc_integer_words_close(runner, cli):
+    """--integer-units 0.001: words in least increments (no decimal point), still closing."""
+    r, d = run(runner, cli, BOOK, "--dialect", "fanuc", "--integer-units", "0.001")
+    assert r.exit_code == 0, r.output
+    assert d["closure"] == {"X": 0, "Y": 0, "Z": 0} and d["rs274"] is None
+    assert "G01 X-233 A-2554" in d["program"]

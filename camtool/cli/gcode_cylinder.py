@@ -58,7 +58,7 @@ def run_cylinder(spec, spec_obj, m, name, output, table_csv, integer_units, as_j
             text = writer.render(job.program)
         except ValueError as exc:
             raise BadInput(f"machining.dialect: {exc}") from None
-    report = verify_barrel(text, job, name, units, m.cutter_diameter_mm)
+    report = verify_barrel(text, job, name, units, m.cutter_diameter_mm, integer_words=bool(integer_units))
     failures = [f"axis {a} does not return to zero ({n:+d} counts)" for a, n in report["closure"].items() if n]
     if not report["nodes_reached"]:
         failures.append("the program's cut does not pass through the node table")

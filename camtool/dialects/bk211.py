@@ -20,7 +20,7 @@ The listing moves only in straight increments, so this writer refuses arcs: use 
 
 from __future__ import annotations
 
-from .base import ArcMove, Comment, CompOff, CompOn, Coolant, Dialect, Feed, Program, Rapid, Spindle, StretchedFeed, register
+from .base import ArcMove, Comment, CompOff, CompOn, Coolant, Dialect, Program, Rapid, Spindle, StretchedFeed, register
 
 MAX_BLOCKS = 999
 

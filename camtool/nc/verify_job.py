@@ -80,15 +80,17 @@ def program_increments(text: str, dialect: str, units) -> list[dict]:
             words = re.findall(r"([XYZ])([-+]\d+)", line)
             counts = {a: int(v) for a, v in words}
         else:
+            # a FANUC word with a decimal point is in mm or degrees, one without is in least increments
             words = re.findall(r"([XAZ])(-?\d+\.?\d*)", line.split("(")[0])
-            counts = {("Y" if a == "A" else a): round(float(v) / units) for a, v in words}
+            counts = {("Y" if a == "A" else a): (round(float(v) / units) if "." in v else int(v)) for a, v in words}
         if counts:
             out.append(counts)
     return out
 
 
-def verify_barrel(text, job, dialect: str, units, tool_diameter_mm: float) -> dict:
-    """Closure of every axis, the nodes the cut passes through, and (FANUC) rs274."""
+def verify_barrel(text, job, dialect: str, units, tool_diameter_mm: float, integer_words: bool = False) -> dict:
+    """Closure of every axis, the nodes the cut passes through, the deviation from the groove
+    path, and (FANUC with decimal words) rs274's reading."""
     blocks = program_increments(text, dialect, units)
     sums = {a: sum(b.get(a, 0) for b in blocks) for a in "XYZ"}
     # walk the program; the blocks at the cutting depth must pass through every node in turn
@@ -117,8 +119,8 @@ def verify_barrel(text, job, dialect: str, units, tool_diameter_mm: float) -> di
         "table_pulses_total": cam[-1]["table_pulses"] - cam[0]["table_pulses"],
         "rs274": None,
     }
-    if dialect != "bk211" and shutil.which("rs274"):
-        # LinuxCNC's own reading of the program: the cut through every node, and home again
+    if dialect != "bk211" and not integer_words and shutil.which("rs274"):
+        # LinuxCNC's own reading (of decimal words) of the program: the cut through every node, and home again
         ok, message, ends = rs274_positions(text, tool_diameter_mm)
         at_depth = [(round(e[0] / units), round(e[3] / units)) for e in ends if e[2] < 0]
         report["rs274"] = {
