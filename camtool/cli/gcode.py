@@ -58,7 +58,7 @@ def _piece_corners(pts, piece, min_turn_deg: float = 0.5):
 @json_option
 @force_option
 def gcode(spec, output, dialect, arc_format, integer_units, table_csv, as_json, force):
-    """Write the NC program that mills a plate cam (book 11.2) and verify it.
+    """Write the NC program that mills a plate cam (book 11.2) or a cylindrical cam's groove (11.1), and verify it.
 
     With a machining.cylinder section it mills a cylindrical cam's groove on X and a rotary
     table instead (book 11.1): see docs/cylinder.md.
@@ -73,7 +73,7 @@ def gcode(spec, output, dialect, arc_format, integer_units, table_csv, as_json, 
     \b
     Example:
       camtool gcode specs/book-11.2-example1.yaml -o cam.ngc
-      camtool gcode specs/parallel-4stop.yaml --dialect fanuc --json
+      camtool gcode specs/book-11.1-cylindrical-cam.yaml -o groove.bk --table nodes.csv
     """
     from pathlib import Path
 
