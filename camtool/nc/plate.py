@@ -194,7 +194,8 @@ def refuse_tight_concave_arcs(elements, cutter_radius: float, fit: str):
             raise CheckFailed(
                 f"the {fit} fit made a concave arc of radius {e.radius:.3f} mm at "
                 f"({e.start[0]:.3f}, {e.start[1]:.3f}), "
-                f"tighter than the cutter radius {cutter_radius:g} mm; use compensation: none"
+                f"tighter than the cutter radius {cutter_radius:g} mm; use fit: biarc (it keeps the curve's own tangents) "
+                f"or compensation: none"
             )
 
 
