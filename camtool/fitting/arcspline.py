@@ -6,7 +6,7 @@ joints and its first tangent. Each arc leaves joint i along the tangent it inher
 joint i+1; an arc meets its chord at equal angles at both ends, so it leaves there along the
 inherited tangent reflected in the chord. The chain needs no tangents of the curve. It uses
 the whole tolerance band on both sides of the curve, where a biarc chain through the curve's
-points and tangents uses only part of it, so it needs about half the blocks of biarcs.
+points and tangents uses only part of it, so it needs half to two thirds of the blocks of biarcs.
 
 Where the joints go decides how many arcs are needed, and the problem has many local optima.
 The chain starts from an arc welder's split of the stretch: greedy arcs through three points of
