@@ -149,7 +149,7 @@ def test_every_program_closes(runner, cli, tmp_path, dialect, change):
     if dialect == "bk211":
         assert _words(d["program"])[1] == {"X": 0, "Y": 0, "Z": 0}
     else:
-        sums = {a: round(sum(float(v) for v in re.findall(rf"{a}(-?\d+\.?\d*)", d["program"])) / 0.001) for a in "XAZ"}
+        sums = {a: round(sum(float(v) for v in re.findall(rf"{a}(-?\d+\.?\d*)", d["program"])) / 1e-4) for a in "XAZ"}
         assert sums == {"X": 0, "A": 0, "Z": 0}
         if shutil.which("rs274"):  # LinuxCNC reads the cut through every node, A in degrees, and returns home
             assert d["rs274"] == {"accepted": True, "message": "", "nodes_reached": True, "returns_home": True}

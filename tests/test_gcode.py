@@ -107,13 +107,15 @@ machining:
 
 @pytest.mark.parametrize("plate,comp,tol,fit", [(1, "g41", 0.01, "biarc"), (2, "g42", 0.01, "biarc"),
                                                 (1, "none", 0.01, "biarc"), (1, "g41", 0.001, "biarc"),
-                                                (2, "none", 0.01, "arc_spline")])
+                                                (2, "none", 0.01, "arc_spline"), (1, "g41", 0.001, "arc_spline")])
 def test_parallel_cam_programs(runner, cli, tmp_path, plate, comp, tol, fit):
     spec = tmp_path / "s.yaml"
     spec.write_text(CAM_SPEC.format(plate=plate, comp=comp, tol=tol).replace("dialect: fanuc", f"dialect: fanuc\n  fit: {fit}"))
     r, d = run_json(runner, cli, spec)
     assert r.exit_code == 0, r.output
     assert d["max_deviation_mm"] <= tol
+    if fit == "arc_spline":  # it spends its share of the tolerance (85 %) on fewer blocks, not on accuracy
+        assert d["max_deviation_mm"] > 0.6 * tol
     if shutil.which("rs274"):
         assert d["rs274"]["accepted"] and d["rs274"]["tool_centre_deviation_mm"] <= tol * 1.001
 

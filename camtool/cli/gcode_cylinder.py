@@ -53,7 +53,7 @@ def run_cylinder(spec, spec_obj, m, name, output, table_csv, integer_units, as_j
             units = (cyl.linear_unit_mm, 1.0 / cyl.rotary_pulses_per_deg, cyl.linear_unit_mm)
         else:
             writer = get_dialect("fanuc", integer_unit=integer_units, incremental=True, rotary="A")
-            units = integer_units or 0.001
+            units = writer.unit
         try:
             text = writer.render(job.program)
         except ValueError as exc:

@@ -7,8 +7,8 @@ use I/J by default; with `arc_format="r"`, R, negative beyond 180 deg, and I/J f
 1 deg of a half circle, where R is ill-conditioned.
 
 With `incremental=True` the program runs in G91: every word is the difference of two absolute
-positions rounded to the least increment (0.001, or `integer_unit`), so the words of a program
-add up to its closure exactly. `rotary="A"` writes the second axis as a rotary axis A in degrees
+positions rounded to the words' step (0.0001 for decimal words, or `integer_unit`), so the words
+of a program add up to its closure exactly. `rotary="A"` writes the second axis as a rotary axis A in degrees
 (a cylindrical cam on an NC rotary table, book 11.1). A stretched approach (BK211's G39 micro
 compensation) is programmed at its whole length: on FANUC the shift of the two flank passes is
 the work offset's.
@@ -34,7 +34,7 @@ class Fanuc(Dialect):
         self.decimals = decimals
         self.incremental = incremental
         self.second = rotary or "Y"
-        self.unit = integer_unit or 0.001
+        self.unit = integer_unit or 10.0**-decimals  # the finest step the words can state
 
     def num(self, value: float) -> str:
         if self.integer_unit:

@@ -23,7 +23,10 @@ whose curvature changes at the rate k', the best arc of length L in such a chain
 k'L^3/(36 sqrt 12), so arcs as long as |k'|^(-1/3) share the deviation evenly.
 
 Every chain is verified on the dense samples before it is taken, both ways as in the biarc
-fitter: the curve's samples against the arcs, and the arcs' samples against the curve. A
+fitter: the curve's samples against the arcs, and the arcs' samples against the curve. The
+optimiser sees ten samples per arc at first; where a chain fails the check, each arc's worst
+dense sample joins them and the chain is optimised again (an exchange step, as in Remez's
+method). A
 stretch where no chain passes keeps its biarcs, so the tolerance holds either way.
 """
 
@@ -38,6 +41,8 @@ from .weld import weld_joints
 
 #: the optimiser aims below this share of the tolerance, so the check on the dense samples passes
 _AIM = 0.97
+#: grid samples per arc the optimiser sees at first (more are added where a chain fails the check)
+_GRID = 10
 
 
 class _Stretch:
@@ -56,6 +61,26 @@ class _Stretch:
         idx = np.searchsorted(self.S[a : b + 1], np.linspace(self.S[a], self.S[b], samples)) + a
         self.idx = np.unique(np.clip(idx, a, b))
         self.Q, self.SQ = self.curve.p[self.idx], self.S[self.idx]
+
+    def include(self, idx):
+        """Add the samples `idx` to the grid (where a chain was found to deviate most)."""
+        self.idx = np.union1d(self.idx, idx)
+        self.Q, self.SQ = self.curve.p[self.idx], self.S[self.idx]
+
+    def worst_samples(self, s, theta0):
+        """For each arc of the chain, the dense sample that deviates most from it."""
+        grid = self.idx
+        self.idx = np.arange(self.a, self.b + 1)
+        self.Q, self.SQ = self.curve.p[self.idx], self.S[self.idx]
+        n = len(s) - 1
+        ch = _Chain(self, n, theta0, None)
+        d = ch.evaluate(np.array([*s[1:-1], 0.0]))[0]
+        arc = np.clip(np.searchsorted(s, self.SQ, side="right") - 1, 0, n - 1)
+        order = np.lexsort((-np.abs(d), arc))
+        first = order[np.r_[True, arc[order][1:] != arc[order][:-1]]]
+        self.idx = grid
+        self.Q, self.SQ = self.curve.p[grid], self.S[grid]
+        return self.a + first
 
     def joints(self, s):
         """Points of the (polyline) curve at arc lengths s, and its unit directions there."""
@@ -310,10 +335,16 @@ def _fit_stretch(st: _Stretch, tol, theta_start, end, max_radius):
         """(elements, s, theta0, per-arc deviation) if the chain from `init` passes, else None;
         and the optimiser's result."""
         res = _optimise(st, init, theta_start, end, th_init, aim=_AIM * tol)
-        if res is None or res[2] > _AIM * tol:
-            return None, res
-        els = _elements(st, *res[:2], tol, max_radius)
-        return (els, *res[:2], res[3]) if els is not None else None, res
+        for _ in range(3):
+            if res is None or res[2] > _AIM * tol:
+                return None, res
+            els = _elements(st, *res[:2], tol, max_radius)
+            if els is not None:
+                return (els, *res[:2], res[3]), res
+            # the grid missed where the chain leaves the band: show the optimiser those samples
+            st.include(st.worst_samples(res[0], res[1]))
+            res = _optimise(st, res[0], theta_start, end, res[1], aim=_AIM * tol)
+        return None, res
 
     # start from an arc welder's split of the stretch, finer until the G1 chain passes
     found = None
@@ -322,7 +353,7 @@ def _fit_stretch(st: _Stretch, tol, theta_start, end, max_radius):
         init = st.SQ[weld_joints(st.Q, share * tol)]
         if len(init) - 1 < n_min:
             init = np.linspace(init[0], init[-1], n_min + 1)
-        st.grid(max(200, 25 * (len(init) - 1)))
+        st.grid(max(200, _GRID * (len(init) - 1)))
         found, _ = solve(init)
         if found is not None:
             break
