@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import click
 
-from .options import console, emit_json, force_option, json_option, spec_argument
+from .options import count_blocks, emit_program, force_option, json_option, spec_argument
 
 
 def _contour(spec, m, base_dir):
@@ -79,7 +79,6 @@ def gcode(spec, output, dialect, arc_format, integer_units, table_csv, as_json, 
 
     from ..atomic import check_writable, write_text
     from ..dialects.base import get_dialect
-    from ..errors import EXIT_CHECK_FAILED
     from ..nc.plate import build_plate_job
     from ..nc.verify_job import verify_plate
     from ..spec import load_spec
@@ -119,7 +118,7 @@ def gcode(spec, output, dialect, arc_format, integer_units, table_csv, as_json, 
 
             raise BadInput(f"machining.dialect: {exc}") from None
         report = verify_plate(text, job, integer_units, m.tolerance_mm, name, getattr(writer, "unit", 0.01))
-    blocks = sum(1 for ln in text.splitlines() if ln and ln != "%" and not ln.startswith("("))
+    blocks = count_blocks(text)
     failures = []
     if report["max_deviation_mm"] > m.tolerance_mm:
         failures.append(f"deviation {report['max_deviation_mm']:.4f} mm exceeds the tolerance {m.tolerance_mm:g} mm")
@@ -139,20 +138,12 @@ def gcode(spec, output, dialect, arc_format, integer_units, table_csv, as_json, 
         "output": output,
         "failures": failures,
     }
-    if as_json:
-        emit_json(result if output else {**result, "program": text})
-    else:
-        if not output:
-            click.echo(text, nl=False)
-        else:
-            out = console()
-            out.print(f"{'wrote ' + output if not failures else 'not written: ' + output}: {blocks} blocks, {report['arcs']} arcs and {report['lines']} lines per pass, "
-                      f"{len(job.depths)} passes; deviation {report['max_deviation_mm']:.5f} mm "
-                      f"(tolerance {m.tolerance_mm:g}); path {report['path_length_mm']:.1f} mm, "
-                      f"{report['machining_time_s']:.0f} s")
-            if rs is not None:
-                out.print(f"rs274: {'accepted' if rs['accepted'] else 'REJECTED: ' + rs['message']}")
-    if failures:
-        for f in failures:
-            click.echo(f"camtool: {f}", err=True)
-        raise click.exceptions.Exit(EXIT_CHECK_FAILED)
+    def summary(out, headline):
+        out.print(f"{headline}: {blocks} blocks, {report['arcs']} arcs and {report['lines']} lines per pass, "
+                  f"{len(job.depths)} passes; deviation {report['max_deviation_mm']:.5f} mm "
+                  f"(tolerance {m.tolerance_mm:g}); path {report['path_length_mm']:.1f} mm, "
+                  f"{report['machining_time_s']:.0f} s")
+        if rs is not None:
+            out.print(f"rs274: {'accepted' if rs['accepted'] else 'REJECTED: ' + rs['message']}")
+
+    emit_program(text, result, output, as_json, failures, summary)

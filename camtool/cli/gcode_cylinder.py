@@ -3,9 +3,8 @@ its node table, and its checks."""
 
 from __future__ import annotations
 
-import click
 
-from .options import console, emit_json
+from .options import count_blocks, emit_program
 
 
 def _table_csv(rows) -> str:
@@ -37,7 +36,7 @@ def _table_csv(rows) -> str:
 def run_cylinder(spec, spec_obj, m, name, output, table_csv, integer_units, as_json, force):
     from ..atomic import write_text
     from ..dialects.base import get_dialect
-    from ..errors import EXIT_CHECK_FAILED, BadInput
+    from ..errors import BadInput
     from ..nc.barrel import build_barrel_job
     from ..nc.verify_job import verify_barrel
     from .options import about
@@ -53,7 +52,7 @@ def run_cylinder(spec, spec_obj, m, name, output, table_csv, integer_units, as_j
             units = (cyl.linear_unit_mm, 1.0 / cyl.rotary_pulses_per_deg, cyl.linear_unit_mm)
         else:
             writer = get_dialect("fanuc", integer_unit=integer_units, incremental=True, rotary="A")
-            units = writer.unit
+            units = (writer.unit,) * 3
         try:
             text = writer.render(job.program)
         except ValueError as exc:
@@ -72,7 +71,7 @@ def run_cylinder(spec, spec_obj, m, name, output, table_csv, integer_units, as_j
     elif rs is not None and not (rs["nodes_reached"] and rs["returns_home"]):
         failures.append("rs274 reads the program differently: " + ("its cut misses nodes of the table"
                         if not rs["nodes_reached"] else "the tool does not return to the origin"))
-    blocks = sum(1 for ln in text.splitlines() if ln and ln != "%" and not ln.startswith("("))
+    blocks = count_blocks(text)
     if not failures:
         if output:
             write_text(output, text, force)
@@ -97,20 +96,13 @@ def run_cylinder(spec, spec_obj, m, name, output, table_csv, integer_units, as_j
         "table": table_csv,
         "failures": failures,
     }
-    if as_json:
-        emit_json(result if output else {**result, "program": text})
-    elif not output:
-        click.echo(text, nl=False)
-    else:
-        out = console()
-        out.print(f"{'wrote ' + output if not failures else 'not written: ' + output}: {blocks} blocks over {len(job.table.rows)} nodes; cam curve "
+    def summary(out, headline):
+        out.print(f"{headline}: {blocks} blocks over {len(job.table.rows)} nodes; cam curve "
                   f"{report['x_pulses_total']:+d} X and {report['table_pulses_total']:+d} table pulses; "
                   f"closure X {report['closure']['X']:+d}, table {report['closure']['Y']:+d}, Z {report['closure']['Z']:+d}; "
                   f"deviation {report['max_deviation_mm']:.4f} mm (bound {bound:.4f})")
         if m.cutter_radius_offset_mm > 0:
             out.print(f"micro compensation {m.cutter_radius_offset_mm:g} mm: groove {job.width_min_mm:.3f} ... "
                       f"{job.width_max_mm:.3f} mm; offsets " + ", ".join(f"{p['flank']} {p['offset_mm']:.3f}" for p in job.passes))
-    if failures:
-        for f in failures:
-            click.echo(f"camtool: {f}", err=True)
-        raise click.exceptions.Exit(EXIT_CHECK_FAILED)
+
+    emit_program(text, result, output, as_json, failures, summary)

@@ -73,6 +73,28 @@ def emit_json(obj) -> None:
     sys.stdout.write(json.dumps(jsonable(obj), indent=2, ensure_ascii=False, allow_nan=False) + "\n")
 
 
+def count_blocks(program: str) -> int:
+    """Blocks of an NC program: its lines less the tape marks and comment lines."""
+    return sum(1 for ln in program.splitlines() if ln and ln != "%" and not ln.startswith("("))
+
+
+def emit_program(program: str, result: dict, output, as_json: bool, failures: list[str], summary) -> None:
+    """The end of `camtool gcode`: the JSON (with the program when it was not written to a file),
+    the program on stdout, or `summary(console, headline)` for people; then exit 3 on failures."""
+    from ..errors import EXIT_CHECK_FAILED
+
+    if as_json:
+        emit_json(result if output else {**result, "program": program})
+    elif not output:
+        click.echo(program, nl=False)
+    else:
+        summary(console(), f"wrote {output}" if not failures else f"not written: {output}")
+    if failures:
+        for f in failures:
+            click.echo(f"camtool: {f}", err=True)
+        raise click.exceptions.Exit(EXIT_CHECK_FAILED)
+
+
 def console():
     """A rich console on stdout (imported lazily)."""
     import shutil

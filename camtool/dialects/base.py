@@ -25,15 +25,13 @@ class Feed:
 
 
 @dataclass(frozen=True)
-class StretchedFeed:
-    """A straight move along X whose programmed length is `short_by` less than the move: the
+class StretchedFeed(Feed):
+    """A straight feed along X whose programmed length is `short_by` less than the move: the
     control lengthens it by the radius offset it holds (BK211 G39 with G41, the "micro
     compensation" of 11.1.7 item 4), so the tool lands `offset - short_by` beyond x and every
     later position is shifted by that much. Dialects without it program the whole move."""
 
-    x: float
-    short_by: float
-    feed: float | None = None
+    short_by: float = 0.0
 
 
 @dataclass(frozen=True)

@@ -62,8 +62,8 @@ class BK211(Dialect):
             ux, uy, uz = self.units
             target = [
                 pos[0] if b.x is None else round(b.x / ux),
-                pos[1] if getattr(b, "y", None) is None else round(b.y / uy),
-                pos[2] if getattr(b, "z", None) is None else round(b.z / uz),
+                pos[1] if b.y is None else round(b.y / uy),
+                pos[2] if b.z is None else round(b.z / uz),
             ]
             d = [t - p for t, p in zip(target, pos)]
             words_d = list(d)

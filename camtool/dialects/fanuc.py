@@ -10,13 +10,13 @@ With `incremental=True` the program runs in G91: every word is the difference of
 positions rounded to the words' step (0.0001 for decimal words, or `integer_unit`), so the words
 of a program add up to its closure exactly. `rotary="A"` writes the second axis as a rotary axis A in degrees
 (a cylindrical cam on an NC rotary table, book 11.1). A stretched approach (BK211's G39 micro
-compensation) is programmed at its whole length: on FANUC the shift of the two flank passes is
+compensation, a Feed) is programmed at its whole length: on FANUC the shift of the two flank passes is
 the work offset's.
 """
 
 from __future__ import annotations
 
-from .base import ArcMove, Coolant, Comment, CompOff, CompOn, Dialect, Feed, Program, Rapid, Spindle, StretchedFeed, register
+from .base import ArcMove, Coolant, Comment, CompOff, CompOn, Dialect, Feed, Program, Rapid, Spindle, register
 
 HALF_CIRCLE_GUARD_DEG = 1.0
 
@@ -54,7 +54,7 @@ class Fanuc(Dialect):
         Y = self.second
 
         def axes(b):
-            xyz = [b.x, getattr(b, "y", None), getattr(b, "z", None)]
+            xyz = [b.x, b.y, b.z]
             if not self.incremental:
                 return [self.word(a, v) for a, v in zip(("X", Y, "Z"), xyz)]
             out = []
@@ -68,7 +68,7 @@ class Fanuc(Dialect):
             return out
 
         for b in program.blocks:
-            if isinstance(b, (Rapid, Feed, StretchedFeed)):
+            if isinstance(b, (Rapid, Feed)):
                 words = [w for w in axes(b) if w]
                 if words or not self.incremental:
                     feed = f"F{b.feed:g}" if not isinstance(b, Rapid) and b.feed else ""

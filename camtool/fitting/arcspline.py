@@ -32,6 +32,7 @@ stretch where no chain passes keeps its biarcs, so the tolerance holds either wa
 
 from __future__ import annotations
 
+import copy
 import math
 
 import numpy as np
@@ -55,32 +56,29 @@ class _Stretch:
         self._x = np.ascontiguousarray(curve.p[a : b + 1, 0])
         self._y = np.ascontiguousarray(curve.p[a : b + 1, 1])
 
+    def _use(self, idx):
+        self.idx = idx
+        self.Q, self.SQ = self.curve.p[idx], self.S[idx]
+
     def grid(self, samples: int):
         """Let the optimiser see `samples` points of the stretch, evenly spread in arc length."""
         a, b = self.a, self.b
         idx = np.searchsorted(self.S[a : b + 1], np.linspace(self.S[a], self.S[b], samples)) + a
-        self.idx = np.unique(np.clip(idx, a, b))
-        self.Q, self.SQ = self.curve.p[self.idx], self.S[self.idx]
+        self._use(np.unique(np.clip(idx, a, b)))
 
     def include(self, idx):
         """Add the samples `idx` to the grid (where a chain was found to deviate most)."""
-        self.idx = np.union1d(self.idx, idx)
-        self.Q, self.SQ = self.curve.p[self.idx], self.S[self.idx]
+        self._use(np.union1d(self.idx, idx))
 
     def worst_samples(self, s, theta0):
         """For each arc of the chain, the dense sample that deviates most from it."""
-        grid = self.idx
-        self.idx = np.arange(self.a, self.b + 1)
-        self.Q, self.SQ = self.curve.p[self.idx], self.S[self.idx]
+        dense = copy.copy(self)
+        dense._use(np.arange(self.a, self.b + 1))
         n = len(s) - 1
-        ch = _Chain(self, n, theta0, None)
-        d = ch.evaluate(np.array([*s[1:-1], 0.0]))[0]
-        arc = np.clip(np.searchsorted(s, self.SQ, side="right") - 1, 0, n - 1)
+        d = _Chain(dense, n, theta0, None).evaluate(np.array([*s[1:-1], 0.0]))[0]
+        arc = np.clip(np.searchsorted(s, dense.SQ, side="right") - 1, 0, n - 1)
         order = np.lexsort((-np.abs(d), arc))
-        first = order[np.r_[True, arc[order][1:] != arc[order][:-1]]]
-        self.idx = grid
-        self.Q, self.SQ = self.curve.p[grid], self.S[grid]
-        return self.a + first
+        return dense.idx[order[np.r_[True, arc[order][1:] != arc[order][:-1]]]]
 
     def joints(self, s):
         """Points of the (polyline) curve at arc lengths s, and its unit directions there."""

@@ -49,11 +49,23 @@ class NodeTable:
         return self.rows[-1]["table_pulses"] - self.rows[0]["table_pulses"]
 
 
+def mm_per_deg(diameter_mm: float) -> float:
+    """Developed length [mm] of one degree of a cylinder of this diameter."""
+    return math.pi * diameter_mm / 360.0
+
+
+def _corrected(cyl, law, phi_deg):
+    """Lift S, arc correction dy (Eq 11-1) and developed length y_lin [mm] at cam angles phi."""
+    phi = np.asarray(phi_deg, float)
+    S = cyl.lift_mm * law(phi / cyl.lift_angle_deg).S
+    dy = arc_correction(S, cyl.lift_mm, cyl.roller_pitch_radius_mm, cyl.rollers)
+    return S, dy, mm_per_deg(cyl.cam_diameter_mm) * phi
+
+
 def _developed_curve(cyl, law, phi_deg):
     """The corrected cam curve in the developed plane [mm]: (lift S, y_lin + dy)."""
-    S = cyl.lift_mm * law(np.asarray(phi_deg, float) / cyl.lift_angle_deg).S
-    dy = arc_correction(S, cyl.lift_mm, cyl.roller_pitch_radius_mm, cyl.rollers)
-    return S, math.pi * cyl.cam_diameter_mm / 360.0 * np.asarray(phi_deg, float) + dy
+    S, dy, y_lin = _corrected(cyl, law, phi_deg)
+    return S, y_lin + dy
 
 
 def cam_angles_deg(cyl, law) -> np.ndarray:
@@ -86,14 +98,11 @@ def cam_curve_nodes(cyl, law, x_start_mm: float = 0.0, table_start_deg: float = 
     """
     phi = cam_angles_deg(cyl, law)
     n = len(phi) - 1
-    S = cyl.lift_mm * law(phi / cyl.lift_angle_deg).S
-    dy = arc_correction(S, cyl.lift_mm, cyl.roller_pitch_radius_mm, cyl.rollers)
-    mm_per_deg = math.pi * cyl.cam_diameter_mm / 360.0  # developed length of one degree
-    y_lin = mm_per_deg * phi
+    S, dy, y_lin = _corrected(cyl, law, phi)
     y_corr = y_lin + dy
     x = x_start_mm + direction * S
     y = direction * y_corr
-    table = table_start_deg + y / mm_per_deg
+    table = table_start_deg + y / mm_per_deg(cyl.cam_diameter_mm)
     xp = np.round(x / cyl.linear_unit_mm).astype(int)
     tp = np.round(table * cyl.rotary_pulses_per_deg).astype(int)
     rows = []
@@ -119,7 +128,7 @@ def width_gain(phi_deg, offset_mm: float, cyl, law, groove_bottom_diameter_mm: f
     """
     T = np.asanyarray(phi_deg, dtype=float) / cyl.lift_angle_deg
     dS_dphi = cyl.lift_mm * law(T).v / cyl.lift_angle_deg  # mm per degree of cam
-    tan_alpha = dS_dphi / (math.pi * groove_bottom_diameter_mm / 360.0)
+    tan_alpha = dS_dphi / mm_per_deg(groove_bottom_diameter_mm)
     return offset_mm * np.cos(np.arctan(tan_alpha))
 
 
@@ -157,7 +166,7 @@ def guide_nodes(ga, cam_diameter_mm: float, chord_tolerance_mm: float):
     from scipy.optimize import least_squares
 
     R1, R2 = ga.radii_mm
-    dy_total = math.pi * cam_diameter_mm / 360.0 * ga.angle_deg
+    dy_total = mm_per_deg(cam_diameter_mm) * ga.angle_deg
 
     def geometry(theta):
         t1, t2 = theta
@@ -215,7 +224,7 @@ def groove_table(cyl, law) -> NodeTable:
     in the book. Each row also carries `section` and `gain`: the share of a shift along X that
     widens the groove there (|cos theta| on an arc, cos alpha on the cam curve at the groove
     bottom, 1 along a dwell groove; 11.1.7 item 4)."""
-    mm_per_deg = math.pi * cyl.cam_diameter_mm / 360.0
+    per_deg = mm_per_deg(cyl.cam_diameter_mm)
     x0, x1 = cyl.track_x_mm, cyl.track_x_mm - cyl.lift_mm
     ga = cyl.guide_arcs
     entry = [GuideNode("C", 0.0, 0.0, 180.0)]  # without guide arcs the path starts at the dwell groove
@@ -233,7 +242,7 @@ def groove_table(cyl, law) -> NodeTable:
                      "gain": float(gain)})
 
     for g in entry:
-        add(g.name, "entry", x0 + g.dx, -entry_deg + g.dy / mm_per_deg, abs(math.cos(math.radians(g.theta_deg))))
+        add(g.name, "entry", x0 + g.dx, -entry_deg + g.dy / per_deg, abs(math.cos(math.radians(g.theta_deg))))
     cam = cam_curve_nodes(cyl, law, x_start_mm=x0, table_start_deg=table_d1).rows
     bottom = cyl.cam_diameter_mm - 2.0 * cyl.groove_depth_mm  # the slope is steepest at the groove bottom
     gains = width_gain(-np.array([r["phi_deg"] for r in cam]), 1.0, cyl, law, bottom)
@@ -252,10 +261,10 @@ def groove_table(cyl, law) -> NodeTable:
         else:
             h += 1
             name = f"H{h}"
-        add(name, "exit", x1 - e.dx, table_g1 - e.dy / mm_per_deg, abs(math.cos(math.radians(e.theta_deg))))
+        add(name, "exit", x1 - e.dx, table_g1 - e.dy / per_deg, abs(math.cos(math.radians(e.theta_deg))))
     for i, r in enumerate(rows):
         turn = 360.0 * math.ceil(round(r["table_deg"] / 360.0, 6))
-        r["y_mm"] = mm_per_deg * (r["table_deg"] - turn)  # developed, within the current turn
+        r["y_mm"] = per_deg * (r["table_deg"] - turn)  # developed, within the current turn
         r["x_pulses"] = int(round(r["x_mm"] / cyl.linear_unit_mm))
         r["table_pulses"] = int(round(r["table_deg"] * cyl.rotary_pulses_per_deg))
         r["dx_pulses"] = r["x_pulses"] - rows[i - 1]["x_pulses"] if i else 0

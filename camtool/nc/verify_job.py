@@ -67,8 +67,8 @@ def verify_plate(text, job, integer_unit, tolerance, dialect: str = "fanuc", uni
 
 def program_increments(text: str, dialect: str, units) -> list[dict]:
     """The axis words of every block of an incremental program, in counts: {"X": n, "Y": n, "Z": n}
-    (a FANUC program's A is its rotary axis, counted as Y). `units` = (x, rotary, z) for BK211,
-    the least increment for FANUC. Read from the text alone, not from the job."""
+    (a FANUC program's A is its rotary axis, counted as Y). `units` = the steps of X [mm], the
+    table [deg] and Z [mm]. Read from the text alone, not from the job."""
     import re
 
     out = []
@@ -82,7 +82,8 @@ def program_increments(text: str, dialect: str, units) -> list[dict]:
         else:
             # a FANUC word with a decimal point is in mm or degrees, one without is in least increments
             words = re.findall(r"([XAZ])(-?\d+\.?\d*)", line.split("(")[0])
-            counts = {("Y" if a == "A" else a): (round(float(v) / units) if "." in v else int(v)) for a, v in words}
+            step = {"X": units[0], "A": units[1], "Z": units[2]}
+            counts = {("Y" if a == "A" else a): (round(float(v) / step[a]) if "." in v else int(v)) for a, v in words}
         if counts:
             out.append(counts)
     return out
@@ -101,10 +102,7 @@ def verify_barrel(text, job, dialect: str, units, tool_diameter_mm: float, integ
         if pos["Z"] < 0:
             visited.append((pos["X"], pos["Y"]))
     rows = job.table.rows
-    if dialect == "bk211":
-        want = [(r["x_pulses"], r["table_pulses"]) for r in rows]
-    else:
-        want = [(round(r["x_mm"] / units), round(r["table_deg"] / units)) for r in rows]
+    want = [(round(r["x_mm"] / units[0]), round(r["table_deg"] / units[1])) for r in rows]
     want = [p for i, p in enumerate(want) if i == 0 or p != want[i - 1]]  # a zero-length step writes no block
     shift = (visited[0][0] - want[0][0], visited[0][1] - want[0][1]) if visited else (0, 0)
     cut = [(x - shift[0], y - shift[1]) for x, y in visited]
@@ -113,8 +111,8 @@ def verify_barrel(text, job, dialect: str, units, tool_diameter_mm: float, integ
     report = {
         "closure": sums,
         "nodes_reached": nodes_ok,
-        "max_deviation_mm": _groove_deviation(cut, job, dialect, units),
-        "deviation_bound_mm": _deviation_bound(job.cylinder, dialect, units),
+        "max_deviation_mm": _groove_deviation(cut, job, units),
+        "deviation_bound_mm": _deviation_bound(job.cylinder, units),
         "x_pulses_total": cam[-1]["x_pulses"] - cam[0]["x_pulses"],
         "table_pulses_total": cam[-1]["table_pulses"] - cam[0]["table_pulses"],
         "rs274": None,
@@ -122,41 +120,35 @@ def verify_barrel(text, job, dialect: str, units, tool_diameter_mm: float, integ
     if dialect != "bk211" and not integer_words and shutil.which("rs274"):
         # LinuxCNC's own reading (of decimal words) of the program: the cut through every node, and home again
         ok, message, ends = rs274_positions(text, tool_diameter_mm)
-        at_depth = [(round(e[0] / units), round(e[3] / units)) for e in ends if e[2] < 0]
-        report["rs274"] = {
-            "accepted": ok,
-            "message": message,
-            "nodes_reached": at_depth == want,
-            "returns_home": bool(ends) and all(abs(v) < 0.5 * units for v in ends[-1]),
-        }
+        at_depth = [(round(e[0] / units[0]), round(e[3] / units[1])) for e in ends if e[2] < 0]
+        home = bool(ends) and all(abs(v) < 0.5 * u for v, u in zip((ends[-1][0], ends[-1][3], ends[-1][2]), units))
+        report["rs274"] = {"accepted": ok, "message": message, "nodes_reached": at_depth == want, "returns_home": home}
     return report
 
 
-def _deviation_bound(cyl, dialect, units) -> float:
+def _deviation_bound(cyl, units) -> float:
     """What the cut may deviate [mm]: the chord tolerance plus half a diagonal of the least
     increments (X, and the table's developed at the cam diameter), for the rounding."""
     import math
 
-    x_unit, table_unit_deg = (units[0], units[1]) if dialect == "bk211" else (units, units)
-    return cyl.chord_tolerance_mm + 0.5 * math.hypot(x_unit, math.pi * cyl.cam_diameter_mm / 360.0 * table_unit_deg)
+    from .cylinder import mm_per_deg
+
+    return cyl.chord_tolerance_mm + 0.5 * math.hypot(units[0], mm_per_deg(cyl.cam_diameter_mm) * units[1])
 
 
-def _groove_deviation(cut, job, dialect, units) -> float:
+def _groove_deviation(cut, job, units) -> float:
     """Largest distance [mm, developed at the cam diameter] between the cut's straight blocks and
     the true groove centre path (the node table at 0.01 deg and 1e-6 mm chords)."""
-    import math
-
     import numpy as np
 
     from ..fitting.path import Line, sample_path
-    from .cylinder import groove_table
+    from .cylinder import groove_table, mm_per_deg
 
     cyl = job.cylinder
-    mm_per_deg = math.pi * cyl.cam_diameter_mm / 360.0
+    per_deg = mm_per_deg(cyl.cam_diameter_mm)
     fine = groove_table(cyl.model_copy(update={"node_step": "angle", "step_deg": 0.01, "chord_tolerance_mm": 1e-6}),
                         job.law).rows
-    truth = np.array([(r["x_mm"], r["table_deg"] * mm_per_deg) for r in fine])
-    ux, ut = (units[0], units[1]) if dialect == "bk211" else (units, units)
-    pts = [(x * ux, y * ut * mm_per_deg) for x, y in cut]
+    truth = np.array([(r["x_mm"], r["table_deg"] * per_deg) for r in fine])
+    pts = [(x * units[0], y * units[1] * per_deg) for x, y in cut]
     path = [Line(a, b) for a, b in zip(pts[:-1], pts[1:]) if a != b]
     return float(distance_to_polyline(sample_path(path, 0.01), truth, closed=False).max()) if path else 0.0

@@ -88,10 +88,9 @@ def indexer_cycle(stops: int, index_angle_deg: float, timing) -> Cycle:
             _check("dwell_time_s", t2, arc_time, f"the index angle {beta:g} deg (Eq 5-2)", warnings)
         else:
             # start-stop: the dwell is free, but the cam must still pass its dwell arc
-            least = arc_time
-            if t2 < least:
+            if t2 < arc_time:
                 raise BadInput(
-                    f"timing.dwell_time_s: {t2:g} s is shorter than the {least:.3g} s the cam needs to pass "
+                    f"timing.dwell_time_s: {t2:g} s is shorter than the {arc_time:.3g} s the cam needs to pass "
                     f"its dwell arc; use input: continuous or a larger index angle"
                 )
     return Cycle(
