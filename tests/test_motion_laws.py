@@ -26,6 +26,7 @@ TABLE_3_1 = [
     ("modified_constant_velocity", {"Ta": 1 / 16, "Tb": 1 / 4}, "1.28", "8.01", "-8.01", "5.73", "201.4", "-67.1"),
     # row 9: Am+ printed 6.13 is a misprint for 6.11 (see test_amt_peak_misprint)
     ("asymmetric_modified_trapezoid", {"m": 2 / 3}, "2.00", "6.11", "-4.07", "10.11", "96.0", "-96.0"),
+    ("trapecloid", {}, "2.18", "6.17", "-6.17", "10.84", "77.5", "-77.5"),
 ]
 
 
@@ -65,21 +66,25 @@ def test_amt_peak_misprint():
     assert not printed(c.Am_pos, "6.13")
 
 
-def test_trapecloid_closed_form():
-    """MT acceleration pulse + half-sine deceleration, equal peaks (m = 1): v peaks at 2 by symmetry
-    of each pulse, so Am = 2 / (d1 (1/2 + 1/pi)) with d1/d2 = (2/pi)/(1/2 + 1/pi)."""
-    c = characteristics(get_law("trapecloid", m=1.0))
-    r = (2 / math.pi) / (0.5 + 1 / math.pi)
-    d1 = r / (1 + r)
-    assert c.Cv == pytest.approx(2.0, rel=1e-9)
-    assert c.Am_pos == pytest.approx(2.0 / (d1 * (0.5 + 1 / math.pi)), rel=1e-9)
+def test_trapecloid_construction():
+    """Row 10: ramps of 1/8 (Jm/Am = 4 pi), a flat of c = 1/(pi + 2) that closes v(1) = 0, equal
+    and opposite peaks (m = 1), and a braking side as strong as the accelerating one."""
+    law = get_law("trapecloid")
+    c = characteristics(law)
+    assert c.Jm_pos / c.Am_pos == pytest.approx(4 * math.pi, rel=1e-9)
     assert c.Am_neg == pytest.approx(-c.Am_pos, rel=1e-9)
+    assert c.AVmin == pytest.approx(-c.AVmax, rel=1e-6)
+    flat = 1 / (math.pi + 2)
+    T = np.array([1 / 8, 1 / 8 + flat / 2, 1 / 8 + flat, 1 / 8 + flat + 1 / 4, 1.0])
+    k = law(T)
+    np.testing.assert_allclose(k.a[:4], [c.Am_pos, c.Am_pos, c.Am_pos, c.Am_neg], rtol=1e-9)
+    assert k.v[-1] == pytest.approx(0.0, abs=1e-12) and k.a[-1] == pytest.approx(0.0, abs=1e-9)
+    assert k.S[-1] == pytest.approx(1.0, abs=1e-12)
 
 
-@pytest.mark.xfail(strict=True, reason="Table 3-1 row 10 (trapecloid) not reproduced; docs/motion-laws.md")
-def test_trapecloid_book_row():
-    c = characteristics(get_law("trapecloid", m=1.0))
-    assert printed(c.Cv, "2.18") and printed(c.Am_pos, "6.17") and printed(c.AVmax, "10.84")
+def test_trapecloid_takes_no_parameter():
+    with pytest.raises(ValueError, match="no parameter 'm'"):
+        get_law("trapecloid", m=1.0)
 
 
 # Table 3-2 (seed lines 613-626): T25, v25, T50, v50, T75, v75
@@ -87,6 +92,8 @@ TABLE_3_2 = [
     ("cycloid", {}, ("0.36763", "1.6736", "0.50000", "2.0000", "0.63237", "1.6736")),
     ("modified_trapezoid", {}, ("0.36384", "1.5565", "0.50000", "2.0000", "0.63616", "1.5565")),
     ("modified_sine", {}, ("0.35078", "1.5101", "0.50000", "1.7596", "0.64922", "1.5101")),
+    # Table 3-2's "modified cycloid" is the trapecloid of Table 3-1 row 10
+    ("modified_cycloid", {}, ("0.32850", "1.7466", "0.45138", "2.1803", "0.57824", "1.6372")),
 ]
 
 

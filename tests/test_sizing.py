@@ -203,3 +203,19 @@ def test_json_has_no_nan(runner, cli):
         r = runner.invoke(cli, ["size", str(path), "--json"])
         assert r.exit_code == 0, (path, r.output)
         assert not re.search(r"\bNaN\b|Infinity", r.stdout)
+
+
+def test_asymmetric_law_sized_on_its_larger_power_side():
+    """k uses max|v*a| over both signs (Table 3-1 column 3): the mirror image of the asymmetric
+    modified trapezoid (m = 3/2 brakes harder than it accelerates) gets the same k as m = 2/3,
+    whose +10.11 side leads; taking only max(v*a) would size the mirror on its 6.74 side."""
+    from camtool.motion import get_law
+    from camtool.motion.characteristics import characteristics
+    from camtool.sizing.selection import coefficients
+
+    cycle = indexer_cycle(4, 180.0, Timing(index_time_s=0.5, dwell_time_s=0.5))
+    fwd, mirror = get_law("amt", m=2 / 3), get_law("amt", m=3 / 2)
+    cf, cm = coefficients(fwd, cycle, None), coefficients(mirror, cycle, None)
+    assert characteristics(mirror).AVmax < -characteristics(mirror).AVmin
+    assert cm.k == pytest.approx(cf.k, rel=1e-6) and cm.Ca == pytest.approx(cf.Ca, rel=1e-9)
+    assert cf.power_ratio == pytest.approx(10.11 / 6.11, abs=0.002)

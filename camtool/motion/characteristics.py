@@ -45,6 +45,13 @@ class Characteristics:
         """Acceleration coefficient: the largest |a| (the book's C_a, Table 3-1 "a_max")."""
         return max(self.Am_pos, -self.Am_neg)
 
+    @property
+    def power_factor(self) -> float:
+        """Largest |v*a| over the index, on the accelerating or the braking side (Table 3-1
+        column 3). The input torque of an inertia load follows v*a, so an asymmetric law whose
+        braking side dominates sizes on |min(v*a)|, not on max(v*a)."""
+        return max(self.AVmax, -self.AVmin)
+
     def as_dict(self) -> dict:
         return asdict(self)
 

@@ -25,7 +25,6 @@ from .piecewise import (
     constant,
     cosine_fall,
     cosine_swing,
-    half_sine_pulse,
     mt_pulse,
     sine_rise,
 )
@@ -186,21 +185,25 @@ def asymmetric_modified_trapezoid(m: float) -> PiecewiseCurve:
     return _curve(mt_pulse(0.0, d1, 1.0) + mt_pulse(d1, 1.0 - d1, -m))
 
 
-# Area of a unit-peak modified-trapezoid pulse per unit duration, and of a half-sine pulse.
-_MT_AREA = 0.5 + 1.0 / np.pi
-_SINE_AREA = 2.0 / np.pi
+def trapecloid() -> PiecewiseCurve:
+    """Trapecloid (梯形摆线, Table 3-1 row 10, m = 1; Table 3-2's "modified cycloid"): a
+    modified-trapezoid start and a cycloidal finish, with equal peaks +A and -A.
 
-
-def trapecloid(m: float) -> PiecewiseCurve:
-    """Trapezoid-cycloid (梯形摆线): a modified-trapezoid acceleration pulse and a cycloidal
-    (half-sine) deceleration pulse with peak ratio m = |Am-|/Am+, durations set by equal areas.
-
-    This is the reading of the name; it does not reproduce row 10 of Table 3-1
-    (docs/motion-laws.md).
+    a = A sin 4 pi T on [0, 1/8]; A on [1/8, 1/8 + c]; A cos 4 pi (T - 1/8 - c) over the next
+    1/4 (from +A to -A); -A cos(pi/2 u/e) over the last e = 5/8 - c (back to zero). v(1) = 0
+    requires 1/(4 pi) + c - 2 e/pi = 0, so c = 1/(pi + 2). The ramps of 1/8 follow from
+    Jm/Am = 77.5/6.17 = 4 pi.
     """
-    r = m * _SINE_AREA / _MT_AREA  # d1/d2
-    d1 = r / (1.0 + r)
-    return _curve(mt_pulse(0.0, d1, 1.0) + [half_sine_pulse(d1, 1.0 - d1, -m)])
+    c = 1.0 / (np.pi + 2.0)
+    e = 5.0 / 8.0 - c
+    return _curve(
+        [
+            sine_rise(0.0, 1 / 8),
+            constant(1 / 8, c, 1.0),
+            cosine_swing(1 / 8 + c, 1 / 4),
+            cosine_fall(3 / 8 + c, e, -1.0),
+        ]
+    )
 
 
 def poly345() -> PiecewiseCurve:
@@ -261,9 +264,8 @@ for _d in (
         asymmetric_modified_trapezoid, aliases=("amt",),
     ),
     LawDefinition(
-        "trapecloid", "trapecloid (梯形摆线)", _T31.format(10), 2,
-        (Param("m", 1.0, 0.0, 10.0, high_inclusive=True, doc="ratio |Am-|/Am+ of the peak accelerations"),),
-        trapecloid,
+        "trapecloid", "trapecloid / modified cycloid (梯形摆线)", _T31.format(10) + ", Table 3-2", 2, (), trapecloid,
+        aliases=("modified_cycloid",),
     ),
     LawDefinition(
         "msc", "modified sine with constant velocity (msc, CAMCO)", "3.1 note; units-and-errata.md section 4", 2,

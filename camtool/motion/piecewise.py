@@ -190,7 +190,3 @@ def mt_pulse(t0: float, duration: float, sign: float = 1.0) -> list[Segment]:
     q = duration / 4
     return [sine_rise(t0, q, sign), constant(t0 + q, 2 * q, sign), cosine_fall(t0 + 3 * q, q, sign)]
 
-
-def half_sine_pulse(t0: float, duration: float, sign: float = 1.0) -> Segment:
-    """Half sine pulse (one lobe of the cycloid) over `duration`."""
-    return Segment(t0, t0 + duration, sines=(Sine(sign, np.pi / duration),))

@@ -119,10 +119,11 @@ class SizingResult:
 def coefficients(law, cycle: Cycle, config: Configuration | None) -> Coefficients:
     """Cv, Ca, k from the motion law and the geometry; a catalogue configuration may override.
 
-    k = max(v a)/Am * tau_h/theta_c (`torques.input_torque_coefficient`).
+    k = max|v a|/Am * tau_h/theta_c (`torques.input_torque_coefficient`), with max|v a| taken
+    over both signs so that an asymmetric law is sized on its larger side.
     """
     ch = characteristics(law)
-    ratio = ch.AVmax / ch.Ca
+    ratio = ch.power_factor / ch.Ca
     Cv, Ca = ch.Cv, ch.Ca
     k = tq.input_torque_coefficient(ratio, cycle.output_angle_rad, cycle.cam_angle_rad)
     source = "motion law"

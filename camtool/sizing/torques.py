@@ -39,7 +39,7 @@ def external_torque(force_N, radius_m, ratio):
 
 
 def input_torque_coefficient(power_ratio, output_angle_rad, cam_angle_rad):
-    """k = max(v a)/Am * tau_h/theta_c [-]: peak cam torque per unit of inertia torque.
+    """k = max|v a|/Am * tau_h/theta_c [-]: peak cam torque per unit of inertia torque.
 
     The cam torque of an inertia load is M_J (a/Am) (tau_h/theta_c) v; its peak is M_J k.
     theta_c is the cam angle of one index (beta for 1-4 stops, beta/2 for 6 and 8 stops),
