@@ -123,7 +123,7 @@ def test_random_designs_are_conjugate(n, theta_deg, law_name, lc_share, r_share)
     r = r_share * lc * c * math.sin(math.pi / (2 * n))  # well clear of the neighbouring rollers
     g = ParallelGeometry(n, 2, math.radians(theta_deg), c, lc * c, r, law)
     plates = synthesise(g)
-    assume(not plates[0].gaps and not plates[1].gaps)
+    assume(plates[0].closed and plates[1].closed)
     pts = [contour_points(g, p, 1e-6)[0] for p in plates]
     rep = checks.check(g, plates, pts)
     assume(not rep.undercut)
@@ -141,7 +141,7 @@ def test_other_types_conjugate(n, Gm, theta):
     r = 0.3 * lc * c * math.sin(math.pi / (n * Gm))
     g = ParallelGeometry(n, Gm, math.radians(theta), c, lc * c, r, get_law("modified_sine"))
     plates = synthesise(g)
-    assert not plates[0].gaps and not plates[1].gaps
+    assert plates[0].closed and plates[1].closed
     pts = [contour_points(g, p, 1e-6)[0] for p in plates]
     sim = simulate(pts[0], pts[1], n, Gm, c, lc * c, r, g.law, g.index_angle_rad)
     assert sim.locked and sim.conjugacy_error_deg < 1e-4
@@ -244,8 +244,8 @@ def test_eq_3_5_is_where_the_paths_stop_meeting(n, Gm):
     r = 1e-5  # a thin roller: Eq 3-5 speaks of the roller centres
     ok = synthesise(ParallelGeometry(n, Gm, math.radians(limit * 1.03), 0.1, lc * 0.1, r, law))
     bad = synthesise(ParallelGeometry(n, Gm, math.radians(limit * 0.97), 0.1, lc * 0.1, r, law))
-    assert not ok[0].gaps and not ok[1].gaps
-    assert bad[0].gaps or bad[1].gaps
+    assert ok[0].closed and ok[1].closed
+    assert bad[0].open_body or bad[1].open_body
 
 
 def test_point_count_option(runner, cli, tmp_path):
@@ -253,3 +253,90 @@ def test_point_count_option(runner, cli, tmp_path):
     spec.write_text(SPEC.read_text().replace("chord_tolerance_mm: 0.001", "points: 3000"))
     d = json.loads(runner.invoke(cli, ["profile", str(spec), "--json"]).stdout)
     assert abs(d["points"]["1"] - 3000) <= 10 and d["conjugacy_error_deg"] < 1e-4
+
+
+# hooks, undercut near Eq 3-6, and suggestions that hold (issue 11 item 2) ---------------------
+
+HOOK = "name: hook\ncam: {kind: parallel, stops: 4, rollers_per_index: 2, index_angle_deg: %s, center_distance_mm: 100, " \
+       "roller_pitch_radius_mm: %s, roller_radius_mm: 8, motion: {law: cycloid}}\n"
+
+
+def test_hook_design_is_feasible():
+    """theta_h = 240 deg, l/c = 0.6, cycloid: between T = 0.568 and 0.614 the contour's polar angle
+    runs backwards (a hook). It is still the plate's boundary, the design is feasible, and the
+    simulation of the drawn plates confirms the conjugacy."""
+    g = design(theta_deg=240.0, lc=0.6)
+    plates = synthesise(g)
+    pts = [contour_points(g, p, 1e-6)[0] for p in plates]
+    rep = checks.check(g, plates, pts, search=False)
+    assert rep.problems == [] and not rep.undercut and rep.continuous
+    assert printed(math.degrees(rep.max_pressure_angle_rad), "40.2")
+    assert printed(rep.min_pitch_curvature_radius_m * 1000, "13.5")
+    hooked = 0
+    for P in pts:
+        phi = np.unwrap(np.arctan2(P[:, 1], P[:, 0]))
+        hooked += int(np.any(np.diff(phi) < 0))
+        assert not _self_intersects(P[:: max(1, len(P) // 1500)])
+    assert hooked == 2  # both plates carry a hook
+    sim = simulate(pts[0], pts[1], 4, 2, 0.1, 0.06, 0.008, g.law, g.index_angle_rad)
+    assert sim.locked and sim.conjugacy_error_deg < 1e-4
+
+
+def test_undercut_just_above_eq_3_6_is_found():
+    """Eq 3-6 gives 225.9 deg (the pitch curve's cusp); at 226 deg the pitch curve still turns
+    tighter than the 8 mm roller in the hook region. The design is undercut, and the simulation
+    of the drawn plates shows it as a conjugacy error; by 240 deg the error is gone."""
+    g = design(theta_deg=226.0, lc=0.6)
+    plates = synthesise(g)
+    pts = [contour_points(g, p, 1e-6)[0] for p in plates]
+    rep = checks.check(g, plates, pts, search=False)
+    assert rep.undercut and rep.min_pitch_curvature_radius_m < 0.008
+    assert any(p.self_crossings for p in plates)  # the offset crosses itself on the contour
+    assert all("undercut" in p for p in rep.problems)
+    sim = simulate(pts[0], pts[1], 4, 2, 0.1, 0.06, 0.008, g.law, g.index_angle_rad)
+    assert sim.conjugacy_error_deg > 1e-2
+
+
+def test_closed_form_limits_do_not_decide():
+    """Eq 3-5 speaks of roller centres: at l/c = 0.3 it asks for 69.5 deg, but with 8 mm rollers the
+    plates close at 69 deg. The geometry decides, the closed form is a warning, and the simulation
+    agrees (to 2e-4 deg, 0.1 um at the rollers: the nose of the profile has a radius of 1.4 mm)."""
+    g = design(theta_deg=69.0, lc=0.3)
+    plates = synthesise(g)
+    pts = [contour_points(g, p, 1e-6)[0] for p in plates]
+    rep = checks.check(g, plates, pts, search=False)
+    assert math.degrees(rep.theta_h_min_outer_rad) > 69.0
+    assert rep.problems == []
+    assert any("Eq 3-5" in w and "estimates" in w for w in rep.warnings)
+    sim = simulate(pts[0], pts[1], 4, 2, 0.1, 0.03, 0.008, g.law, g.index_angle_rad)
+    assert sim.locked and sim.conjugacy_error_deg < 2e-4
+
+
+def test_open_body_message_is_true():
+    """A plate whose paths do not meet says so, and the Eq 3-5 estimate it cites is above the index
+    angle."""
+    law = get_law("cycloid")
+    limit = math.degrees(checks.theta_h_min_outer(law, 4, 2, 0.3))
+    g = ParallelGeometry(4, 2, math.radians(0.97 * limit), 0.1, 0.03, 1e-5, law)
+    plates = synthesise(g)
+    assert any(p.open_body for p in plates)
+    found, _ = checks.problems(g, plates)
+    (msg,) = [m for m in found if "do not meet" in m]
+    assert f"{limit:.1f}" in msg
+
+
+@pytest.mark.parametrize("angle,pitch", [(200, 60), (100, 45)])
+def test_nearest_feasible_is_accepted(runner, cli, tmp_path, angle, pitch):
+    """Each suggestion of an infeasible design, written back into the spec, passes `camtool profile`."""
+    spec = tmp_path / "s.yaml"
+    spec.write_text(HOOK % (angle, pitch))
+    r = runner.invoke(cli, ["profile", str(spec), "--json"])
+    assert r.exit_code == 3
+    nf = json.loads(r.stdout)["nearest_feasible"]
+    assert nf["index_angle_deg"] > angle and nf["roller_pitch_radius_mm"] < pitch
+    for a, p in ((nf["index_angle_deg"], pitch), (angle, nf["roller_pitch_radius_mm"])):
+        spec.write_text(HOOK % (a, p))
+        assert runner.invoke(cli, ["profile", str(spec), "--json"]).exit_code == 0, (a, p)
+    # one step short of the suggested index angle is still infeasible: the suggestion is the nearest
+    spec.write_text(HOOK % (round(nf["index_angle_deg"] - checks.NEAREST_ANGLE_STEP_DEG, 6), pitch))
+    assert runner.invoke(cli, ["profile", str(spec), "--json"]).exit_code == 3

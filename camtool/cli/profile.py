@@ -49,10 +49,16 @@ def _report(result, out) -> None:
     out.print(f)
     for p in d["problems"]:
         out.print(f"[red]infeasible[/red]: {p}")
-    if d["nearest_feasible"]:
+    if d["problems"]:
         nf = d["nearest_feasible"]
-        lc = f"l/c ≤ {nf['l_over_c']:.3f}" if nf.get("l_over_c") else "no l/c"
-        out.print(f"nearest feasible: θh ≥ {nf['index_angle_deg']:.1f}° at this l/c, or {lc} at this θh")
+        ways = []
+        if nf.get("index_angle_deg") is not None:
+            ways.append(f"cam.index_angle_deg: {nf['index_angle_deg']:g} at this pitch radius")
+        if nf.get("roller_pitch_radius_mm") is not None:
+            ways.append(f"cam.roller_pitch_radius_mm: {nf['roller_pitch_radius_mm']:g} (l/c = {nf['l_over_c']:.3f}) "
+                        "at this index angle")
+        out.print("nearest feasible (verified by synthesis): " + (", or ".join(ways) if ways else
+                  "none by changing the index angle or the pitch radius alone"))
     for w in d["warnings"]:
         out.print(f"[yellow]warning[/yellow]: {w}")
 

@@ -14,7 +14,7 @@ import numpy as np
 
 from ..motion.characteristics import characteristics
 from .contact import contacts, dwell_pressure_angle, governing_pressure_angle
-from .parallel import ParallelGeometry, Plate, path_points
+from .parallel import ParallelGeometry, Plate, path_points, synthesise
 
 #: Table 3-3: recommended l/c by stops n, for the cycloid and the modified sine; one-turn type
 #: (Gm = 2, theta_h,min = 150 deg) and half-turn type (Gm = 1, theta_h,min = 75 deg).
@@ -35,6 +35,8 @@ TABLE_3_3_HALF_TURN = {
     14: {"cycloid": (0.59, 0.59), "modified_sine": (0.59, 0.61)},
     16: {"modified_sine": (0.63, 0.64)},
 }
+#: Largest step [m] allowed between two consecutive pieces of a contour (their crossing solved).
+CONTOUR_STEP_M = 1e-9
 #: The rule of thumb of 3.2.2: the pitch curve's radius of curvature at least 3 roller radii.
 CURVATURE_RULE = 3.0
 
@@ -126,27 +128,116 @@ class Report:
     governing: tuple | None = None  # (T, positive-flank angle, negative-flank angle) over the index
 
 
-def check(g: ParallelGeometry, plates: tuple[Plate, Plate], contours) -> Report:
-    """Run every check on the synthesised plates; `contours` are their sampled points."""
+def _closure_problems(g: ParallelGeometry, plates: tuple[Plate, Plate], outer: float) -> list[str]:
+    """Why a plate has no closed working contour, as the geometry shows it."""
+    out = []
+    for plate in plates:
+        if plate.covers_centre:
+            out.append(
+                f"plate {plate.number}: the rollers sweep over the cam centre (c - l = "
+                f"{(g.center_distance_m - g.pitch_radius_m) * 1000:.3f} mm is not more than r = "
+                f"{g.roller_radius_m * 1000:g} mm), so there is no cam body; use a larger centre distance"
+            )
+        elif plate.open_body:
+            out.append(
+                f"plate {plate.number}: its roller paths do not meet, so the cam body is open (the outer-diameter "
+                f"condition, Eq 3-5, estimates theta_h >= {math.degrees(outer):.1f} deg)"
+            )
+        if plate.closed and not plate.self_crossings and plate.largest_step_m > CONTOUR_STEP_M:
+            out.append(
+                f"plate {plate.number}: its contour steps by {plate.largest_step_m * 1000:.4f} mm where two roller "
+                "paths meet (a crossing that could not be solved exactly)"
+            )
+    return out
+
+
+def _pitch_curvature(g: ParallelGeometry, plates: tuple[Plate, Plate]) -> tuple[float, dict]:
+    """Largest convex curvature [1/m] of the pitch curves over the contour, with where it is.
+
+    Consecutive pieces of one path (its offset crosses itself between them) are measured over
+    their whole span, the loop that the crossing cuts off included: that is where an undercut
+    roller path turns tighter than the roller.
+    """
+    kmax, at = 0.0, {}
+    for plate in plates:
+        spans = []
+        for piece in plate.pieces:
+            if spans and spans[-1][0] is piece.path:
+                spans[-1][2] = piece.t1
+            else:
+                spans.append([piece.path, piece.t0, piece.t1])
+        for path, t0, t1 in spans:
+            t = np.linspace(t0, t1, 801 if path.kind == "dwell" else 4001)
+            X, dX, d2X = path_points(g, path, t)
+            kappa = (dX[:, 0] * d2X[:, 1] - dX[:, 1] * d2X[:, 0]) / np.linalg.norm(dX, axis=1) ** 3
+            i = int(np.argmax(kappa))
+            if kappa[i] > kmax:
+                kmax = float(kappa[i])
+                at = {"plate": plate.number, "roller": path.roller, "kind": path.kind,
+                      "parameter": float(t[i]), "x_m": float(X[i, 0]), "y_m": float(X[i, 1])}
+    return kmax, at
+
+
+def problems(g: ParallelGeometry, plates: tuple[Plate, Plate], first_only: bool = False) -> tuple[list[str], dict]:
+    """What makes the synthesised design infeasible, from its geometry alone: an open or missing
+    body, an undercut (the pitch curve turning tighter than the roller, or an offset crossing
+    itself on the contour), and a break in the transmission. Returns the problems and the
+    measured values they come from (curvature, contacts). With `first_only` it returns as soon
+    as one problem is found, without the contacts."""
+    r = g.roller_radius_m
+    law, n, Gm, lc = g.law, g.stops, g.rollers_per_index, g.pitch_radius_m / g.center_distance_m
+    found = _closure_problems(g, plates, theta_h_min_outer(law, n, Gm, lc))
+    kmax, at = _pitch_curvature(g, plates)
+    rho_min = 1.0 / kmax if kmax > 0 else math.inf
+    undercut = rho_min <= r
+    under = theta_h_min_undercut(law, n, Gm, lc)
+    if undercut:
+        found.append(
+            f"undercut: the pitch curve's radius of curvature falls to {rho_min * 1000:.3f} mm on plate "
+            f"{at['plate']} (roller {at['roller']}), below the roller radius {r * 1000:g} mm (the anti-undercut "
+            f"condition, Eq 3-6, estimates theta_h >= {math.degrees(under):.1f} deg)"
+        )
+    for plate in plates:
+        for roller, t in plate.self_crossings:
+            if not undercut:
+                found.append(f"undercut: the offset of roller {roller}'s path crosses itself on plate {plate.number}")
+                undercut = True
+    closed = all(p.closed for p in plates)
+    measured = {"rho_min": rho_min, "at": at, "undercut": undercut, "contacts": None, "continuous": False}
+    if first_only and found:
+        return found, measured
+    cts = contacts(g, plates) if closed else None
+    continuous = False
+    if cts is not None:
+        _, pos, neg = governing_pressure_angle(cts)
+        continuous = bool(np.all(np.isfinite(pos)) and np.all(np.isfinite(neg)))
+        if not continuous and not undercut:  # an undercut plate does not carry its roller anyway
+            found.append("transmission is not continuous: at some T no flank of one torque sense is in contact")
+    measured.update(contacts=cts, continuous=continuous)
+    return found, measured
+
+
+def is_feasible(g: ParallelGeometry) -> bool:
+    """True when the synthesised plates of `g` have no problem (`problems`)."""
+    return not problems(g, synthesise(g), first_only=True)[0]
+
+
+def check(g: ParallelGeometry, plates: tuple[Plate, Plate], contours, search: bool = True) -> Report:
+    """Run every check on the synthesised plates; `contours` are their sampled points. With
+    `search`, an infeasible design gets the nearest feasible index angle and pitch radius."""
     law, n, Gm = g.law, g.stops, g.rollers_per_index
     c, l, r = g.center_distance_m, g.pitch_radius_m, g.roller_radius_m
     lc = l / c
-    warnings, problems = [], []
+    warnings = []
     outer = theta_h_min_outer(law, n, Gm, lc)
     under = theta_h_min_undercut(law, n, Gm, lc)
     dwell = dwell_pressure_angle(n, Gm, c, l)
 
-    gaps = plates[0].gaps + plates[1].gaps
-    if gaps:
-        problems.append(
-            f"the roller paths of a plate do not meet (outer-diameter condition, Eq 3-5: theta_h >= "
-            f"{math.degrees(outer):.1f} deg)"
-        )
-    cts = contacts(g, plates) if not gaps else None
-    flank_rows, gov_max, gov_T, continuous, governing = [], math.nan, math.nan, False, None
+    found, measured = problems(g, plates)
+    cts, continuous = measured["contacts"], measured["continuous"]
+    flank_rows, gov_max, gov_T, governing = [], math.nan, math.nan, None
     if cts is not None:
         T, pos, neg = governing = governing_pressure_angle(cts)
-        continuous = bool(np.all(np.isfinite(pos)) and np.all(np.isfinite(neg)))
         both = np.fmax(pos, neg)
         gov_max = float(np.nanmax(both))
         gov_T = float(T[int(np.nanargmax(both))])
@@ -160,32 +251,18 @@ def check(g: ParallelGeometry, plates: tuple[Plate, Plate], contours) -> Report:
                             "T_from": float(cts.T[m].min()), "T_to": float(cts.T[m].max()),
                             "max_pressure_angle_deg": float(np.degrees(cts.pressure_angle_rad[m].max())),
                         })
-        if not continuous:
-            problems.append("transmission is not continuous: at some T no flank of one torque sense is in contact")
 
-    # curvature of the pitch curves where they are used (3.2.2)
-    kmax, at = 0.0, {}
-    for plate in plates:
-        for piece in plate.pieces:
-            t = np.linspace(piece.t0, piece.t1, 801)
-            X, dX, d2X = path_points(g, piece.path, t)
-            kappa = (dX[:, 0] * d2X[:, 1] - dX[:, 1] * d2X[:, 0]) / np.linalg.norm(dX, axis=1) ** 3
-            i = int(np.argmax(kappa))
-            if kappa[i] > kmax:
-                kmax = float(kappa[i])
-                at = {"plate": plate.number, "roller": piece.path.roller, "kind": piece.path.kind,
-                      "parameter": float(t[i]), "x_m": float(X[i, 0]), "y_m": float(X[i, 1])}
-    rho_min = 1.0 / kmax if kmax > 0 else math.inf
-    undercut = rho_min <= r
-    if undercut:
-        problems.append(
-            f"undercut: the pitch curve's radius of curvature falls to {rho_min * 1000:.3f} mm, below the roller "
-            f"radius {r * 1000:g} mm (anti-undercut condition, Eq 3-6: theta_h >= {math.degrees(under):.1f} deg)"
-        )
-    elif rho_min < CURVATURE_RULE * r:
+    rho_min = measured["rho_min"]
+    if not measured["undercut"] and rho_min < CURVATURE_RULE * r:
         warnings.append(
             f"the pitch curve's smallest convex radius {rho_min * 1000:.2f} mm is below {CURVATURE_RULE:g} roller "
             f"radii ({CURVATURE_RULE * r * 1000:g} mm, 3.2.2)"
+        )
+    if not found and max(outer, under) > g.index_angle_rad:
+        limiting = "outer-diameter condition (Eq 3-5)" if outer >= under else "anti-undercut condition (Eq 3-6)"
+        warnings.append(
+            f"the {limiting} estimates theta_h >= {math.degrees(max(outer, under)):.1f} deg, but the synthesised "
+            f"plates are closed and free of undercut at {math.degrees(g.index_angle_rad):g} deg"
         )
 
     radii = np.concatenate([np.hypot(p[:, 0], p[:, 1]) for p in contours])
@@ -206,23 +283,77 @@ def check(g: ParallelGeometry, plates: tuple[Plate, Plate], contours) -> Report:
     band = recommended_l_over_c(n, Gm, law.name)
     if band and not (band[0] - 1e-9 <= lc <= band[1] + 1e-9):
         warnings.append(f"l/c = {lc:.3f} is outside the recommended {band[0]:g}..{band[1]:g} of Table 3-3")
-    if max(outer, under) > g.index_angle_rad:
-        limiting = "outer diameter (Eq 3-5)" if outer >= under else "undercut (Eq 3-6)"
-        problems.append(
-            f"theta_h = {math.degrees(g.index_angle_rad):g} deg is below the {limiting} limit "
-            f"{math.degrees(max(outer, under)):.1f} deg"
-        )
-    nearest = {}
-    if problems:
-        nearest = {
-            "index_angle_deg": math.degrees(max(outer, under)),
-            "l_over_c": largest_feasible_l_over_c(law, n, Gm, g.index_angle_rad),
-        }
+    nearest = nearest_feasible(g) if found and search else {}
     return Report(
-        lc, band, outer, under, dwell, gov_max, gov_T, flank_rows, rho_min, at,
-        rho_min - r, undercut, continuous, float(radii.max()), float(radii.min()), body,
-        problems, warnings, nearest, governing,
+        lc, band, outer, under, dwell, gov_max, gov_T, flank_rows, rho_min, measured["at"],
+        rho_min - r, measured["undercut"], continuous, float(radii.max()), float(radii.min()), body,
+        found, warnings, nearest, governing,
     )
+
+
+def _first_feasible(feasible, guess: int, count: int) -> int | None:
+    """The smallest i in 1..count with feasible(i), where i = 0 (the design itself) fails:
+    march up from the guess while it fails, then bisect between the last failure and the first
+    success. Each call of `feasible` synthesises a design, so the guess matters."""
+    lo, hi = 0, min(max(guess, 1), count)
+    step = hi
+    while not feasible(hi):
+        if hi >= count:
+            return None
+        lo, hi = hi, min(count, hi + step)
+        step *= 2
+    while hi - lo > 1:
+        mid = (lo + hi) // 2
+        lo, hi = (lo, mid) if feasible(mid) else (mid, hi)
+    return hi
+
+
+#: Resolution of the nearest feasible design, that of a spec: index angle 0.1 deg, pitch radius 0.1 mm.
+NEAREST_ANGLE_STEP_DEG = 0.1
+NEAREST_PITCH_STEP_MM = 0.1
+
+
+def nearest_feasible(g: ParallelGeometry) -> dict:
+    """The smallest index angle at this pitch radius, and the largest pitch radius at this index
+    angle, at which the synthesised design has no problem (`problems`), each verified by
+    synthesising it.
+
+    The closed forms (Eq 3-5, 3-6) give the first guesses. The answers are on the grid a spec is
+    written in (0.1 deg up, 0.1 mm down) and are None where no such design exists: the index
+    angle must leave at least 1 deg of dwell, and neighbouring rollers must not overlap.
+    """
+    from dataclasses import replace
+
+    law, n, Gm = g.law, g.stops, g.rollers_per_index
+    c_mm, l_mm = g.center_distance_m * 1000.0, g.pitch_radius_m * 1000.0
+    da, dl = NEAREST_ANGLE_STEP_DEG, NEAREST_PITCH_STEP_MM
+
+    # index angle: candidates theta_0 + i da, theta_0 the grid value at or below the design's
+    theta_0 = math.floor(math.degrees(g.index_angle_rad) / da + 1e-9) * da
+    count = int(math.floor((math.degrees(g.cycle_angle_rad) - 1.0 - theta_0) / da + 1e-9))
+    guess = math.degrees(max(theta_h_min_outer(law, n, Gm, l_mm / c_mm), theta_h_min_undercut(law, n, Gm, l_mm / c_mm)))
+    i = _first_feasible(
+        lambda i: is_feasible(replace(g, index_angle_rad=math.radians(theta_0 + i * da))),
+        int(math.ceil((guess - theta_0) / da)), count,
+    ) if count >= 1 else None
+    angle = round(theta_0 + i * da, 6) if i is not None else None
+
+    # pitch radius: candidates l_0 - i dl, l_0 the grid value at or above the design's
+    l_0 = math.ceil(l_mm / dl - 1e-9) * dl
+    l_floor = g.roller_radius_m * 1000.0 / math.sin(math.pi / (n * Gm))  # rollers overlap below it
+    count = int(math.floor((l_0 - l_floor) / dl - 1e-9))
+    lc_guess = largest_feasible_l_over_c(law, n, Gm, g.index_angle_rad)
+    guess_l = lc_guess * c_mm if lc_guess else l_0 - dl
+    j = _first_feasible(
+        lambda j: is_feasible(replace(g, pitch_radius_m=(l_0 - j * dl) / 1000.0)),
+        int(math.ceil((l_0 - guess_l) / dl)), count,
+    ) if count >= 1 else None
+    pitch = round(l_0 - j * dl, 6) if j is not None else None
+    return {
+        "index_angle_deg": angle,
+        "roller_pitch_radius_mm": pitch,
+        "l_over_c": round(pitch / c_mm, 6) if pitch is not None else None,
+    }
 
 
 def law_values(law) -> dict:

@@ -111,7 +111,7 @@ def design_parallel(spec, base_dir=None, verify: bool = True) -> ProfileResult:
         pitch[plate.number] = lines
     report = checks.check(g, plates, list(contours.values()))
     conj = None
-    if verify and not plates[0].gaps and not plates[1].gaps:
+    if verify and plates[0].closed and plates[1].closed:
         conj = simulate(
             contours[1] * 1000.0, contours[2] * 1000.0, g.stops, g.rollers_per_index, g.center_distance_m * 1000.0,
             g.pitch_radius_m * 1000.0, g.roller_radius_m * 1000.0, g.law, g.index_angle_rad,

@@ -124,13 +124,18 @@ def offset_points(g: ParallelGeometry, p: Path, t):
     """Contact point on the cam (the roller centre moved by r along the left normal),
     the unit normal pointing from the cam into the roller, and the path's signed curvature
     (positive when it turns towards the cam body)."""
+    P, normal, kappa, _ = _offset(g, p, t)
+    return P, normal, kappa
+
+
+def _offset(g: ParallelGeometry, p: Path, t):
+    """`offset_points` and dP/dt = dX/dt (1 - r kappa), the contact curve's own derivative."""
     X, dX, d2X = path_points(g, p, t)
     speed = np.linalg.norm(dX, axis=-1)
-    tangent = dX / speed[..., None]
-    left = tangent @ J.T
-    P = X + g.roller_radius_m * left
+    left = (dX / speed[..., None]) @ J.T
     kappa = (dX[..., 0] * d2X[..., 1] - dX[..., 1] * d2X[..., 0]) / speed**3
-    return P, -left, kappa
+    r = g.roller_radius_m
+    return X + r * left, -left, kappa, dX * (1.0 - r * kappa)[..., None]
 
 
 def paths(g: ParallelGeometry) -> list[Path]:
@@ -154,7 +159,7 @@ def paths(g: ParallelGeometry) -> list[Path]:
     return out
 
 
-# The inner envelope ----------------------------------------------------------------------------
+# The cam body ----------------------------------------------------------------------------------
 
 
 @dataclass
@@ -168,147 +173,206 @@ class Piece:
 
 @dataclass
 class Plate:
+    """One plate's working contour, counter-clockwise about the cam centre, as trimmed path pieces.
+
+    open_body : the swept paths of the plate do not enclose the cam centre (they do not meet).
+    self_crossings : (roller, parameter) where one roller's offset crosses itself on the
+        contour, so that the contour has a corner inside one path (an undercut, 3.2.2).
+    covers_centre : the rollers sweep over the cam centre, so there is no body at all.
+    largest_step_m : the largest distance from the end of a piece to the start of the next;
+        zero but for rounding where every crossing was solved.
+    """
+
     number: int
     pieces: list[Piece]
-    gaps: list[float] = field(default_factory=list)  # polar angles [rad] where the envelope jumps
+    open_body: bool = False
+    self_crossings: list[tuple[int, float]] = field(default_factory=list)
+    covers_centre: bool = False
+    largest_step_m: float = 0.0  # largest distance between the end of a piece and the start of the next
+
+    @property
+    def closed(self) -> bool:
+        return bool(self.pieces) and not self.open_body and not self.covers_centre
 
 
 _MAX_STEP_M = 0.5e-3  # longest chord of a sampled contour, whatever its curvature
-_GRID = 72000  # polar samples of the envelope search (0.005 deg)
-_PATH_SAMPLES = 6001
+_PATH_SAMPLES = 6001  # samples of each roller path for the topology of the body
+_MEET_M = 1e-14  # Newton's method stops when two offsets are this close
+_JOINT_M = 1e-9  # two paths whose ends are this close continue each other (a dwell into an index)
 
 
-def _polar(P):
-    return np.arctan2(P[..., 1], P[..., 0]), np.hypot(P[..., 0], P[..., 1])
+def _offset_and_tangent(g: ParallelGeometry, p: Path, t):
+    """Contact point P and dP/dt of the offset of a path."""
+    P, _, _, dP = _offset(g, p, t)
+    return P, dP
 
 
-def _runs(phi):
-    """Index ranges where the unwrapped polar angle increases (loops are dropped)."""
-    inc = np.diff(phi) > 0
-    runs, start = [], None
-    for i, ok in enumerate(inc):
-        if ok and start is None:
-            start = i
-        if not ok and start is not None:
-            runs.append((start, i))
-            start = None
-    if start is not None:
-        runs.append((start, len(phi) - 1))
-    return [r for r in runs if r[1] > r[0]]
+def _crossings(g: ParallelGeometry, pairs) -> list[tuple[float, float]]:
+    """For each (pa, ta, pb, tb): the parameters where the offsets of paths pa and pb (or of one
+    path at two parameters) meet, by Newton's method from the nearby start (ta, tb), vectorised
+    over the pairs of the same two paths. A path that continues into the next one (the end of a
+    dwell is the start of the next index) meets it at the joint."""
+    out: list = [None] * len(pairs)
+    groups: dict = {}
+    for m, (pa, _, pb, _) in enumerate(pairs):
+        groups.setdefault((id(pa), id(pb)), []).append(m)
+    for members in groups.values():
+        pa, pb = pairs[members[0]][0], pairs[members[0]][2]
+        start = np.array([[pairs[m][1], pairs[m][3]] for m in members], dtype=float)
+        lo, hi = np.array([pa.t0, pb.t0]), np.array([pa.t1, pb.t1])
+        x = start.copy()
+        for _ in range(40):
+            Pa, dPa = _offset_and_tangent(g, pa, x[:, 0])
+            Pb, dPb = _offset_and_tangent(g, pb, x[:, 1])
+            F = Pa - Pb
+            if np.all(np.linalg.norm(F, axis=1) < _MEET_M):
+                break
+            det = -dPa[:, 0] * dPb[:, 1] + dPb[:, 0] * dPa[:, 1]
+            ok = np.abs(det) > 1e-300
+            safe = np.where(ok, det, 1.0)
+            # solve [dPa, -dPb] (da, db) = F by Cramer's rule
+            da = (-F[:, 0] * dPb[:, 1] + dPb[:, 0] * F[:, 1]) / safe
+            db = (dPa[:, 0] * F[:, 1] - dPa[:, 1] * F[:, 0]) / safe
+            x = np.clip(x - np.where(ok[:, None], np.stack([da, db], -1), 0.0), lo, hi)
+        Pa, _ = _offset_and_tangent(g, pa, x[:, 0])
+        Pb, _ = _offset_and_tangent(g, pb, x[:, 1])
+        met = np.linalg.norm(Pa - Pb, axis=1) < 1e3 * _MEET_M
+        if pa is pb:  # one offset meets itself trivially at ta = tb: that is no crossing
+            met &= np.abs(x[:, 0] - x[:, 1]) > 1e-6 * (pa.t1 - pa.t0)
+        x = np.where(met[:, None], x, start)  # no crossing found near the start: keep the sampled one
+        if pa is not pb:
+            Pa_end, _ = _offset_and_tangent(g, pa, np.array([pa.t1]))
+            Pb_start, _ = _offset_and_tangent(g, pb, np.array([pb.t0]))
+            if np.linalg.norm(Pa_end[0] - Pb_start[0]) < _JOINT_M:
+                near = (hi[0] - start[:, 0] < 0.01 * (hi[0] - lo[0])) & (start[:, 1] - lo[1] < 0.01 * (hi[1] - lo[1]))
+                x[near] = [pa.t1, pb.t0]
+        for m, xy in zip(members, x):
+            out[m] = (float(xy[0]), float(xy[1]))
+    return out
 
 
-def _solve_phi(g, path, lo, hi, phi_target):
-    """Parameter on `path` in [lo, hi] whose contact point has polar angle phi_target (unwrapped)."""
-    from scipy.optimize import brentq
+def _nearest_parameter(q, centres, ts):
+    """For points q, the index of the sampled centre path X(t) nearest to each and the parameter of
+    the nearest point on it, projected onto the two segments at the nearest sample."""
+    from scipy.spatial import cKDTree
 
-    def f(t):
-        P, _, _ = offset_points(g, path, np.array([t]))
-        ang = math.atan2(P[0, 1], P[0, 0])
-        return (ang - phi_target + math.pi) % (2 * math.pi) - math.pi
-
-    flo, fhi = f(lo), f(hi)
-    if flo == 0:
-        return lo
-    if fhi == 0 or flo * fhi > 0:
-        return hi if abs(fhi) < abs(flo) else lo
-    return brentq(f, lo, hi, xtol=1e-15, rtol=1e-15, maxiter=200)
-
-
-@dataclass
-class _Run:
-    """A stretch of an offset path whose polar angle increases: a function rho(phi)."""
-
-    path: Path
-    t: np.ndarray
-    phi: np.ndarray  # unwrapped, phi[0] in [0, 2 pi)
-    rho: np.ndarray
-
-    def covers(self, x: float) -> float | None:
-        """x shifted by whole turns into this run's range, or None."""
-        k = math.floor((x - self.phi[0]) / (2 * math.pi))
-        x = x - 2 * math.pi * k
-        return x if x <= self.phi[-1] else None
-
-    def at(self, g, x: float) -> tuple[float, float]:
-        """(rho, t) at polar angle x (already inside the run's range), exact."""
-        i = int(np.clip(np.searchsorted(self.phi, x), 1, len(self.phi) - 1))
-        t = _solve_phi(g, self.path, self.t[i - 1], self.t[i], x)
-        P, _, _ = offset_points(g, self.path, np.array([t]))
-        return float(np.hypot(*P[0])), t
-
-
-def _plate_runs(g: ParallelGeometry, plate: int) -> list[_Run]:
-    runs = []
-    for path in (p for p in paths(g) if p.plate == plate):
-        t = np.linspace(path.t0, path.t1, _PATH_SAMPLES)
-        P, _, _ = offset_points(g, path, t)
-        phi, rho = _polar(P)
-        phi = np.unwrap(phi)
-        for a, b in _runs(phi):
-            pa = phi[a : b + 1] - 2 * math.pi * math.floor(phi[a] / (2 * math.pi))
-            runs.append(_Run(path, t[a : b + 1], pa, rho[a : b + 1]))
-    return runs
+    n = len(ts[0])
+    X, T = np.concatenate(centres), np.concatenate(ts)
+    _, k = cKDTree(X).query(q)
+    path, j = k // n, k % n
+    best, t_best = np.full(len(q), np.inf), T[k]
+    for lo in (k - 1, k):
+        ok = (lo >= path * n) & (lo + 1 < (path + 1) * n)
+        a = np.where(ok, lo, k)
+        b = np.where(ok, lo + 1, k)
+        d = X[b] - X[a]
+        u = np.clip(np.sum((q - X[a]) * d, axis=1) / np.maximum(np.sum(d * d, axis=1), 1e-300), 0.0, 1.0)
+        dist = np.linalg.norm(X[a] + u[:, None] * d - q, axis=1)
+        take = ok & (dist < best)
+        best = np.where(take, dist, best)
+        t_best = np.where(take, T[a] + u * (T[b] - T[a]), t_best)
+    return path, t_best
 
 
 def envelope(g: ParallelGeometry, plate: int) -> Plate:
-    """The working contour of `plate`: the polar lower envelope of its offset paths,
-    each path trimmed where the next one crosses it."""
-    from scipy.optimize import brentq
+    """The working contour of `plate`: the boundary of its cam body, the region about the cam
+    centre that no roller of the plate sweeps (each roller a disc of radius r moving along its
+    path, Eq 3-1..3-4).
 
-    runs = _plate_runs(g, plate)
-    grid = np.linspace(0.0, 2.0 * math.pi, _GRID, endpoint=False)
-    best = np.full(_GRID, np.inf)
-    owner = np.full(_GRID, -1)
-    for rid, run in enumerate(runs):
-        for turn in range(int(math.ceil((run.phi[-1] - run.phi[0]) / (2 * math.pi))) + 1):
-            x = grid + 2 * math.pi * turn
-            inside = (x >= run.phi[0]) & (x <= run.phi[-1])
-            if not np.any(inside):
-                continue
-            idx = np.nonzero(inside)[0]
-            vals = np.interp(x[idx], run.phi, run.rho)
-            better = vals < best[idx]
-            best[idx[better]] = vals[better]
-            owner[idx[better]] = rid
+    The body's topology comes from the union of the swept bands (shapely), each path sampled
+    densely; every point of its boundary is then assigned to the offset of one path, and the
+    pieces are trimmed exactly where two offsets, or two parts of one offset, cross. Nothing
+    assumes that the contour is star-shaped about the centre, so a hook (a stretch whose polar
+    angle runs backwards) is contour like any other stretch.
+    """
+    import shapely
 
+    mm = 1000.0
+    r = g.roller_radius_m
+    plate_paths = [p for p in paths(g) if p.plate == plate]
+    ts, centres, offsets, bands = [], [], [], []
+    for p in plate_paths:
+        t = np.linspace(p.t0, p.t1, _PATH_SAMPLES)
+        X, _, _ = path_points(g, p, t)
+        P, _, _ = offset_points(g, p, t)
+        ts.append(t)
+        centres.append(X)
+        offsets.append(P)
+        bands.append(shapely.buffer(shapely.LineString(X * mm), r * mm, quad_segs=16))
+    swept = shapely.union_all(bands)
+    centre = shapely.Point(0.0, 0.0)
     result = Plate(plate, [])
-    if np.any(owner < 0):
-        result.gaps.append(float(grid[np.argmax(owner < 0)]))
+    if swept.intersects(centre):
+        result.covers_centre = True
         return result
-    switches = np.nonzero(owner != np.roll(owner, 1))[0]
-    if len(switches) == 0:
-        result.gaps.append(0.0)
+    ring = None
+    for poly in getattr(swept, "geoms", [swept]):
+        for hole in poly.interiors:
+            if shapely.Polygon(hole).contains(centre):
+                ring = np.asarray(hole.coords)[:-1] / mm
+    if ring is None:
+        result.open_body = True
         return result
+    x, y = ring[:, 0], ring[:, 1]
+    if np.sum(x * np.roll(y, -1) - np.roll(x, -1) * y) < 0:  # counter-clockwise about the centre
+        ring = ring[::-1]
 
-    cuts = []  # (t where run a ends, run b, t where run b starts)
-    for s in switches:
-        ra, rb = runs[owner[s - 1]], runs[owner[s]]
-        lo = grid[s - 1] - (2 * math.pi if s == 0 else 0.0)
-        hi = grid[s]
-        xa_lo, xb_lo, xa_hi, xb_hi = ra.covers(lo), rb.covers(lo), ra.covers(hi), rb.covers(hi)
-        if None not in (xa_lo, xb_lo, xa_hi, xb_hi):
-            def diff(x):
-                return ra.at(g, ra.covers(x))[0] - rb.at(g, rb.covers(x))[0]
-
-            d_lo, d_hi = diff(lo), diff(hi)
-            x = brentq(diff, lo, hi, xtol=1e-15) if d_lo * d_hi < 0 else (lo if abs(d_lo) < abs(d_hi) else hi)
-        elif xa_hi is None and xa_lo is not None:  # run a ends inside the interval
-            x = lo + (ra.phi[-1] - xa_lo)
-        elif xb_lo is None and xb_hi is not None:  # run b begins inside the interval
-            x = hi - (xb_hi - rb.phi[0])
+    # each ring vertex lies at r from the centre path that makes it and farther from the others:
+    # the nearest centre sample names the path, a projection onto its two segments the parameter
+    path_of, t_of = _nearest_parameter(ring, centres, ts)
+    # arc length along each offset, to tell a smooth run from a jump across a loop of the offset
+    arc = [np.concatenate([[0.0], np.cumsum(np.linalg.norm(np.diff(P, axis=0), axis=1))]) for P in offsets]
+    s_of = np.empty(len(ring))
+    spacing = np.empty(len(ring))
+    for i in range(len(plate_paths)):
+        m = path_of == i
+        s_of[m] = np.interp(t_of[m], ts[i], arc[i])
+        spacing[m] = np.interp(t_of[m], ts[i][1:], np.diff(arc[i]))
+    nxt = np.roll(np.arange(len(ring)), -1)
+    chord = np.linalg.norm(ring[nxt] - ring, axis=1)
+    path_step = np.array([(p.t1 - p.t0) / (_PATH_SAMPLES - 1) for p in plate_paths])
+    same = path_of == path_of[nxt]
+    dt = (t_of[nxt] - t_of) / path_step[path_of]
+    along = np.abs(s_of[nxt] - s_of) <= 3.0 * chord + 2.0 * np.maximum(spacing, spacing[nxt])
+    smooth = same & (dt > -0.5) & along
+    # runs: chains of smooth steps, each (first vertex, last vertex); a run that does not advance
+    # (a lone vertex at a crossing, or a stretch where the ring follows a roller's path backwards
+    # past a cusp of its pitch curve, an undercut) is no piece of the contour
+    back = same & (dt <= -0.5)
+    back_starts = np.nonzero(back & np.roll(back, -1) & np.roll(back, -2) & ~np.roll(back, 1))[0]
+    result.self_crossings.extend((plate_paths[path_of[a]].roller, float(t_of[a])) for a in back_starts)
+    ends = np.nonzero(~smooth)[0]
+    if len(ends) == 0:
+        raise ValueError(f"plate {plate}: the contour follows one offset all round")
+    n = len(ring)
+    runs = [((ends[m - 1] + 1) % n, e) for m, e in enumerate(ends)]
+    runs = [(a, e) for a, e in runs if t_of[e] - t_of[a] > 0.5 * path_step[path_of[a]]]
+    if not runs:
+        raise ValueError(f"plate {plate}: no stretch of the contour follows a roller path forwards")
+    pairs = [(plate_paths[path_of[e]], t_of[e], plate_paths[path_of[runs[(m + 1) % len(runs)][0]]],
+              t_of[runs[(m + 1) % len(runs)][0]]) for m, (_, e) in enumerate(runs)]
+    cuts = _crossings(g, pairs)  # (t where run m ends, t where run m + 1 starts)
+    pieces = [[path_of[runs[(m + 1) % len(runs)][0]], cuts[m][1], cuts[(m + 1) % len(runs)][0]]
+              for m in range(len(runs))]
+    # drop the empty pieces that two nearly coincident crossings leave, and join what they split
+    tiny = 1e-9 * path_step
+    pieces = [pc for pc in pieces if pc[2] - pc[1] > tiny[pc[0]]]
+    merged = []
+    for pc in pieces:
+        if merged and merged[-1][0] == pc[0] and abs(merged[-1][2] - pc[1]) <= tiny[pc[0]]:
+            merged[-1][2] = pc[2]
         else:
-            x = 0.5 * (lo + hi)
-        xa, xb = ra.covers(x), rb.covers(x)
-        xa = ra.phi[-1] if xa is None else xa
-        xb = rb.phi[0] if xb is None else xb
-        rho_a, ta = ra.at(g, xa)
-        rho_b, tb = rb.at(g, xb)
-        if abs(rho_a - rho_b) > 1e-9 + 1e-7 * g.center_distance_m:  # the envelope jumps here
-            result.gaps.append(x % (2 * math.pi))
-        cuts.append((ta, rb, tb))
-    for i, (_, run, t_start) in enumerate(cuts):
-        t_end = cuts[(i + 1) % len(cuts)][0]
-        result.pieces.append(Piece(run.path, t_start, t_end))
+            merged.append(pc)
+    if len(merged) > 1 and merged[0][0] == merged[-1][0] and abs(merged[-1][2] - merged[0][1]) <= tiny[merged[0][0]]:
+        merged[0][1] = merged.pop()[1]
+    for m, (i, t0, t1) in enumerate(merged):
+        nxt = merged[(m + 1) % len(merged)]
+        if nxt[0] == i and len(merged) > 1:
+            result.self_crossings.append((plate_paths[i].roller, t1))
+        result.pieces.append(Piece(plate_paths[i], t0, t1))
+        end, _ = _offset_and_tangent(g, plate_paths[i], np.array([t1]))
+        start, _ = _offset_and_tangent(g, plate_paths[nxt[0]], np.array([nxt[1]]))
+        result.largest_step_m = max(result.largest_step_m, float(np.linalg.norm(end[0] - start[0])))
     return result
 
 

@@ -127,7 +127,7 @@ def _pressure_history(spec, sizing):
         raise BadInput("life.follower.pressure_angle_deg: required without a parallel cam section")
     g = geometry_from_spec(cam)
     plates = synthesise(g)
-    if plates[0].gaps or plates[1].gaps:
+    if not (plates[0].closed and plates[1].closed):
         raise BadInput("cam: the cam is infeasible (camtool profile says why); give life.follower.pressure_angle_deg")
     Tg, pos, neg = governing_pressure_angle(contacts(g, plates))
     dwell = dwell_pressure_angle(cam.stops, cam.rollers_per_index, g.center_distance_m, g.pitch_radius_m)
