@@ -21,7 +21,7 @@ from camtool.fitting.arcspline import fit_arc_spline
 from camtool.fitting.biarc import fit_biarcs
 from camtool.fitting.path import sample_path
 from camtool.fitting.weld import weld_arcs
-from camtool.verify.backplot import distance_to_polyline
+from camtool.fitting.path import distance_to_polyline
 
 
 def cam_contour(n, cutter_radius=8.0):

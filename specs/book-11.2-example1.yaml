@@ -1,17 +1,23 @@
-# Book 11.2, example 1 (seed lines 4344-4470, Fig 11-23, Table 11-3): a plate cam of tangent lines
-# and arcs, milled with cutter compensation on a FANUC control. Circles: R150 and R69 about (0, 0),
-# R93 about (65, 17), R90 about (57, 12); fillets R72 (R150-R93) and R95 (R90-R150); two tangent
-# lines. The tangent points below are exact (camtool/fitting/circles.py, tests/test_gcode.py);
-# Table 11-3 prints them to 0.001 mm.
-name: book 11.2 example 1, line-arc plate cam
+# Book 11.2, example 1 (Fig 11-23, Table 11-3): a grooved plate cam whose groove centre line is
+# made of tangent lines and arcs, milled with cutter compensation on a FANUC control. Circles: R150
+# and R69 about (0, 0), R93 about (65, 17), R90 about (57, 12); fillets R72 (R150-R93) and R95
+# (R90-R150); two tangent lines. The tangent points below are exact (camtool/fitting/circles.py,
+# tests/test_gcode.py); Table 11-3 prints them to 0.001 mm.
+# The centre line is the programmed path (11.2.2 (3) item 4); climbing (顺铣) runs it clockwise
+# from P (150, 0), and one path cut twice, with G42 and then G41, makes the inner and the outer
+# wall (Table 11-3 N008-N016, N019-N027). The book's cutter is 18 mm; it prints no groove width,
+# so 24 mm is assumed here: the offset registers then hold 24/2 - 18/2 = 3 mm.
+name: book 11.2 example 1, grooved line-arc plate cam
 machining:
   dialect: fanuc
   tolerance_mm: 0.01
   fit: biarc
-  cutter_diameter_mm: 16
-  compensation: g42
-  feed_mm_min: 200
-  spindle_rpm: 1200
+  cutter_diameter_mm: 18
+  compensation: g41          # climb milling: clockwise, the inner wall with G42, the outer with G41
+  cut: groove
+  groove_width_mm: 24
+  feed_mm_min: 200            # Table 11-3's F200
+  spindle_rpm: 450            # 11.2 example 1: 235-450 r/min for cast iron
   depth_mm: 14
   depth_passes_mm: [8, 5, 1]
   program_number: 1001

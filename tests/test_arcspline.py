@@ -9,7 +9,7 @@ from camtool.fitting.arcspline import _Chain, _equidistributed, _Stretch, fit_ar
 from camtool.fitting.biarc import _Curve, tangents_of
 from camtool.fitting.path import end_tangent, sample_path, start_tangent
 from camtool.fitting.weld import weld_arcs
-from camtool.verify.backplot import distance_to_polyline
+from camtool.fitting.path import distance_to_polyline
 
 
 def disc_cam_tool_centre(n, cutter_radius=8.0):

@@ -234,9 +234,11 @@ def test_no_block_is_more_than_one_count_off(rows):
         assert abs(b["dtable_pulses"] - (b["table_deg"] - a["table_deg"]) * 80) < 1.0
 
 
-def test_fanuc_integer_words_close(runner, cli):
+def test_fanuc_integer_words_close(runner, cli, tmp_path):
     """--integer-units 0.001: words in least increments (no decimal point), still closing."""
     r, d = run(runner, cli, BOOK, "--dialect", "fanuc", "--integer-units", "0.001")
     assert r.exit_code == 0, r.output
-    assert d["closure"] == {"X": 0, "Y": 0, "Z": 0} and d["rs274"] is None
+    assert d["closure"] == {"X": 0, "Y": 0, "Z": 0} and "decimal words" in d["rs274"]["skipped"]
+    r = runner.invoke(cli, ["gcode", str(BOOK), "--dialect", "fanuc", "--integer-units", "0.001", "-o", str(tmp_path / "g.nc")])
+    assert r.exit_code == 0 and "rs274: not run: rs274 reads decimal words" in r.output
     assert "G01 X-233 A-2554" in d["program"]

@@ -2,6 +2,7 @@
 
 import json
 import math
+import re
 import shutil
 
 import numpy as np
@@ -10,7 +11,8 @@ import pytest
 from camtool.dialects.base import ArcMove, Program, get_dialect
 from camtool.fitting.biarc import fit_biarcs
 from camtool.fitting.path import sample_path
-from camtool.verify.backplot import distance_to_polyline, parse, run_rs274
+from camtool.fitting.path import distance_to_polyline
+from camtool.verify.backplot import parse, run_rs274
 from conftest import SPECS
 
 EX1 = SPECS / "book-11.2-example1.yaml"
@@ -26,23 +28,43 @@ def run_json(runner, cli, *args):
     return r, (json.loads(r.stdout) if r.stdout.strip().startswith("{") else None)
 
 
-def test_example_1_path_matches_table_11_3(runner, cli):
-    """Every point of Table 11-3 lies within 0.002 mm of the regenerated contour."""
+def _subprogram_ends(program: str, number: int):
+    """End points of the moves of subprogram O<number>, in order."""
+    body = program.split(f"O{number}\n", 1)[1].split("M99", 1)[0]
+    return [tuple(float(v) for v in re.search(r"X(-?[\d.]+) Y(-?[\d.]+)", ln).groups())
+            for ln in body.splitlines() if ln.startswith(("G01", "G02", "G03"))]
+
+
+def test_example_1_reproduces_table_11_3(runner, cli):
+    """Table 11-3 mills one clockwise path, the groove's centre line, twice: with G42 (the cutter
+    inside the path, the inner wall, N008-N016) and then with G41 (outside, the outer wall,
+    N019-N027). camtool writes that path once, as a subprogram that both passes call, and its
+    blocks end at Table 11-3's points in the book's order."""
     r, d = run_json(runner, cli, EX1)
     assert r.exit_code == 0, r.output
-    moves = parse(d["program"]).moves
-    z = min(m.end[2] for m in moves)
-    from camtool.verify.backplot import elements
-
-    path = elements([m for m in moves if m.kind != "rapid" and m.start[2] == z and m.end[2] == z][2:-2])
-    pts = sample_path(path, 0.001)
-    for p in TABLE_11_3:
-        # the book prints the R93-R69 tangent point (-7.5388, -68.5869) as (-7.539, -68.589):
-        # 2.1 um off its own circles (docs/errata.md)
-        limit = 0.0025 if p == (-7.539, -68.589) else 0.002
-        assert distance_to_polyline(np.array([p]), pts, closed=True)[0] <= limit, p
-    assert d["arcs"] == 6 and d["lines"] == 2  # the contour's own elements: R72 R93 line R69 line R90 R95 R150
+    prog = d["program"]
+    comp = re.findall(r"(G4[12]) (D\d)", prog)
+    assert comp[:2] == [("G42", "D1"), ("G41", "D2")] and len(comp) == 2 * d["passes"]
+    assert prog.count("M98 P1002") == 2 * d["passes"]
+    ends = _subprogram_ends(prog, 1002)
+    book = TABLE_11_3[1:] + TABLE_11_3[:1]  # N009 ... N016 end at these, the last back at the start
+    assert len(ends) == len(book)
+    # two of the book's points are off (docs/errata.md): the R93-R69 tangent point, printed
+    # (-7.539, -68.589), lies 2.1 um off its circles; the R90-R95 tangent point, printed
+    # (102.740, 89.511), lies on both circles but 6.6 um along them from the tangency
+    # (the book's hand arithmetic is good to 0.002 mm elsewhere, golden-values.md)
+    limits = {(-7.539, -68.589): 0.0025, (102.740, 89.511): 0.0070}
+    for got, want in zip(ends, book):
+        assert math.dist(got, want) <= limits.get(want, 0.002), (got, want)
+    # clockwise: the signed area of the path is negative
+    P = np.array(ends)
+    assert np.sum(P[:, 0] * np.roll(P[:, 1], -1) - np.roll(P[:, 0], -1) * P[:, 1]) < 0
+    assert all(ln.startswith(("G01", "G02")) for ln in prog.split("O1002\n", 1)[1].split("M99")[0].splitlines()[1:])
+    assert d["arcs"] == 12 and d["lines"] == 4  # R72 R93 line R69 line R90 R95 R150, for each wall
     assert d["max_deviation_mm"] < 1e-4 and d["passes"] == 3
+    assert d["registers"] == {"D1": 3.0, "D2": 3.0}  # 24/2 - 18/2
+    for w in d["walls"]:  # the cutter's edge on the wall it cuts
+        assert w["wall_distance_mm"][0] >= 9.0 - 1e-4 and w["wall_distance_mm"][1] <= 9.0 + 1e-4
 
 
 def test_json_keys(runner, cli):
@@ -58,14 +80,16 @@ def test_program_frame(runner, cli, tmp_path):
     r = runner.invoke(cli, ["gcode", str(EX1), "-o", str(out)])
     assert r.exit_code == 0, r.output
     text = out.read_text().splitlines()
-    assert text[0] == "%" and text[1] == "O1001" and text[-2] == "M30" and text[-1] == "%"
+    assert text[0] == "%" and text[1] == "O1001" and text[-1] == "%"
+    main = text[: text.index("O1002")]
+    assert main[-1] == "M30" and text[-2] == "M99"
     assert "G54" in text and any(ln.startswith("G21 G90 G17") for ln in text)
     assert any(ln.startswith("G42 D1 G01") for ln in text) and any(ln.startswith("G40 G01") for ln in text)
-    assert "S1200 M03" in text and "M08" in text
-    # lead-in line longer than the cutter radius
+    assert "S450 M03" in text and "M08" in text
+    # the entry line is longer than the offset it starts (LinuxCNC refuses a shorter one)
     moves = parse(out.read_text()).moves
     entry = next(m for m in moves if m.comp == "right")
-    assert math.dist(entry.start[:2], entry.end[:2]) > 8.0
+    assert math.dist(entry.start[:2], entry.end[:2]) > 3.0
     # refusing to overwrite
     r = runner.invoke(cli, ["gcode", str(EX1), "-o", str(out)])
     assert r.exit_code == 2 and "--force" in r.output
@@ -128,7 +152,7 @@ def test_fit_that_would_gouge_is_refused():
 
     convex, concave = Arc((10, 0), (0, 10), (0, 0), True), Arc((0, 10), (-7.9, 17.9), (-7.9, 10), False)
     refuse_tight_concave_arcs([convex, Arc((0, 10), (-8.1, 18.1), (-8.1, 10), False)], 8.0, "arc_spline")
-    with pytest.raises(CheckFailed, match="concave arc of radius 7.900 mm at \\(0.000, 10.000\\).*cutter radius 8 mm"):
+    with pytest.raises(CheckFailed, match="concave arc of radius 7.900 mm at \\(0.000, 10.000\\).*offset 8 mm"):
         refuse_tight_concave_arcs([convex, concave], 8.0, "arc_spline")
 
 
@@ -286,7 +310,8 @@ def test_newton_densification():
 
 
 BK_SPEC_CHANGES = [("dialect: fanuc", "dialect: bk211"), ("fit: biarc", "fit: lines"),
-                   ("compensation: g42", "compensation: none"), ("tolerance_mm: 0.01", "tolerance_mm: 0.02")]
+                   ("compensation: g41", "compensation: none"), ("tolerance_mm: 0.01", "tolerance_mm: 0.02"),
+                   ("  cut: groove\n  groove_width_mm: 24\n", "")]
 
 
 def _bk_spec(tmp_path, extra=""):
@@ -310,7 +335,7 @@ def test_bk211_program(runner, cli, tmp_path, takeup):
     lines = d["program"].strip().splitlines()
     assert all(re.fullmatch(r"N\d{3} .+ CR", ln) for ln in lines)
     assert [int(ln[1:4]) for ln in lines] == list(range(1, len(lines) + 1))
-    assert lines[-1].endswith("M02 CR") and d["rs274"] is None
+    assert lines[-1].endswith("M02 CR") and "BK211" in d["rs274"]["skipped"]
     sums = {"X": 0, "Y": 0, "Z": 0}
     for ln in lines:
         for letter, num in re.findall(r"([XYZ])([-+]\d+)", ln):
@@ -334,3 +359,46 @@ def test_bk211_block_limit(runner, cli, tmp_path):
     spec.write_text(spec.read_text().replace("tolerance_mm: 0.02", "tolerance_mm: 0.01"))
     r = runner.invoke(cli, ["gcode", str(spec)])
     assert r.exit_code == 2 and "three digits" in r.output
+
+
+@pytest.mark.parametrize("tol", [0.08, 0.1, 0.2, 0.5])
+@pytest.mark.parametrize("cut", ["outside", "groove"])
+def test_coarse_tolerances_verify(runner, cli, tmp_path, tol, cut):
+    """A chord program of the tool centre at a coarse tolerance verifies like a fine one: every
+    threshold of the verification follows the tolerance (rs274's reading included), none is a
+    fixed 0.05 mm."""
+    text = EX1.read_text().replace("fit: biarc", "fit: lines").replace("tolerance_mm: 0.01", f"tolerance_mm: {tol}")
+    text = re.sub(r"compensation: g41.*", "compensation: none", text)
+    if cut == "outside":
+        text = text.replace("  cut: groove\n  groove_width_mm: 24\n", "")
+    spec = tmp_path / "s.yaml"
+    spec.write_text(text)
+    r, d = run_json(runner, cli, spec)
+    assert r.exit_code == 0, r.output
+    assert 0.5 * tol < d["max_deviation_mm"] <= tol  # the chords spend the tolerance
+    if "skipped" not in d["rs274"]:
+        assert d["rs274"]["accepted"]
+        assert d["rs274"]["tool_centre_deviation_mm"] == pytest.approx(d["max_deviation_mm"], abs=2e-4)
+
+
+def test_lines_with_compensation_refused(runner, cli, tmp_path):
+    """A control's offset of a chord polygon cannot hold the tolerance: refused as bad input,
+    by `gcode` and by `check`, with the fix."""
+    spec = tmp_path / "s.yaml"
+    spec.write_text(EX1.read_text().replace("fit: biarc", "fit: lines"))
+    for args in (["gcode", str(spec)], ["check", str(spec)]):
+        r = runner.invoke(cli, args)
+        assert r.exit_code == 2, r.output
+        assert "use fit: arc_spline or biarc, or compensation: none" in r.output
+
+
+def test_plate_failures_name_the_reading():
+    from camtool.nc.verify_job import plate_failures
+
+    wall = {"wall": "inner wall", "max_deviation_mm": 0.02}
+    rs = {"accepted": True, "walls": [{"wall": "inner wall", "tool_centre_deviation_mm": 0.003}], "gouge_mm": 0.05}
+    out = plate_failures({"walls": [wall], "gouge_mm": 0.0, "rs274": rs}, 0.01)
+    assert out == ["inner wall: the tool centre deviates 0.0200 mm from its true curve, more than the tolerance 0.01 mm",
+                   "rs274's reading: gouge: the cutter reaches 0.0500 mm into the material (leads included)"]
+    assert plate_failures({"walls": [], "gouge_mm": 0.0, "rs274": {"accepted": False, "message": "bad"}}, 0.01) == [
+        "rs274 rejects the program: bad"]

@@ -145,7 +145,7 @@ def test_motion_from_spec_overrides_catalogue(tmp_path):
 
 
 def test_fixture_ratio_warning(tmp_path):
-    spec = edited(tmp_path, "load:\n", "load:\n  fixture_center_distance_m: 0.9\n")
+    spec = edited(tmp_path, "  ratio: 1 ", "  fixture_center_distance_m: 0.9\n  ratio: 1 ")
     r = size_indexer(load_spec(spec))
     assert any("Ls/L = 6.92" in w for w in r.warnings)
 
@@ -159,7 +159,7 @@ def test_fixture_ratio_warning(tmp_path):
         ("dwell_time_s: 0.29 ", "dwell_time_s: 0.35 ", "timing.dwell_time_s: 0.35 contradicts"),
         ("mass_kg: 31, diameter_m: 0.5", "mass_kg: 31", "load.bodies[0].diameter_m: required"),
         ("catalog: cf3", "catalog: nothere.yaml", "catalog: 'nothere.yaml' is neither"),
-        ("  kind: parallel\n", "  kind: parallel\n  size: 999P\n", "indexer.size: '999P' is not in catalogue"),
+        ("  kind: parallel ", "  size: 999P\n  kind: parallel ", "indexer.size: '999P' is not in catalogue"),
         ("  kind: parallel", "  kind: barrel", "indexer.kind: catalogue CF3 has no barrel indexers"),
     ],
 )
@@ -189,7 +189,7 @@ def test_no_size_fits_exit_3(runner, cli, tmp_path):
 
 
 def test_fixed_size_reports_margin_and_fails_when_short(runner, cli, tmp_path):
-    spec = edited(tmp_path, "  kind: parallel\n", "  kind: parallel\n  size: 105P\n")
+    spec = edited(tmp_path, "  kind: parallel ", "  size: 105P\n  kind: parallel ")
     r = runner.invoke(cli, ["size", str(spec), "--json"])
     assert r.exit_code == 3
     d = json.loads(r.stdout)

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import click
 
-from .options import count_blocks, emit_program, force_option, json_option, spec_argument
+from .options import count_blocks, emit_program, force_option, json_option, rs274_line, spec_argument
 
 
 def _contour(spec, m, base_dir):
@@ -80,7 +80,7 @@ def gcode(spec, output, dialect, arc_format, integer_units, table_csv, as_json, 
     from ..atomic import check_writable, write_text
     from ..dialects.base import get_dialect
     from ..nc.plate import build_plate_job
-    from ..nc.verify_job import verify_plate
+    from ..nc.verify_job import plate_failures, verify_plate
     from ..spec import load_spec
     from .options import about
 
@@ -119,14 +119,8 @@ def gcode(spec, output, dialect, arc_format, integer_units, table_csv, as_json, 
             raise BadInput(f"machining.dialect: {exc}") from None
         report = verify_plate(text, job, integer_units, m.tolerance_mm, name, getattr(writer, "unit", 0.01))
     blocks = count_blocks(text)
-    failures = []
-    if report["max_deviation_mm"] > m.tolerance_mm:
-        failures.append(f"deviation {report['max_deviation_mm']:.4f} mm exceeds the tolerance {m.tolerance_mm:g} mm")
+    failures = plate_failures(report, m.tolerance_mm)
     rs = report["rs274"]
-    if rs is not None and not rs["accepted"]:
-        failures.append(f"rs274 rejects the program: {rs['message']}")
-    if rs is not None and rs.get("tool_centre_deviation_mm", 0.0) > m.tolerance_mm:
-        failures.append(f"rs274's tool path deviates {rs['tool_centre_deviation_mm']:.4f} mm from the offset profile")
     if output and not failures:
         write_text(output, text, force)
     result = {
@@ -138,12 +132,14 @@ def gcode(spec, output, dialect, arc_format, integer_units, table_csv, as_json, 
         "output": output,
         "failures": failures,
     }
+
     def summary(out, headline):
-        out.print(f"{headline}: {blocks} blocks, {report['arcs']} arcs and {report['lines']} lines per pass, "
-                  f"{len(job.depths)} passes; deviation {report['max_deviation_mm']:.5f} mm "
-                  f"(tolerance {m.tolerance_mm:g}); path {report['path_length_mm']:.1f} mm, "
-                  f"{report['machining_time_s']:.0f} s")
-        if rs is not None:
-            out.print(f"rs274: {'accepted' if rs['accepted'] else 'REJECTED: ' + rs['message']}")
+        walls = ", ".join(f"{w['wall']} {w['max_deviation_mm']:.5f}" for w in report["walls"])
+        out.print(f"{headline}: {m.cut} cut, {blocks} blocks, {report['arcs']} arcs and {report['lines']} lines per "
+                  f"pass, {len(job.depths)} depth passes; deviation {walls} mm (tolerance {m.tolerance_mm:g}); "
+                  f"path {report['path_length_mm']:.1f} mm, {report['machining_time_s']:.0f} s")
+        if report["registers"]:
+            out.print("offset registers: " + ", ".join(f"{k} = {v:.4f} mm" for k, v in report["registers"].items()))
+        out.print(rs274_line(rs))
 
     emit_program(text, result, output, as_json, failures, summary)

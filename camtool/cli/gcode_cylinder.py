@@ -4,7 +4,7 @@ its node table, and its checks."""
 from __future__ import annotations
 
 
-from .options import count_blocks, emit_program
+from .options import count_blocks, emit_program, rs274_line
 
 
 def _table_csv(rows) -> str:
@@ -66,9 +66,9 @@ def run_cylinder(spec, spec_obj, m, name, output, table_csv, integer_units, as_j
         failures.append(f"the cut deviates {report['max_deviation_mm']:.4f} mm from the groove path, more than the "
                         f"chord tolerance and the rounding allow ({bound:.4f} mm); use a smaller step_deg or node_step: chord")
     rs = report["rs274"]
-    if rs is not None and not rs["accepted"]:
+    if rs.get("accepted") is False:
         failures.append(f"rs274 rejects the program: {rs['message']}")
-    elif rs is not None and not (rs["nodes_reached"] and rs["returns_home"]):
+    elif rs.get("accepted") and not (rs["nodes_reached"] and rs["returns_home"]):
         failures.append("rs274 reads the program differently: " + ("its cut misses nodes of the table"
                         if not rs["nodes_reached"] else "the tool does not return to the origin"))
     blocks = count_blocks(text)
@@ -101,6 +101,7 @@ def run_cylinder(spec, spec_obj, m, name, output, table_csv, integer_units, as_j
                   f"{report['x_pulses_total']:+d} X and {report['table_pulses_total']:+d} table pulses; "
                   f"closure X {report['closure']['X']:+d}, table {report['closure']['Y']:+d}, Z {report['closure']['Z']:+d}; "
                   f"deviation {report['max_deviation_mm']:.4f} mm (bound {bound:.4f})")
+        out.print(rs274_line(rs))
         if m.cutter_radius_offset_mm > 0:
             out.print(f"micro compensation {m.cutter_radius_offset_mm:g} mm: groove {job.width_min_mm:.3f} ... "
                       f"{job.width_max_mm:.3f} mm; offsets " + ", ".join(f"{p['flank']} {p['offset_mm']:.3f}" for p in job.passes))

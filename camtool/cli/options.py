@@ -78,6 +78,13 @@ def count_blocks(program: str) -> int:
     return sum(1 for ln in program.splitlines() if ln and ln != "%" and not ln.startswith("("))
 
 
+def rs274_line(rs: dict) -> str:
+    """One line for people on what LinuxCNC's rs274 made of a program."""
+    if "skipped" in rs:
+        return f"rs274: not run: {rs['skipped']}"
+    return "rs274: accepted" if rs["accepted"] else f"rs274: REJECTED: {rs['message']}"
+
+
 def emit_program(program: str, result: dict, output, as_json: bool, failures: list[str], summary) -> None:
     """The end of `camtool gcode`: the JSON (with the program when it was not written to a file),
     the program on stdout, or `summary(console, headline)` for people; then exit 3 on failures."""

@@ -75,12 +75,31 @@ class Comment:
     text: str
 
 
+@dataclass(frozen=True)
+class CallSub:
+    """Run subprogram `number` (FANUC M98 P..); it returns with M99."""
+
+    number: int
+
+
 @dataclass
 class Program:
     number: int
     title: str
     work_offset: str = "G54"
     blocks: list = field(default_factory=list)
+    subprograms: list = field(default_factory=list)  # Programs that CallSub blocks run
+
+
+def comment_text(text: str, limit: int = 60) -> str:
+    """Free text made safe inside an NC comment of any control: printable ASCII only (accents and
+    other characters dropped), no parentheses, brackets, '%' or ';' (which would end the comment,
+    nest one, or mark the tape), no line breaks; upper case, at most `limit` characters."""
+    import unicodedata
+
+    ascii_text = unicodedata.normalize("NFKD", str(text)).encode("ascii", "ignore").decode("ascii")
+    kept = "".join(ch if (ch.isprintable() and ch not in "()[]%;") else " " for ch in ascii_text)
+    return " ".join(kept.split()).upper()[:limit].strip()
 
 
 class Dialect:

@@ -45,6 +45,8 @@ class BK211(Dialect):
         def word(letter, delta):
             return f"{letter}{delta:+d}" if delta else ""
 
+        if program.subprograms:
+            raise ValueError("the BK211 listing shows no subprograms; use compensation: none")
         for b in program.blocks:
             if isinstance(b, ArcMove):
                 raise ValueError("BK211 programs move in straight increments (Table 11-2); use fit: lines")

@@ -16,7 +16,9 @@ the work offset's.
 
 from __future__ import annotations
 
-from .base import ArcMove, Coolant, Comment, CompOff, CompOn, Dialect, Feed, Program, Rapid, Spindle, register
+from .base import (
+    ArcMove, CallSub, Coolant, Comment, CompOff, CompOn, Dialect, Feed, Program, Rapid, Spindle, comment_text, register,
+)
 
 HALF_CIRCLE_GUARD_DEG = 1.0
 
@@ -48,8 +50,21 @@ class Fanuc(Dialect):
 
     def render(self, program: Program) -> str:
         mode = "G91" if self.incremental else "G90"
-        lines = ["%", f"O{program.number:04d}", f"({program.title[:60].upper()})",
+        if program.subprograms and self.incremental:
+            raise ValueError("incremental FANUC programs here have no subprograms")
+        lines = ["%", f"O{program.number:04d}", f"({comment_text(program.title)})",
                  f"G21 {mode} G17 G40 G49 G80", program.work_offset]
+        self._blocks(program.blocks, lines)
+        lines += ["M05", "M30"]
+        for sub in program.subprograms:
+            lines += [f"O{sub.number:04d}", f"({comment_text(sub.title)})"]
+            self._blocks(sub.blocks, lines)
+            lines.append("M99")
+        lines.append("%")
+        return "\n".join(self._join_comp(lines)) + "\n"
+
+    def _blocks(self, blocks, lines) -> None:
+        """Append the text of `blocks` to `lines`."""
         pos = [0, 0, 0]  # counts, for incremental words
         Y = self.second
 
@@ -67,7 +82,7 @@ class Fanuc(Dialect):
                 pos[k] = t
             return out
 
-        for b in program.blocks:
+        for b in blocks:
             if isinstance(b, (Rapid, Feed)):
                 words = [w for w in axes(b) if w]
                 if words or not self.incremental:
@@ -94,9 +109,9 @@ class Fanuc(Dialect):
             elif isinstance(b, Coolant):
                 lines.append("M08" if b.on else "M09")
             elif isinstance(b, Comment):
-                lines.append(f"({b.text[:60].upper()})")
-        lines += ["M05", "M30", "%"]
-        return "\n".join(self._join_comp(lines)) + "\n"
+                lines.append(f"({comment_text(b.text)})")
+            elif isinstance(b, CallSub):
+                lines.append(f"M98 P{b.number:04d}")
 
     @staticmethod
     def _join_comp(lines):

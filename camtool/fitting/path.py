@@ -166,6 +166,15 @@ def offset_path(elements, radius: float, side: str):
     return out
 
 
+def compensated_path(entry, middle, exit, radius: float, side: str):
+    """The tool-centre path of a compensated pass as a control makes it: `middle` (lines and
+    arcs) offset by `radius` to `side`, reached by a straight start-up move from the
+    uncompensated `entry` point and left by a straight move to the uncompensated `exit`."""
+    off = offset_path(middle, radius, side) if radius > 0 else list(middle)
+    out = [Line(tuple(entry), off[0].start), *off, Line(off[-1].end, tuple(exit))]
+    return [e for e in out if e.length > 0]
+
+
 def _concave(a: Line, b: Line, sign: float) -> bool:
     """Whether the turn from a into b bends towards the offset side."""
     u = np.asarray(a.end) - np.asarray(a.start)
@@ -181,3 +190,26 @@ def _cross_point(a: Line, b: Line):
         return None
     t = ((q - p)[0] * s[1] - (q - p)[1] * s[0]) / den
     return tuple(p + t * r)
+
+
+def distance_to_polyline(q, points, closed: bool = True) -> np.ndarray:
+    """Distance from points q to a densely sampled polyline (closed unless `closed` is false):
+    to the two segments at the nearest vertex."""
+    from scipy.spatial import cKDTree
+
+    P = np.asarray(points, float)
+    q = np.atleast_2d(np.asarray(q, float))
+    m = len(P)
+    _, idx = cKDTree(P).query(q)
+    best = np.full(len(q), np.inf)
+    for a_i in (idx - 1, idx):
+        if closed:
+            a_i, b_i = a_i % m, (a_i + 1) % m
+        else:
+            a_i = np.clip(a_i, 0, m - 2)
+            b_i = a_i + 1
+        a, d = P[a_i], P[b_i] - P[a_i]
+        L2 = np.einsum("ij,ij->i", d, d)
+        s = np.clip(np.einsum("ij,ij->i", q - a, d) / np.where(L2 > 0, L2, 1), 0, 1)
+        best = np.minimum(best, np.linalg.norm(q - (a + s[:, None] * d), axis=1))
+    return best

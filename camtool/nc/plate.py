@@ -13,11 +13,13 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from ..dialects.base import ArcMove, Comment, CompOff, CompOn, Coolant, Feed, Program, Rapid, Spindle
+from ..dialects.base import ArcMove, CallSub, Comment, CompOff, CompOn, Coolant, Feed, Program, Rapid, Spindle
 from ..errors import BadInput, CheckFailed
 from ..fitting.arcspline import fit_arc_spline
 from ..fitting.biarc import fit_biarcs, tangents_of
-from ..fitting.path import Arc, Line, end_tangent, reversed_element, start_tangent, turn_angles_deg
+from ..fitting.path import (
+    Arc, Line, compensated_path, distance_to_polyline, end_tangent, reversed_element, start_tangent, turn_angles_deg,
+)
 
 CLEARANCE_Z_MM = 5.0
 #: Share of the tolerance the fit may use; the rest covers word rounding and the control's offset.
@@ -82,29 +84,45 @@ def contour_from_elements(start, elements) -> Contour:
     return c
 
 
-def concave_radii(c: Contour) -> tuple[float, int]:
-    """Smallest radius of the concave parts (body on the left, so right turns) and where."""
+def curvature(c: Contour) -> np.ndarray:
+    """Signed curvature [1/mm] at each point of a contour (positive where it turns left, towards
+    the body of a ccw contour), from the circle through each point and its neighbours."""
     P = c.points
     a, b, d = np.roll(P, 1, axis=0), P, np.roll(P, -1, axis=0)
     cross = (b[:, 0] - a[:, 0]) * (d[:, 1] - a[:, 1]) - (b[:, 1] - a[:, 1]) * (d[:, 0] - a[:, 0])
     den = np.linalg.norm(b - a, axis=1) * np.linalg.norm(d - b, axis=1) * np.linalg.norm(d - a, axis=1)
-    kappa = 2 * cross / np.maximum(den, 1e-300)
-    concave = kappa < 0
+    return 2 * cross / np.maximum(den, 1e-300)
+
+
+def concave_radii(c: Contour, tool: str = "out") -> tuple[float, int]:
+    """Smallest radius of the parts of the contour that bend round a cutter on its `tool` side
+    ("out": the right of the ccw contour, a disc cam; "in": its left, a pocket; "both"), and where."""
+    kappa = curvature(c)
+    concave = {"out": kappa < 0, "in": kappa > 0, "both": kappa != 0}[tool]
     concave[c.corners] = False
     if not np.any(concave):
         return math.inf, -1
-    i = int(np.argmin(np.where(concave, kappa, 0)))
+    i = int(np.argmax(np.where(concave, np.abs(kappa), 0)))
     return 1.0 / abs(kappa[i]), i
 
 
-def offset_contour(c: Contour, radius: float) -> Contour:
-    """The tool-centre curve of a cutter of `radius` running outside the contour; convex corners
-    get an arc of the cutter radius about the corner."""
-    P, T = c.points, c.tangents
-    normal_out = np.stack([T[:, 1], -T[:, 0]], -1)  # right of a ccw contour
+def reversed_contour(c: Contour) -> Contour:
+    """The same points run clockwise (not normalised): its right is the ccw contour's left."""
+    n = len(c.points)
+    idx = (n - 1 - np.arange(n)) % n
+    return Contour(c.points[idx], -c.tangents[idx], sorted(int((n - 1 - i) % n) for i in c.corners))
+
+
+def offset_contour(c: Contour, radius: float, tool: str = "out") -> Contour:
+    """The tool-centre curve of a cutter of `radius` running outside the contour ("out") or
+    inside it ("in"); convex corners (seen from the cutter) get an arc of the cutter radius about
+    the corner."""
+    src = c if tool == "out" else reversed_contour(c)
+    P, T = src.points, src.tangents
+    normal_out = np.stack([T[:, 1], -T[:, 0]], -1)  # right of the direction of travel
     pts = []
     n = len(P)
-    corners = set(c.corners)
+    corners = set(src.corners)
     for i in range(n):
         if i in corners:
             tin = P[i] - P[i - 1]
@@ -123,16 +141,81 @@ def offset_contour(c: Contour, radius: float) -> Contour:
     return Contour.from_points(np.array(pts))
 
 
+def offset_exact(exact, distance: float):
+    """A ccw contour of lines and arcs offset by `distance` to its right (outwards; negative:
+    inwards), or None where an arc would vanish or the joints are not tangent."""
+    out = []
+    for e in exact:
+        if isinstance(e, Line):
+            d = np.asarray(e.end) - np.asarray(e.start)
+            n = np.array([d[1], -d[0]]) / np.hypot(*d)
+            out.append(Line(tuple(np.asarray(e.start) + distance * n), tuple(np.asarray(e.end) + distance * n)))
+        else:
+            c = np.asarray(e.center)
+            r = e.radius + (distance if e.ccw else -distance)
+            if r <= 0:
+                return None
+            s = c + (np.asarray(e.start) - c) * r / e.radius
+            t = c + (np.asarray(e.end) - c) * r / e.radius
+            out.append(Arc(tuple(s), tuple(t), e.center, e.ccw))
+    for a, b in zip(out, out[1:] + out[:1]):
+        if math.dist(a.end, b.start) > 1e-6:
+            return None  # not tangent-continuous: fall back to the sampled offset
+    return out
+
+
+def offset_both(c: Contour, distance: float, tool: str) -> Contour:
+    """`offset_contour`, carrying the exact lines and arcs along where the contour has them."""
+    out = offset_contour(c, distance, tool) if distance > 0 else Contour(c.points, c.tangents, list(c.corners))
+    if c.exact is not None:
+        out.exact = offset_exact(c.exact, distance if tool == "out" else -distance)
+    return out
+
+
+@dataclass
+class Wall:
+    """One closed wall of the part and how one pass cuts it.
+
+    The programmed path (`elements`, in the order of travel, starting and ending at `start`) is
+    the contour itself under cutter compensation, or the tool-centre curve without it. The leads
+    run from `entry` (where the tool plunges, compensation off) onto `start`, and from `start`
+    to `exit`; compensation comes on with the first lead-in element and goes off with the last
+    lead-out element, both straight."""
+
+    name: str
+    elements: list
+    lead_in: list
+    lead_out: list
+    side: str | None  # "left" (G41), "right" (G42), or None: the path is the tool centre
+    register: int | None  # the offset register (D) of the pass
+    offset_mm: float  # what the control offsets the path by (the register's value)
+    tool_centre_true: np.ndarray  # the true tool-centre curve (closed, ccw)
+    wall_true: np.ndarray  # the true wall it cuts (closed, ccw)
+    path_true: np.ndarray  # the true curve the programmed path follows (closed, ccw)
+
+    @property
+    def start(self):
+        return self.elements[0].start
+
+    @property
+    def entry(self):
+        return self.lead_in[0].start
+
+    @property
+    def exit(self):
+        return self.lead_out[-1].end
+
+
 @dataclass
 class PlateJob:
     program: Program
-    path: list  # the fitted XY elements of one pass (programmed path)
-    tool_centre_true: np.ndarray  # the true tool-centre curve, for verification
-    contour_true: np.ndarray
-    comp: str
+    walls: list[Wall]
+    cut: str
     cutter_radius: float
     depths: list[float]
     feed_mm_min: float
+    registers: dict  # offset register -> value [mm] to set on the control
+    material: "Material"  # where the part's material is, for the gouge check
 
 
 def _fit(c: Contour, fit: str, tolerance: float):
@@ -186,46 +269,156 @@ def _rotate(c: Contour, k: int) -> Contour:
     return Contour(P, T, sorted((i - k) % n for i in c.corners), c.exact)
 
 
-def refuse_tight_concave_arcs(elements, cutter_radius: float, fit: str):
-    """The fitted path must stay millable under cutter compensation: no concave (clockwise, on a
-    ccw contour) arc as tight as the cutter."""
+def refuse_tight_concave_arcs(elements, offset: float, fit: str, side: str = "right"):
+    """The fitted path must stay millable under cutter compensation: no arc that bends round the
+    cutter (on `side` of the path as it runs) with a radius as small as the offset."""
     for e in elements:
-        if isinstance(e, Arc) and not e.ccw and e.radius <= cutter_radius:
+        if isinstance(e, Arc) and e.ccw == (side == "left") and e.radius <= offset:
             raise CheckFailed(
                 f"the {fit} fit made a concave arc of radius {e.radius:.3f} mm at "
                 f"({e.start[0]:.3f}, {e.start[1]:.3f}), "
-                f"tighter than the cutter radius {cutter_radius:g} mm; use fit: biarc (it keeps the curve's own tangents) "
+                f"tighter than the offset {offset:g} mm; use fit: biarc (it keeps the curve's own tangents) "
                 f"or compensation: none"
             )
+
+
+#: Lead sizes tried, largest first: the lead arc's radius is the offset plus 2 mm times the
+#: factor, and the entry line the offset plus (offset + 2 mm) times it.
+LEAD_SCALES = (1.0, 0.5, 0.25, 0.1)
+
+
+def _walls_to_cut(contour: Contour, m, R: float):
+    """(name, wall, tool side of the ccw reference contour, offset of the tool centre from the
+    reference) of each wall of the cut, and the gouge check of the reference contour."""
+    if m.cut == "groove":
+        half = m.groove_width_mm / 2.0
+        tight, at = concave_radii(contour, "both")
+        if tight <= half:
+            x, y = contour.points[at]
+            raise BadInput(
+                f"machining.groove_width_mm: the groove's centre line turns with a radius of {tight:.3f} mm at "
+                f"({x:.3f}, {y:.3f}), less than half the width {half:g} mm, so a wall would cross itself; "
+                f"use a groove narrower than {2 * tight:.3f} mm"
+            )
+        a = half - R
+        if a < -1e-9:
+            raise BadInput(
+                f"machining.cutter_diameter_mm: {m.cutter_diameter_mm:g} mm is wider than the groove "
+                f"({m.groove_width_mm:g} mm); use a cutter of at most the groove width"
+            )
+        if a <= 1e-9:  # the cutter is the groove's width: one pass along the centre line
+            return [("groove", contour, "in", 0.0)]
+        return [("inner wall", offset_both(contour, half, "in"), "in", a),
+                ("outer wall", offset_both(contour, half, "out"), "out", a)]
+    tool = "out" if m.cut == "outside" else "in"
+    concave, at = concave_radii(contour, tool)
+    if concave < R:
+        x, y = contour.points[at]
+        raise CheckFailed(
+            f"gouge: the contour bends round the cutter with a radius of {concave:.3f} mm at ({x:.3f}, {y:.3f}), "
+            f"below the cutter radius {R:g} mm; use a cutter of diameter < {2 * concave:.3f} mm"
+        )
+    return [("contour", contour, tool, R)]
+
+
+@dataclass
+class Material:
+    """Where the part's material is [mm]: inside or outside closed walls (polylines), as shapely
+    geometry for the inside test, and the walls themselves for the distance."""
+
+    region: object
+    walls: list
+
+    def clearance(self, points) -> float:
+        """Smallest distance [mm] from tool-centre points to the material (0 inside it)."""
+        import shapely
+
+        P = np.asarray(points, float)
+        if not self.walls or len(P) == 0:
+            return math.inf
+        if shapely.contains_xy(self.region, P[:, 0], P[:, 1]).any():
+            return 0.0
+        return float(min(distance_to_polyline(P, w).min() for w in self.walls))
+
+
+def _material(cut: str, walls) -> Material:
+    """The part's material: the body of a disc cam, everything about a pocket, or everything but
+    the groove; a groove cut in one pass is the cutter's own sweep and is not checked."""
+    import shapely
+
+    polys = {name: shapely.Polygon(w) for name, w in walls}
+    if cut == "outside":
+        region = polys["contour"]
+    elif "groove" in polys:
+        return Material(shapely.Polygon(), [])
+    else:
+        P = np.concatenate([w for _, w in walls])
+        span = float(np.ptp(P, axis=0).max()) + 100.0
+        box = shapely.box(*(P.min(axis=0) - span), *(P.max(axis=0) + span))
+        hole = polys["contour"] if cut == "inside" else polys["outer wall"].difference(polys["inner wall"])
+        region = box.difference(hole)
+    shapely.prepare(region)
+    return Material(region, [w for _, w in walls])
+
+
+def _leads(elements, side: str | None, offset: float, tool_dir: str, arcs: bool, scale: float, groove: bool):
+    """Lead-in and lead-out of a closed path that starts at its first element: for a disc cam or
+    a pocket, a straight entry along the normal on the cutter's side and a tangent quarter arc
+    onto the contour (arcs=False: straight); in a groove, straight lines along the tangent."""
+    p0 = np.asarray(elements[0].start)
+    t0, t1 = start_tangent(elements[0]), end_tangent(elements[-1])
+    left = tool_dir == "left"
+    if groove:
+        L = offset + 2.0 * scale + 0.1
+        q_in, q_out = p0 - L * t0, p0 + L * t1
+        return [Line(tuple(q_in), tuple(p0))], [Line(tuple(p0), tuple(q_out))]
+    r_lead = offset + 2.0 * scale if side else 2.0 * scale + 0.1
+    lead = offset + (offset + 2.0) * scale if side else (offset + 2.0) * scale
+    n_in = np.array([-t0[1], t0[0]]) if left else np.array([t0[1], -t0[0]])
+    n_out = np.array([-t1[1], t1[0]]) if left else np.array([t1[1], -t1[0]])
+    centre = p0 + r_lead * n_in
+    q_in = centre - r_lead * t0
+    centre_out = p0 + r_lead * n_out
+    q_out = centre_out + r_lead * t1
+    if arcs:
+        middle_in = [Arc(tuple(q_in), tuple(p0), tuple(centre), left)]
+        middle_out = [Arc(tuple(p0), tuple(q_out), tuple(centre_out), left)]
+    else:
+        middle_in, middle_out = [Line(tuple(q_in), tuple(p0))], [Line(tuple(p0), tuple(q_out))]
+    return ([Line(tuple(q_in + lead * n_in), tuple(q_in)), *middle_in],
+            [*middle_out, Line(tuple(q_out), tuple(q_out + lead * n_out))])
+
+
+def _room(w_elements, lead_in, lead_out, side, offset, R, material, tolerance) -> bool:
+    """Whether the tool centre of a whole pass, leads included, keeps the cutter radius (less the
+    tolerance) from the material."""
+    middle = [*lead_in[1:], *w_elements, *lead_out[:-1]]
+    if side:
+        tool = compensated_path(lead_in[0].start, middle, lead_out[-1].end, offset, side)
+    else:
+        tool = [*lead_in, *w_elements, *lead_out]
+    return material.clearance(np.concatenate([e.sample(16) for e in tool])) >= R - tolerance
 
 
 def build_plate_job(name: str, contour: Contour, m, arcs: bool = True, resolution: float = 1e-4) -> PlateJob:
     """The program for milling `contour` (mm) with the machining section `m`; `arcs=False`
     (a control that moves in straight increments only) takes straight leads. `resolution` is the
-    dialect's least increment, which the rounding of the words takes from the tolerance."""
+    dialect's least increment, which the rounding of the words takes from the tolerance.
+
+    `m.cut` says which side the material is on: `outside` (a disc cam, the cutter outside the
+    contour), `inside` (a pocket wall, the cutter inside) or `groove` (the contour is the centre
+    line of a groove of `m.groove_width_mm`; both walls are cut, as in Table 11-3).
+    `m.compensation` chooses climb (g41) or conventional (g42) milling, with M03: outside that
+    runs clockwise, inside counter-clockwise; a groove runs clockwise for g41, which climbs its
+    inner wall (and so mills the outer wall conventionally), as 11.2 example 1 does. Without
+    compensation (`none`) the tool-centre curves are programmed, climbing.
+    """
     R = m.cutter_diameter_mm / 2.0
-    concave, at = concave_radii(contour)
-    if concave < R:
-        x, y = contour.points[at]
-        raise CheckFailed(
-            f"gouge: the contour's concave radius {concave:.3f} mm at ({x:.3f}, {y:.3f}) is below the cutter radius "
-            f"{R:g} mm; use a cutter of diameter < {2 * concave:.3f} mm"
-        )
     depth = m.depth_mm if m.depth_mm is not None else 1.0
     passes = m.depth_passes_mm or [depth]
     if m.depth_mm is not None and abs(sum(passes) - m.depth_mm) > 1e-9:
         raise BadInput(f"machining.depth_passes_mm: the passes add up to {sum(passes):g}, not depth_mm {m.depth_mm:g}")
     depths = list(-np.cumsum(passes))
-
-    if contour.exact is None:
-        contour = _rotate(contour, _start_index(contour))
-    if m.compensation == "none":
-        target = offset_contour(contour, R)
-        target.exact = _offset_exact(contour.exact, R) if contour.exact is not None else None
-        if target.exact is None:
-            target = _rotate(target, _start_index(target))
-    else:
-        target = contour
     # keep a margin for the rounding of the words (half a diagonal increment) and the control's offset
     fit_tol = min(m.tolerance_mm * FIT_SHARE, m.tolerance_mm - 0.75 * resolution)
     if fit_tol <= 0.1 * m.tolerance_mm:
@@ -233,55 +426,84 @@ def build_plate_job(name: str, contour: Contour, m, arcs: bool = True, resolutio
             f"machining.tolerance_mm: {m.tolerance_mm:g} mm leaves no room for the fit at words of {resolution:g} mm; "
             f"allow at least {2 * resolution:g} mm"
         )
-    elements = _fit(target, m.fit, fit_tol)
-    if m.compensation != "none":
-        refuse_tight_concave_arcs(elements, R, m.fit)
-    # climb milling outside the part: clockwise with the tool on the left (G41); G42 runs ccw
-    ccw = m.compensation == "g42"
-    if not ccw:
-        elements = [reversed_element(e) for e in reversed(elements)]
-    p0 = np.asarray(elements[0].start)
-    t0 = start_tangent(elements[0])
-    n_out = np.array([t0[1], -t0[0]]) if ccw else np.array([-t0[1], t0[0]])
-    # tangent lead arcs (radius r_lead) outside the part, reached by straight lines longer than
-    # the cutter radius: the control then offsets a smooth path and cuts the whole contour
-    r_lead = R + 2.0
-    lead = 2.0 * R + 2.0
-    centre = p0 + r_lead * n_out
-    q_in = centre - r_lead * t0
-    lead_in = q_in + lead * n_out
-    r0 = p0 - centre  # at p0 the lead arc runs along t0
-    arc_in = Arc(tuple(q_in), tuple(p0), tuple(centre), bool(r0[0] * t0[1] - r0[1] * t0[0] > 0))
-    # the lead-out leaves along the last element's end tangent (a chord path need not close smoothly)
-    t1 = end_tangent(elements[-1])
-    n1 = np.array([t1[1], -t1[0]]) if ccw else np.array([-t1[1], t1[0]])
-    centre_out = p0 + r_lead * n1
-    q_out = centre_out + r_lead * t1
-    lead_out = q_out + lead * n1
-    arc_out = Arc(tuple(p0), tuple(q_out), tuple(centre_out), arc_in.ccw)
-    leads = (arc_in, arc_out) if arcs else (Line(tuple(q_in), tuple(p0)), Line(tuple(p0), tuple(q_out)))
+
+    if contour.exact is None:
+        contour = _rotate(contour, _start_index(contour))
+    targets = _walls_to_cut(contour, m, R)
+    groove = m.cut == "groove"
+    material = _material(m.cut, [(n, w.points) for n, w, _, _ in targets])
+    # the direction of travel about the ccw reference: climb milling with M03 keeps the material
+    # on the cutter's right (outside: clockwise; a pocket: counter-clockwise; a groove's inner wall:
+    # clockwise)
+    climb = m.compensation != "g42"
+    clockwise = climb if m.cut in ("outside", "groove") else not climb
+
+    def directed(elements):
+        return [reversed_element(e) for e in reversed(elements)] if clockwise else list(elements)
+
+    def side_of(tool):  # "in" is the left of a ccw contour
+        return ("left" if tool == "in" else "right") if not clockwise else ("right" if tool == "in" else "left")
+
+    shared = None
+    if m.compensation != "none" and any(off > 0 for *_, off in targets):
+        shared = directed(_fit(contour, m.fit, fit_tol))  # one programmed path for every wall
+    walls, registers = [], {}
+    for k, (wall_name, wall, tool, off) in enumerate(targets):
+        tool_true = offset_both(contour, off, tool) if off > 0 else contour
+        if shared is not None:
+            elements, side, register = shared, side_of(tool), k + 1
+            refuse_tight_concave_arcs(elements, off, m.fit, side)
+            registers[register] = off
+        else:
+            target = tool_true if tool_true.exact is not None else _rotate(tool_true, _start_index(tool_true))
+            elements, side, register = directed(_fit(target, m.fit, fit_tol)), None, None
+        tool_side = side or side_of(tool)
+        for scale in LEAD_SCALES:
+            lead_in, lead_out = _leads(elements, side, off if side else 0.0, tool_side, arcs, scale, groove)
+            if _room(elements, lead_in, lead_out, side, off, R, material, m.tolerance_mm):
+                break
+        else:
+            raise CheckFailed(
+                f"no room for the lead-in of the {wall_name}: even the smallest lead would cut into the material "
+                f"near ({elements[0].start[0]:.3f}, {elements[0].start[1]:.3f}); use a smaller cutter"
+            )
+        walls.append(Wall(wall_name, elements, lead_in, lead_out, side, register, off if side else 0.0,
+                          tool_true.points, wall.points, contour.points if side else tool_true.points))
 
     prog = Program(m.program_number, name)
+    sub = None
+    if shared is not None and len(walls) > 1:
+        if m.program_number + 1 > 9999:
+            raise BadInput("machining.program_number: the groove's contour goes into subprogram number + 1; "
+                           "use a number below 9999")
+        sub = Program(m.program_number + 1, "contour", blocks=[_block(e) for e in shared])
+        prog.subprograms.append(sub)
     b = prog.blocks
-    b.append(Comment(f"camtool plate cam, cutter D{m.cutter_diameter_mm:g}, tolerance {m.tolerance_mm:g} mm"))
+    b.append(Comment(f"camtool {m.cut} cut, cutter D{m.cutter_diameter_mm:g}, tolerance {m.tolerance_mm:g} mm"))
+    for r, v in registers.items():
+        b.append(Comment(f"set offset D{r} = {v:.4f} mm for the {walls[r - 1].name}"))
     b.append(Spindle(m.spindle_rpm))
     b.append(Coolant(True))
-    takeup = _takeup(m, q_in - lead_in)
+    first = walls[0]
+    takeup = _takeup(m, np.subtract(first.lead_in[0].end, first.entry))
     b.append(Rapid(z=CLEARANCE_Z_MM))
-    b.extend(_approach(lead_in, takeup, m.feed_mm_min))
-    side = {"g41": "left", "g42": "right"}.get(m.compensation)
+    b.extend(_approach(first.entry, takeup, m.feed_mm_min))
     for z in depths:
         b.append(Feed(z=float(z), feed=m.feed_mm_min / 2))
-        if side:
-            b.append(CompOn(side, 1))
-        b.append(Feed(float(q_in[0]), float(q_in[1]), feed=m.feed_mm_min))
-        for e in [leads[0], *elements, leads[1]]:
-            b.append(_block(e))
-        if side:
-            b.append(CompOff())
-        b.append(Feed(float(lead_out[0]), float(lead_out[1])))
+        for k, w in enumerate(walls):
+            if k:
+                b.append(Feed(float(w.entry[0]), float(w.entry[1]), feed=m.feed_mm_min))
+            if w.side:
+                b.append(CompOn(w.side, w.register))
+            b.append(Feed(float(w.lead_in[0].end[0]), float(w.lead_in[0].end[1]), feed=m.feed_mm_min))
+            b.extend(_block(e) for e in w.lead_in[1:])
+            b.extend([CallSub(sub.number)] if sub is not None else (_block(e) for e in w.elements))
+            b.extend(_block(e) for e in w.lead_out[:-1])
+            if w.side:
+                b.append(CompOff())
+            b.append(Feed(float(w.exit[0]), float(w.exit[1])))
         b.append(Rapid(z=CLEARANCE_Z_MM))
-        b.append(Rapid(float(lead_in[0]), float(lead_in[1])))
+        b.append(Rapid(float(first.entry[0]), float(first.entry[1])))
     if takeup is not None:
         # back to the origin, taking up the backlash the same way (11.1.7 item 1)
         b.append(Comment("backlash take-up, return to the origin"))
@@ -292,8 +514,7 @@ def build_plate_job(name: str, contour: Contour, m, arcs: bool = True, resolutio
         # an incremental control ends where it started: every axis back to zero (11.1.7 item 1)
         b.append(Rapid(z=0.0))
     b.append(Coolant(False))
-    true_tool = offset_contour(contour, R).points
-    return PlateJob(prog, elements, true_tool, contour.points, m.compensation, R, depths, m.feed_mm_min)
+    return PlateJob(prog, walls, m.cut, R, depths, m.feed_mm_min, registers, material)
 
 
 def _block(e):
@@ -322,25 +543,3 @@ def _approach(point, takeup, feed):
     over = point + takeup
     return [Comment("backlash take-up"), Rapid(float(over[0]), float(over[1])),
             Feed(float(point[0]), float(point[1]), feed=feed)]
-
-
-def _offset_exact(exact, R):
-    """Offset a ccw contour of lines and arcs outwards by R (tangent-continuous joints only)."""
-    out = []
-    for e in exact:
-        if isinstance(e, Line):
-            d = np.asarray(e.end) - np.asarray(e.start)
-            n = np.array([d[1], -d[0]]) / np.hypot(*d)
-            out.append(Line(tuple(np.asarray(e.start) + R * n), tuple(np.asarray(e.end) + R * n)))
-        else:
-            c = np.asarray(e.center)
-            r = e.radius + (R if e.ccw else -R)
-            if r <= 0:
-                return None
-            s = c + (np.asarray(e.start) - c) * r / e.radius
-            t = c + (np.asarray(e.end) - c) * r / e.radius
-            out.append(Arc(tuple(s), tuple(t), e.center, e.ccw))
-    for a, b in zip(out, out[1:] + out[:1]):
-        if math.dist(a.end, b.start) > 1e-6:
-            return None  # not tangent-continuous: fall back to the sampled offset
-    return out

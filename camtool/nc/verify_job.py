@@ -2,41 +2,103 @@
 
 from __future__ import annotations
 
+import math
 import shutil
 
-from ..fitting.path import Arc, Line, offset_path, path_length
-from ..verify.backplot import deviation, distance_to_polyline, elements, parse, parse_bk211, rs274_positions, run_rs274
+from ..fitting.path import Arc, Line, compensated_path, distance_to_polyline, offset_path, path_length, sample_path
+from ..verify.backplot import deviation, elements, parse, parse_bk211, rs274_positions, run_rs274
 
 
-def contour_moves(moves, z):
-    """Feed moves at depth z, less the entry line and lead-in arc (first two) and the lead-out
-    arc and exit line (last two)."""
-    at_depth = [m for m in moves if m.kind != "rapid" and abs(m.start[2] - z) < 1e-6 and abs(m.end[2] - z) < 1e-6]
-    return at_depth[2:-2]
+#: A programmed point is the job's point when it lies within this many least increments
+#: (diagonally) of it: the words round each coordinate by half an increment.
+SAME_POINT_INCREMENTS = 2.0
+#: A move of rs274's tool path belongs to a wall when every one of its samples lies within this
+#: many tolerances, plus one least increment, of the wall's true tool-centre curve. A move farther
+#: off is no part of the wall, and the two-sided deviation then shows the stretch it leaves.
+ON_CURVE_TOLERANCES = 2.0
+ON_CURVE_SAMPLES = 5
+#: The step [mm] of the positions in rs274's canonical output (four decimals).
+RS274_DIGITS = 1e-4
+#: Spacing [mm] of the tool-centre samples whose distance to the walls is measured (the gouge and
+#: the wall distance). Along a line or an arc of radius rho the distance to a wall varies
+#: smoothly, so a minimum between two samples is missed by about s^2/(8 rho): 0.3 um at rho = 1 mm.
+CLEARANCE_STEP_MM = 0.05
 
 
-def _on_curve(moves, curve, radius):
-    """The interpreter's tool-centre moves that run along the curve: both ends on it, and not
-    the corner arcs the control adds where the lead-in and lead-out meet the contour."""
-    keep = []
-    for e in moves:
-        d = distance_to_polyline(e.sample(5), curve)
-        if d.max() <= 0.05:
-            keep.append(e)
-    return keep
+def _at_depth(moves, z):
+    """The feed moves at depth z (both ends there)."""
+    return [m for m in moves if m.kind != "rapid" and abs(m.start[2] - z) < 1e-6 and abs(m.end[2] - z) < 1e-6]
+
+
+def _wall_moves(moves, start, cursor: int, near: float):
+    """The contour moves of one pass, found from `cursor` on: from the move after the first one
+    that ends at `start` (the lead-in's last) to the next one that ends there (the contour's
+    last, a closed contour passing its start only at its ends); and the index after them."""
+    ends = [k for k in range(cursor, len(moves)) if math.dist(moves[k].end[:2], start) <= near]
+    if len(ends) < 2:
+        return [], len(moves)
+    return moves[ends[0] + 1 : ends[1] + 1], ends[1] + 1
+
+
+def _tool_path(moves, registers):
+    """The tool-centre path of consecutive moves as the control makes it: each compensated run
+    offset by its register, entered from and left to the uncompensated points
+    (`compensated_path`); the G40 move that ends a run leaves it."""
+    out, k = [], 0
+    while k < len(moves):
+        m = moves[k]
+        if m.comp == "off":
+            out.extend(elements([m]))
+            k += 1
+            continue
+        j = k
+        while j + 1 < len(moves) and moves[j + 1].comp == m.comp and moves[j + 1].register == m.register:
+            j += 1
+        run = moves[k : j + 2]
+        middle = elements(run[1:-1])
+        if middle:
+            out.extend(compensated_path(run[0].start[:2], middle, run[-1].end[:2], registers.get(m.register, 0.0),
+                                        m.comp))
+        k = j + 2
+    return out
+
+
+def _wall_distances(tool, wall_true) -> tuple[float, float]:
+    """Smallest and largest distance [mm] from a tool-centre path to the wall it cuts."""
+    d = distance_to_polyline(sample_path(tool, CLEARANCE_STEP_MM), wall_true)
+    return float(d.min()), float(d.max())
 
 
 def verify_plate(text, job, integer_unit, tolerance, dialect: str = "fanuc", unit: float = 0.01):
-    """Measurements of the program against the true contour (and tool-centre curve)."""
+    """Measurements of the program against the true walls: for each wall, the two-sided deviation
+    of the tool centre from the true tool-centre curve and its distance to the wall (read back by
+    camtool's parser and, for FANUC decimal words, by rs274), and the gouge: how far the cutter
+    reaches into the material anywhere at the final depth, leads included."""
     bp = parse_bk211(text, unit) if dialect == "bk211" else parse(text, integer_unit)
     z = job.depths[-1]
-    contour = elements(contour_moves(bp.moves, z))
+    moves = _at_depth(bp.moves, z)
+    near = SAME_POINT_INCREMENTS * unit * math.sqrt(2.0) + 1e-9
     step = max(tolerance / 4, 1e-4)
-    # the tool centre: the programmed path itself, or (G41/G42) that path offset by the cutter radius
-    side = {"g41": "left", "g42": "right"}.get(job.comp)
-    tool = offset_path(contour, job.cutter_radius, side) if side else contour
-    dev = deviation(tool, job.tool_centre_true, step)
-    programmed = deviation(contour, job.contour_true, step) if side else dev
+    R = job.cutter_radius
+    rows, cursor, arcs, lines = [], 0, 0, 0
+    for w in job.walls:
+        mv, cursor = _wall_moves(moves, w.start, cursor, near)
+        path = elements(mv)
+        row = {"wall": w.name, "side": None, "register": None, "offset_mm": 0.0, "max_deviation_mm": math.inf,
+               "programmed_deviation_mm": math.inf, "wall_distance_mm": None}
+        if path:
+            side = mv[0].comp if mv[0].comp != "off" else None
+            offset = job.registers.get(mv[0].register, 0.0) if side else 0.0
+            tool = offset_path(path, offset, side) if side and offset > 0 else path
+            row.update(side=side, register=mv[0].register if side else None, offset_mm=offset,
+                       max_deviation_mm=deviation(tool, w.tool_centre_true, step),
+                       wall_distance_mm=_wall_distances(tool, w.wall_true))
+            row["programmed_deviation_mm"] = deviation(path, w.path_true, step)
+            arcs += sum(isinstance(e, Arc) for e in path)
+            lines += sum(isinstance(e, Line) for e in path)
+        rows.append(row)
+    tool_all = _tool_path(moves, job.registers)
+    clearance = job.material.clearance(sample_path(tool_all, CLEARANCE_STEP_MM)) if tool_all else math.inf
     feed_moves = [m for m in bp.moves if m.kind != "rapid"]
     length = 0.0
     time_s = 0.0
@@ -46,23 +108,80 @@ def verify_plate(text, job, integer_unit, tolerance, dialect: str = "fanuc", uni
         length += L
         time_s += 60.0 * L / (m.feed or job.feed_mm_min)
     report = {
-        "max_deviation_mm": dev,
-        "programmed_deviation_mm": programmed,
-        "arcs": sum(isinstance(e, Arc) for e in contour),
-        "lines": sum(isinstance(e, Line) for e in contour),
+        "cut": job.cut,
+        "max_deviation_mm": max(r["max_deviation_mm"] for r in rows),
+        "programmed_deviation_mm": max(r["programmed_deviation_mm"] for r in rows),
+        "gouge_mm": max(0.0, R - clearance),
+        "walls": rows,
+        "registers": {f"D{k}": v for k, v in job.registers.items()},
+        "arcs": arcs,
+        "lines": lines,
         "path_length_mm": length,
         "machining_time_s": time_s,
         "rs274": None,
     }
-    if shutil.which("rs274") and not integer_unit and dialect != "bk211":  # LinuxCNC reads ISO decimal words
-        ok, msg, canon = run_rs274(text, 2 * job.cutter_radius)
-        entry = {"accepted": ok, "message": msg}
-        if ok:
-            tool = _on_curve(elements([m for m in canon if m.kind != "rapid" and abs(m.start[2] - z) < 1e-6
-                                       and abs(m.end[2] - z) < 1e-6]), job.tool_centre_true, job.cutter_radius)
-            entry["tool_centre_deviation_mm"] = deviation(tool, job.tool_centre_true, step=max(tolerance / 4, 1e-4))
-        report["rs274"] = entry
+    skipped = rs274_skip_reason(dialect, bool(integer_unit))
+    report["rs274"] = {"skipped": skipped} if skipped else _rs274_report(text, job, z, tolerance, unit, step)
     return report
+
+
+def plate_failures(report: dict, tolerance: float) -> list[str]:
+    """What fails in a `verify_plate` report: a wall whose tool centre leaves the tolerance, a
+    gouge beyond it, or a program rs274 rejects; for camtool's reading and for rs274's alike."""
+    out = []
+    rs = report["rs274"]
+    readings = [("", report["walls"], "max_deviation_mm", report["gouge_mm"])]
+    if rs.get("accepted") is False:
+        out.append(f"rs274 rejects the program: {rs['message']}")
+    elif rs.get("accepted"):
+        readings.append(("rs274's reading: ", rs["walls"], "tool_centre_deviation_mm", rs["gouge_mm"]))
+    for who, walls, key, gouge in readings:
+        for w in walls:
+            if w[key] > tolerance:
+                out.append(f"{who}{w['wall']}: the tool centre deviates {w[key]:.4f} mm from its true curve, more "
+                           f"than the tolerance {tolerance:g} mm")
+        if gouge > tolerance:
+            out.append(f"{who}gouge: the cutter reaches {gouge:.4f} mm into the material (leads included)")
+    return out
+
+
+def rs274_skip_reason(dialect: str, integer_words: bool) -> str | None:
+    """Why LinuxCNC's rs274 cannot read a program, or None when it can."""
+    if dialect == "bk211":
+        return "rs274 reads ISO words; BK211 programs are not ISO"
+    if integer_words:
+        return "rs274 reads decimal words; to it X149997 would be 149997 mm"
+    if not shutil.which("rs274"):
+        return "rs274 is not installed (Debian package linuxcnc-uspace)"
+    return None
+
+
+def _rs274_report(text, job, z, tolerance, unit, step) -> dict:
+    """LinuxCNC's reading: accepted or not, and its compensated tool path against each wall."""
+    R = job.cutter_radius
+    tools = {k: 2.0 * v for k, v in job.registers.items()} or {1: 2.0 * R}
+    ok, msg, canon = run_rs274(text, tools)
+    entry = {"accepted": ok, "message": msg}
+    if not ok:
+        return entry
+    canon_moves = _at_depth(canon, z)
+    tool_moves = elements(canon_moves)
+    near = ON_CURVE_TOLERANCES * tolerance + unit
+    walls, worst, cursor = [], 0.0, 0
+    for w in job.walls:
+        if w.side is None:  # a tool-centre program: rs274 moves as programmed, so its moves are found by their ends
+            mv, cursor = _wall_moves(canon_moves, w.start, cursor, SAME_POINT_INCREMENTS * RS274_DIGITS + unit)
+            on = elements(mv)
+        else:  # the control's offset path: the moves that follow the wall's true tool-centre curve
+            on = [e for e in tool_moves
+                  if distance_to_polyline(e.sample(ON_CURVE_SAMPLES), w.tool_centre_true).max() <= near]
+        dev = deviation(on, w.tool_centre_true, step) if on else math.inf
+        walls.append({"wall": w.name, "tool_centre_deviation_mm": dev,
+                      "wall_distance_mm": _wall_distances(on, w.wall_true) if on else None})
+        worst = max(worst, dev)
+    clearance = job.material.clearance(sample_path(tool_moves, CLEARANCE_STEP_MM)) if tool_moves else math.inf
+    entry.update(tool_centre_deviation_mm=worst, gouge_mm=max(0.0, R - clearance), walls=walls)
+    return entry
 
 
 def program_increments(text: str, dialect: str, units) -> list[dict]:
@@ -117,7 +236,10 @@ def verify_barrel(text, job, dialect: str, units, tool_diameter_mm: float, integ
         "table_pulses_total": cam[-1]["table_pulses"] - cam[0]["table_pulses"],
         "rs274": None,
     }
-    if dialect != "bk211" and not integer_words and shutil.which("rs274"):
+    skipped = rs274_skip_reason(dialect, integer_words)
+    if skipped:
+        report["rs274"] = {"skipped": skipped}
+    else:
         # LinuxCNC's own reading (of decimal words) of the program: the cut through every node, and home again
         ok, message, ends = rs274_positions(text, tool_diameter_mm)
         at_depth = [(round(e[0] / units[0]), round(e[3] / units[1])) for e in ends if e[2] < 0]

@@ -389,7 +389,13 @@ class Machining(Section):
     tolerance_mm: Positive = 0.01
     fit: Literal["arc_spline", "biarc", "lines"] = "arc_spline"
     cutter_diameter_mm: Positive
-    compensation: Literal["g41", "g42", "none"] = "g41"
+    compensation: Literal["g41", "g42", "none"] = Field(
+        "g41", description="g41: climb milling, g42: conventional (with M03), none: program the tool-centre path"
+    )
+    cut: Literal["outside", "inside", "groove"] = Field(
+        "outside", description="outside: a disc cam; inside: a pocket wall; groove: the contour is a groove's centre line"
+    )
+    groove_width_mm: Positive | None = Field(None, description="width of the groove, with cut: groove")
     feed_mm_min: Positive = 200.0
     spindle_rpm: Positive = 1200.0
     depth_mm: Positive | None = None
@@ -406,6 +412,17 @@ class Machining(Section):
         if v is not None and not v:
             raise ValueError("depth_passes_mm must list at least one pass")
         return v
+
+    @model_validator(mode="after")
+    def _cut_and_fit(self):
+        if (self.cut == "groove") != (self.groove_width_mm is not None):
+            raise ValueError("give groove_width_mm with cut: groove, and only then")
+        if self.fit == "lines" and self.compensation != "none":
+            raise ValueError(
+                f"fit: lines with compensation: {self.compensation} cannot hold the tolerance (the control's offset of "
+                "a chord polygon bulges at every vertex); use fit: arc_spline or biarc, or compensation: none"
+            )
+        return self
 
 
 # life ---------------------------------------------------------------------------------------

@@ -1,8 +1,9 @@
 """Reading NC programs back: our own parser, LinuxCNC's rs274 interpreter, and the deviation of
 the tool-centre path from the true profile offset by the cutter radius.
 
-The parser handles what camtool writes (G00/G01/G02/G03 with I/J or R, G17, G40/G41/G42,
-decimal or integer words); it is written from the ISO conventions, not from the writer.
+The parser handles what camtool writes (G00/G01/G02/G03 with I/J or R, G17, G40/G41/G42 with D,
+M98/M99 subprograms, decimal or integer words); it is written from the ISO conventions, not from
+the writer.
 """
 
 from __future__ import annotations
@@ -17,7 +18,7 @@ from pathlib import Path
 
 import numpy as np
 
-from ..fitting.path import Arc, Line
+from ..fitting.path import Arc, Line, distance_to_polyline
 
 _WORD = re.compile(r"([A-Z])([-+]?\d*\.?\d*)")
 
@@ -31,6 +32,7 @@ class Move:
     ccw: bool = False
     comp: str = "off"  # off | left | right
     feed: float | None = None
+    register: int | None = None  # the offset register (D) in force
 
 
 @dataclass
@@ -39,49 +41,90 @@ class Backplot:
     words: int = 0
 
 
-def parse(text: str, integer_unit: float | None = None) -> Backplot:
-    """Moves of a program (positions in mm)."""
-    scale = integer_unit if integer_unit else 1.0
-    pos = [0.0, 0.0, 0.0]
-    motion, comp, feed = None, "off", None
-    out = Backplot()
+#: Deepest nesting of subprogram calls the parser follows (FANUC allows four levels).
+MAX_CALL_DEPTH = 4
+
+
+def _programs(text: str) -> tuple[list[str], dict[int, list[str]]]:
+    """The main program's lines and each subprogram's (by its O number), comments removed."""
+    main, subs, current = [], {}, None
     for raw in text.splitlines():
         line = re.sub(r"\(.*?\)", "", raw).strip().upper()
-        if not line or line in ("%",) or line.startswith("O"):
+        if not line or line == "%":
             continue
-        words = _WORD.findall(line.replace(" ", ""))
-        out.words += len(words)
-        vals: dict[str, float] = {}
-        gcodes = []
-        for letter, num in words:
-            if letter == "G":
-                gcodes.append(int(float(num)))
-            elif num not in ("", "+", "-"):
-                v = float(num)
-                vals[letter] = v * scale if (integer_unit and "." not in num and letter in "XYZIJR") else v
-        for g in gcodes:
-            if g in (0, 1, 2, 3):
-                motion = g
-            elif g == 40:
-                comp = "off"
-            elif g == 41:
-                comp = "left"
-            elif g == 42:
-                comp = "right"
-        if "F" in vals:
-            feed = vals["F"]
-        if not any(k in vals for k in "XYZ") or motion is None:
+        m = re.fullmatch(r"O(\d+)", line.replace(" ", ""))
+        if m:
+            current = None if not main and not subs else subs.setdefault(int(m.group(1)), [])
             continue
-        end = [vals.get("X", pos[0]), vals.get("Y", pos[1]), vals.get("Z", pos[2])]
-        if motion in (0, 1):
-            out.moves.append(Move("rapid" if motion == 0 else "line", tuple(pos), tuple(end), comp=comp, feed=feed))
-        else:
-            if "R" in vals:
-                center = _center_from_r(pos, end, vals["R"], motion == 3)
+        (main if current is None else current).append(line)
+    return main, subs
+
+
+def parse(text: str, integer_unit: float | None = None) -> Backplot:
+    """Moves of a program (positions in mm), following M98 P.. (L..) into its subprograms and back
+    at M99. Each move carries the compensation side and the offset register (D) in force."""
+    scale = integer_unit if integer_unit else 1.0
+    main, subs = _programs(text)
+    st = {"pos": [0.0, 0.0, 0.0], "motion": None, "comp": "off", "feed": None, "register": None}
+    out = Backplot()
+
+    def run(lines, depth):
+        for line in lines:
+            words = _WORD.findall(line.replace(" ", ""))
+            out.words += len(words)
+            vals: dict[str, float] = {}
+            gcodes, mcodes = [], []
+            for letter, num in words:
+                if letter == "G":
+                    gcodes.append(int(float(num)))
+                elif letter == "M":
+                    mcodes.append(int(float(num)))
+                elif num not in ("", "+", "-"):
+                    v = float(num)
+                    vals[letter] = v * scale if (integer_unit and "." not in num and letter in "XYZIJR") else v
+            for g in gcodes:
+                if g in (0, 1, 2, 3):
+                    st["motion"] = g
+                elif g == 40:
+                    st["comp"] = "off"
+                elif g in (41, 42):
+                    st["comp"] = "left" if g == 41 else "right"
+            if "D" in vals:
+                st["register"] = int(vals["D"])
+            if "F" in vals:
+                st["feed"] = vals["F"]
+            if 98 in mcodes:
+                number = int(vals.get("P", -1))
+                if number not in subs:
+                    raise ValueError(f"M98 calls O{number}, which the program does not hold")
+                if depth >= MAX_CALL_DEPTH:
+                    raise ValueError(f"subprogram calls nest deeper than {MAX_CALL_DEPTH}")
+                for _ in range(max(1, int(vals.get("L", 1)))):
+                    if not run(subs[number], depth + 1):
+                        return False
+                continue
+            if 99 in mcodes:
+                return True
+            if mcodes and set(mcodes) & {2, 30}:
+                return False
+            if not any(k in vals for k in "XYZ") or st["motion"] is None:
+                continue
+            pos = st["pos"]
+            end = [vals.get("X", pos[0]), vals.get("Y", pos[1]), vals.get("Z", pos[2])]
+            motion, comp, feed = st["motion"], st["comp"], st["feed"]
+            if motion in (0, 1):
+                out.moves.append(Move("rapid" if motion == 0 else "line", tuple(pos), tuple(end), comp=comp,
+                                      feed=feed, register=st["register"]))
             else:
-                center = (pos[0] + vals.get("I", 0.0), pos[1] + vals.get("J", 0.0))
-            out.moves.append(Move("arc", tuple(pos), tuple(end), center, motion == 3, comp, feed))
-        pos = end
+                if "R" in vals:
+                    center = _center_from_r(pos, end, vals["R"], motion == 3)
+                else:
+                    center = (pos[0] + vals.get("I", 0.0), pos[1] + vals.get("J", 0.0))
+                out.moves.append(Move("arc", tuple(pos), tuple(end), center, motion == 3, comp, feed, st["register"]))
+            st["pos"] = end
+        return True
+
+    run(main, 0)
     return out
 
 
@@ -137,19 +180,22 @@ def elements(moves, z=None):
     return out
 
 
-def _rs274(text: str, tool_diameter_mm: float, tool_number: int = 1) -> tuple[bool, str, str]:
+def _rs274(text: str, tools) -> tuple[bool, str, str]:
     """LinuxCNC's standalone interpreter on the program: (accepted, message, canonical output).
+    `tools` is the diameter [mm] of tool 1, or {tool number: diameter [mm]}: the offset
+    registers D1, D2 ... of the program, whose radius the control offsets by.
 
     The tool table of the standalone interpreter is in inches. rs274 exits 0 even on errors; a
     program is accepted when the interpreter reaches PROGRAM_END."""
     exe = shutil.which("rs274")
     if exe is None:
         raise FileNotFoundError("rs274")
+    table = tools if isinstance(tools, dict) else {1: tools}
     with tempfile.TemporaryDirectory() as tmp:
         prog = Path(tmp) / "prog.ngc"
         prog.write_text(text)
         tbl = Path(tmp) / "tool.tbl"
-        tbl.write_text(f"T{tool_number} P{tool_number} D{tool_diameter_mm / 25.4:.6f}\n")
+        tbl.write_text("".join(f"T{n} P{n} D{d / 25.4:.6f}\n" for n, d in sorted(table.items())))
         res = subprocess.run([exe, "-t", str(tbl), "-g", str(prog)], capture_output=True, text=True, timeout=120)
     out = res.stdout + res.stderr
     ok = "PROGRAM_END()" in out
@@ -160,9 +206,10 @@ def _rs274(text: str, tool_diameter_mm: float, tool_number: int = 1) -> tuple[bo
     return ok, message, out
 
 
-def run_rs274(text: str, tool_diameter_mm: float, tool_number: int = 1) -> tuple[bool, str, list]:
-    """Run rs274 on the program: (accepted, message, tool-centre moves from the canonical output)."""
-    ok, message, out = _rs274(text, tool_diameter_mm, tool_number)
+def run_rs274(text: str, tools) -> tuple[bool, str, list]:
+    """Run rs274 on the program (`tools` as for `_rs274`): (accepted, message, tool-centre moves
+    from the canonical output)."""
+    ok, message, out = _rs274(text, tools)
     return ok, message, _canon_moves(out)
 
 
@@ -192,29 +239,6 @@ def _canon_moves(out: str) -> list[Move]:
             moves.append(Move("arc", pos, end, (v[2], v[3]), v[4] > 0))
             pos = end
     return moves
-
-
-def distance_to_polyline(q, points, closed: bool = True) -> np.ndarray:
-    """Distance from points q to a densely sampled polyline (closed unless `closed` is false):
-    to the two segments at the nearest vertex."""
-    from scipy.spatial import cKDTree
-
-    P = np.asarray(points, float)
-    q = np.atleast_2d(np.asarray(q, float))
-    m = len(P)
-    _, idx = cKDTree(P).query(q)
-    best = np.full(len(q), np.inf)
-    for a_i in (idx - 1, idx):
-        if closed:
-            a_i, b_i = a_i % m, (a_i + 1) % m
-        else:
-            a_i = np.clip(a_i, 0, m - 2)
-            b_i = a_i + 1
-        a, d = P[a_i], P[b_i] - P[a_i]
-        L2 = np.einsum("ij,ij->i", d, d)
-        s = np.clip(np.einsum("ij,ij->i", q - a, d) / np.where(L2 > 0, L2, 1), 0, 1)
-        best = np.minimum(best, np.linalg.norm(q - (a + s[:, None] * d), axis=1))
-    return best
 
 
 def deviation(path_elements, true_points, step: float, closed: bool = True) -> float:
