@@ -189,7 +189,8 @@ def test_factors_in_documented_ranges(R, nu, T, H, ratio):
 
 # the command ---------------------------------------------------------------------------------
 
-KEYS = {"components", "factors", "hertz_pressure_MPa", "equivalent_load_N", "system_life_h", "limiting_component"}
+KEYS = {"components", "factors", "hertz_pressure_MPa", "system_life_h", "required_life_h", "limiting_component",
+        "failures"}
 
 
 def test_cli_json(runner, cli):
@@ -207,8 +208,9 @@ def test_cli_json(runner, cli):
     assert follower["load_source"].startswith("load history")
     # peak roller load: a4 (J_T + Ja) alpha_max + M_F over l cos(phi), example 1's numbers
     peak = (1.2 * (1.92875 + 0.0134711) * 157.118 + 0.165) / (0.058 * math.cos(math.radians(30)))
-    assert d["equivalent_load_book"]["peak_index_load_N"] == pytest.approx(peak, rel=2e-4)
-    assert d["equivalent_load_N"] < d["equivalent_load_book"]["eq_4_15_N"]
+    assert follower["equivalent_load_book"]["peak_index_load_N"] == pytest.approx(peak, rel=2e-4)
+    assert follower["equivalent_load_N"] < follower["equivalent_load_book"]["eq_4_15_N"]
+    assert d["components"][1]["equivalent_load_book"] is None  # given
     assert d["indexer"]["size"] == "130P" and d["indexer"]["life_h"] > 0
 
 
@@ -293,4 +295,59 @@ def test_pressure_angle_history_from_the_cam(runner, cli, tmp_path):
     M = 1.2 * (1.92875 + 0.0134711) * (math.pi / 3) * k.a / 0.21**2 + 0.165 * np.sign(k.v)
     phi = np.where(M >= 0, np.interp(T, Tg, pos), np.interp(T, Tg, neg))
     Q = np.abs(M) / (0.0455 * np.cos(phi))
-    assert d["equivalent_load_book"]["peak_index_load_N"] == pytest.approx(Q.max(), rel=1e-3)
+    assert d["components"][0]["equivalent_load_book"]["peak_index_load_N"] == pytest.approx(Q.max(), rel=1e-3)
+
+
+def test_system_life_below_required_fails(runner, cli, tmp_path):
+    """A follower rated 2000 N instead of 21000 N: the system life falls to hours against
+    life_h = 16000 h. That fails like any required check (exit 3), naming the limiting part and
+    the rating it needs: with the other lives L_j fixed, 1/L = 1/16000 - sum 1/L_j (Eq 4-6) and
+    C = 2000 (L/L_now)^(3/10) (Eq 4-1)."""
+    spec = tmp_path / "s.yaml"
+    spec.write_text(LIFE_SPEC.read_text().replace("dynamic_rating_N: 21000", "dynamic_rating_N: 2000"))
+    r = runner.invoke(cli, ["life", str(spec), "--json"])
+    assert r.exit_code == 3
+    d = json.loads(r.stdout)
+    assert d["feasible"] is False and d["system_life_h"] < 16000 and d["required_life_h"] == 16000
+    follower, *others = d["components"]
+    assert d["limiting_component"] == follower["name"]
+    need_life = 1 / (1 / 16000 - sum(1 / c["adjusted_life_h"] for c in others))
+    need = 2000 * (need_life / follower["adjusted_life_h"]) ** 0.3
+    (msg,) = d["failures"]
+    assert "cam follower" in msg and f"at least {need:,.0f} N" in msg and "now 2,000 N" in msg
+    text = runner.invoke(cli, ["life", str(spec)])
+    assert text.exit_code == 3 and "below the required 16,000 h" in text.output
+    # with that rating the system just reaches the required life
+    spec.write_text(LIFE_SPEC.read_text().replace("dynamic_rating_N: 21000", f"dynamic_rating_N: {need * 1.0001:.1f}"))
+    d = json.loads(runner.invoke(cli, ["life", str(spec), "--json"]).stdout)
+    assert d["feasible"] is True and d["system_life_h"] == pytest.approx(16000, rel=1e-3)
+
+
+def test_each_component_reports_its_own_load(runner, cli, tmp_path):
+    """Two followers whose loads both come from the load history, one a roller (p = 10/3) and one
+    a ball bearing (p = 3), and a bearing with a given load: each row holds its own equivalent
+    load (Eq 4-12 with its own p) and its own book forms, not the last one computed."""
+    from camtool.life.analysis import life_analysis
+    from camtool.life.load import equivalent_load
+    from camtool.spec import load_spec
+
+    text = LIFE_SPEC.read_text().replace(
+        "    - {name: cam follower, kind: roller, dynamic_rating_N: 21000, speed_rpm: 300}\n",
+        "    - {name: cam follower, kind: roller, dynamic_rating_N: 21000, speed_rpm: 300}\n"
+        "    - {name: ball follower, kind: ball, dynamic_rating_N: 21000, speed_rpm: 300}\n",
+    )
+    spec = tmp_path / "s.yaml"
+    spec.write_text(text)
+    d = json.loads(runner.invoke(cli, ["life", str(spec), "--json"]).stdout)
+    roller, ball, given = d["components"][:3]
+    s = load_spec(spec)
+    from camtool.life.analysis import _history
+    from camtool.sizing.selection import size_indexer
+
+    history = _history(s, size_indexer(s), 1.2)
+    assert roller["equivalent_load_N"] == pytest.approx(equivalent_load(history, 10 / 3), rel=1e-12)
+    assert ball["equivalent_load_N"] == pytest.approx(equivalent_load(history, 3.0), rel=1e-12)
+    assert roller["equivalent_load_N"] != pytest.approx(ball["equivalent_load_N"], rel=1e-6)
+    assert roller["equivalent_load_book"]["eq_4_13_N"] != pytest.approx(ball["equivalent_load_book"]["eq_4_13_N"], rel=1e-6)
+    assert given["equivalent_load_N"] == 4000 and given["equivalent_load_book"] is None
+    assert life_analysis(s).components[0].equivalent_load_N == pytest.approx(roller["equivalent_load_N"])

@@ -25,14 +25,17 @@ def _report(result, out) -> None:
                   f"{c.L10_rev:.4g}", f"{c.L10_h:,.0f}", f"{c.fn:.3f}", f"{c.fh:.3f}", f"{c.a3:.2f}",
                   f"{c.adjusted_life_h:,.0f}")
     out.print(t)
-    out.print(f"[bold]system life[/bold] (Eq 4-6): {result.system_life_h:,.0f} h, limited by {result.limiting_component}")
-    if result.equivalent_load_book:
-        b = result.equivalent_load_book
-        out.print(
-            f"follower equivalent load over the cycle (Eq 4-12): {result.equivalent_load_N:.0f} N; the book's "
-            f"two-level forms with the peak {b['peak_index_load_N']:.0f} N: Eq 4-13 {b['eq_4_13_N']:.0f} N, "
-            f"Eq 4-15 {b['eq_4_15_N']:.0f} N"
-        )
+    need = f" (required {result.required_life_h:,.0f} h)" if result.required_life_h is not None else ""
+    out.print(f"[bold]system life[/bold] (Eq 4-6): {result.system_life_h:,.0f} h{need}, limited by "
+              f"{result.limiting_component}")
+    for c in result.components:
+        if c.equivalent_load_book:
+            b = c.equivalent_load_book
+            out.print(
+                f"{c.name}: equivalent load over the cycle (Eq 4-12) {c.equivalent_load_N:.0f} N; the book's "
+                f"two-level forms with the peak {b['peak_index_load_N']:.0f} N: Eq 4-13 {b['eq_4_13_N']:.0f} N, "
+                f"Eq 4-15 {b['eq_4_15_N']:.0f} N"
+            )
     if result.hertz:
         h = result.hertz
         out.print(f"Hertz pressure (Eq 4-7): {h['pressure_MPa']:.0f} MPa at {h['load_N']:.0f} N, half-width "
@@ -57,7 +60,8 @@ def life(spec, as_json):
 
     Reads the life section of SPEC; a cam follower whose equivalent_load_N is omitted takes
     its load history from the sizing sections (indexer, timing, load) and life.follower.
-    Exits 3 when the Hertz pressure exceeds the allowable.
+    Exits 3 when the system life falls short of life_h (naming the rating the limiting part
+    needs) or the Hertz pressure exceeds the allowable.
 
     \b
     Example:
@@ -66,4 +70,4 @@ def life(spec, as_json):
     """
     from ..life.analysis import life_analysis
 
-    run_on_spec(spec, life_analysis, _report, as_json, "the Hertz pressure exceeds the allowable (see warnings)")
+    run_on_spec(spec, life_analysis, _report, as_json)

@@ -35,8 +35,9 @@ def about(path: str):
 
 def run_on_spec(spec_path: str, compute, report, as_json: bool, failure: str | None = None) -> None:
     """The common body of a command over one spec: read it, compute, print, and exit 3 when
-    the result is not `feasible`. `compute(spec, base_dir)` returns an object with `as_dict()`
-    and `feasible`; `report(result, console)` prints it for people."""
+    the result is not `feasible`, naming its `failures` (or `failure`). `compute(spec, base_dir)`
+    returns an object with `as_dict()` and `feasible`; `report(result, console)` prints it for
+    people."""
     from pathlib import Path
 
     from ..errors import EXIT_CHECK_FAILED
@@ -50,8 +51,9 @@ def run_on_spec(spec_path: str, compute, report, as_json: bool, failure: str | N
     else:
         report(result, console())
     if not result.feasible:
-        if failure and not as_json:
-            click.echo(f"camtool: {failure}", err=True)
+        if not as_json:
+            for f in getattr(result, "failures", None) or ([failure] if failure else []):
+                click.echo(f"camtool: {f}", err=True)
         raise click.exceptions.Exit(EXIT_CHECK_FAILED)
 
 

@@ -29,6 +29,9 @@ class ComponentLife:
     adjusted_life_h: float
     fn: float
     fh: float
+    rating_factor: float  # f_t f_H, by which the data-sheet rating is reduced
+    exponent: float  # p
+    equivalent_load_book: dict | None = None  # the book's two-level forms, for a load from the history
 
 
 @dataclass
@@ -37,15 +40,38 @@ class LifeResult:
     factors: dict
     system_life_h: float
     limiting_component: str
-    equivalent_load_N: float | None = None
-    equivalent_load_book: dict | None = None
+    required_life_h: float | None = None
     hertz: dict | None = None
     indexer: dict | None = None
     warnings: list[str] = field(default_factory=list)
 
     @property
+    def failures(self) -> list[str]:
+        """The required checks that fail: the system life against life_h, the Hertz pressure."""
+        out = []
+        if self.required_life_h is not None and self.system_life_h < self.required_life_h:
+            out.append(self._life_shortfall())
+        if self.hertz is not None and self.hertz["pressure_MPa"] > self.hertz["allowable_MPa"]:
+            out.append(f"life.contact: Hertz pressure {self.hertz['pressure_MPa']:.0f} MPa exceeds the allowable "
+                       f"{self.hertz['allowable_MPa']:.0f} MPa: a larger roller, a wider cam or a larger size")
+        return out
+
+    @property
     def feasible(self) -> bool:
-        return self.hertz is None or self.hertz["pressure_MPa"] <= self.hertz["allowable_MPa"]
+        return not self.failures
+
+    def _life_shortfall(self) -> str:
+        """Why the system life falls short, and the dynamic rating the limiting part would need
+        (as its data sheet states it) for the system to reach the required life (Eq 4-6)."""
+        lim = next(c for c in self.components if c.name == self.limiting_component)
+        head = (f"life_h: the system life (Eq 4-6) is {self.system_life_h:,.0f} h, below the required "
+                f"{self.required_life_h:,.0f} h; it is limited by {lim.name} ({lim.adjusted_life_h:,.0f} h)")
+        need = required_rating_N(lim, [c.adjusted_life_h for c in self.components if c is not lim],
+                                 self.required_life_h)
+        if need is None:
+            return head + "; the other components alone fall short of it too, so each needs a larger rating"
+        return head + (f", which needs a dynamic rating of at least {need:,.0f} N (now "
+                       f"{lim.dynamic_rating_N / lim.rating_factor:,.0f} N on its data sheet)")
 
     def as_dict(self) -> dict:
         limiting = next(c for c in self.components if c.name == self.limiting_component)
@@ -54,6 +80,7 @@ class LifeResult:
                 {
                     "name": c.name, "kind": c.kind, "dynamic_rating_N": c.dynamic_rating_N,
                     "equivalent_load_N": c.equivalent_load_N, "load_source": c.load_source,
+                    "equivalent_load_book": c.equivalent_load_book,
                     "speed_rpm": c.speed_rpm, "L10_rev": c.L10_rev * 1e6, "L10_h": c.L10_h,
                     "a3": c.a3, "fn": c.fn, "fh": c.fh, "adjusted_life_h": c.adjusted_life_h,
                 }
@@ -62,14 +89,26 @@ class LifeResult:
             "factors": {**self.factors, "a3": limiting.a3, "fn": limiting.fn, "fh": limiting.fh},
             "hertz_pressure_MPa": self.hertz["pressure_MPa"] if self.hertz else None,
             "hertz": self.hertz,
-            "equivalent_load_N": self.equivalent_load_N,
-            "equivalent_load_book": self.equivalent_load_book,
             "system_life_h": self.system_life_h,
+            "required_life_h": self.required_life_h,
             "limiting_component": self.limiting_component,
             "indexer": self.indexer,
             "feasible": self.feasible,
+            "failures": self.failures,
             "warnings": self.warnings,
         }
+
+
+def required_rating_N(component: ComponentLife, other_lives_h, required_life_h: float) -> float | None:
+    """The data-sheet dynamic rating [N] at which `component` brings the system life (Eq 4-6,
+    1/L = sum 1/L_i) to `required_life_h` with the other parts as they are, or None when the
+    others alone already fall short. Its life scales as C^p (Eq 4-1)."""
+    spare = 1.0 / required_life_h - float(np.sum(1.0 / np.asarray(list(other_lives_h) or [np.inf])))
+    if spare <= 0:
+        return None
+    life_needed = 1.0 / spare
+    C = component.dynamic_rating_N * (life_needed / component.adjusted_life_h) ** (1.0 / component.exponent)
+    return C / component.rating_factor
 
 
 def _viscosity(life) -> float | None:
@@ -164,7 +203,6 @@ def life_analysis(spec, base_dir: Path | None = None) -> LifeResult:
         life.contact is not None and life.contact.load_N is None
     )
     history = None
-    eq_load = book = None
     if needs_history:
         if sizing is None:
             raise BadInput(
@@ -182,11 +220,11 @@ def life_analysis(spec, base_dir: Path | None = None) -> LifeResult:
             C = float(rating.dynamic_rating(g.f_c, g.rows, g.effective_length_mm, g.contact_angle_deg,
                                             g.rolling_elements, g.diameter_mm))
         C *= f_t * f_H  # Eq 4-10, 4-11
+        book = None
         if c.equivalent_load_N is not None:
             P, source = c.equivalent_load_N, "given"
         else:
             P, source = equivalent_load(history, p), "load history (Eq 4-12)"
-            eq_load = P
             P1 = history.peak_index_load_N
             b413, b415 = book_two_level(P1, history.index_fraction, p)
             book = {"peak_index_load_N": P1, "eq_4_13_N": b413, "eq_4_15_N": b415}
@@ -197,6 +235,7 @@ def life_analysis(spec, base_dir: Path | None = None) -> LifeResult:
             ComponentLife(
                 c.name, c.kind, C, P, source, c.speed_rpm, L10, L10_h, a3, a1 * a2 * a3 * L10_h,
                 float(rating.speed_factor(c.speed_rpm, p)), float(rating.life_coefficient(C, P, c.speed_rpm, p)),
+                f_t * f_H, p, book,
             )
         )
         if a3 < 1.0:
@@ -208,15 +247,10 @@ def life_analysis(spec, base_dir: Path | None = None) -> LifeResult:
     limiting = comps[int(np.argmin(lives))].name
     result = LifeResult(
         comps, {"a1": a1, "a2": a2, "a4": a4, "f_t": f_t, "f_H": f_H, "viscosity_cSt": nu},
-        system, limiting, eq_load, book, warnings=warnings,
+        system, limiting, spec.life_h, warnings=warnings,
     )
     if life.contact is not None:
         result.hertz = _hertz(spec, history)
-        if result.hertz["pressure_MPa"] > result.hertz["allowable_MPa"]:
-            warnings.append(
-                f"life.contact: Hertz pressure {result.hertz['pressure_MPa']:.0f} MPa exceeds the allowable "
-                f"{result.hertz['allowable_MPa']:.0f} MPa: a larger roller, a wider cam or a larger size"
-            )
     if sizing is not None and sizing.selection is not None and life.clearance.input_stages:
         result.factors["clearance"] = _backlash(spec, sizing)
     if sizing is not None and sizing.selection is not None:
