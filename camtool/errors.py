@@ -30,3 +30,21 @@ class CheckFailed(CamtoolError):
     """The computation ran, but the result fails a required check."""
 
     exit_code = EXIT_CHECK_FAILED
+
+
+class NonFiniteInCheck(CamtoolError):
+    """A NaN or an infinity reached a required check: a bug (exit 1), because a comparison with
+    NaN is false either way and the check would pass or fail for no reason."""
+
+    exit_code = EXIT_INTERNAL
+
+
+def checked(value: float, what: str, allow_inf: bool = False) -> float:
+    """`value` for a required check to compare; raises NonFiniteInCheck for NaN (and for
+    infinity unless `allow_inf`, where infinity has a meaning, such as no curvature at all)."""
+    import math
+
+    v = float(value)
+    if math.isnan(v) or (math.isinf(v) and not allow_inf):
+        raise NonFiniteInCheck(f"{what} is {v}: a non-finite value reached a required check")
+    return v

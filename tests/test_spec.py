@@ -141,3 +141,46 @@ def test_machining_contour_sources():
     data, _ = parse_yaml(base % "start: [0, 0], elements: [{to: [1, 0]}, {to: [0, 0], center: [0.5, 0], dir: cw}]", "t")
     elements = validate(data).machining.contour.elements
     assert type(elements[0]).__name__ == "LineTo" and type(elements[1]).__name__ == "ArcTo"
+
+
+# non-finite numbers (issue 11 item 6) ---------------------------------------------------------
+
+NON_FINITE = [".nan", ".inf", "-.inf", '"nan"', '"inf"', '"-Infinity"', "1e400"]
+
+
+@pytest.mark.parametrize("value", NON_FINITE)
+@pytest.mark.parametrize(
+    "spec,old,command,field",
+    [
+        ("book-5.12-ex1.yaml", "force_N: 70", "size", "load.external_dwell.force_N"),
+        ("rotary-table-life.yaml", "cam_radius_mm: 40", "life", "life.contact.cam_radius_mm"),
+        ("book-11.1-cylindrical-cam.yaml", "groove_tolerance_mm: [0.020, 0.053]", "gcode",
+         "machining.cylinder.groove_tolerance_mm[0]"),
+        ("parallel-4stop.yaml", "center_distance_mm: 100", "profile", "cam.center_distance_mm"),
+    ],
+)
+def test_non_finite_numbers_are_bad_input(runner, cli, tmp_path, spec, old, command, field, value):
+    """A NaN or an infinity in any field is refused, naming the field: it would make a required
+    check pass or fail for the wrong reason (a NaN Hertz pressure 'exceeds' the allowable, a NaN
+    torque drops out of max(), a NaN tolerance lets any groove through)."""
+    text = (SPECS / spec).read_text()
+    assert old in text
+    key = old.split(":")[0]
+    new = f"{key}: [{value}, 0.053]" if old.endswith("]") else f"{key}: {value}"
+    path = tmp_path / "s.yaml"
+    path.write_text(text.replace(old, new))
+    for args in ([command, str(path)], ["check", str(path)]):
+        r = runner.invoke(cli, args)
+        assert r.exit_code == 2, (args, r.output)
+        assert f"{field}: must be a finite number" in r.output
+
+
+def test_checked_refuses_non_finite():
+    from camtool.errors import NonFiniteInCheck, checked
+
+    assert checked(2.5, "x") == 2.5 and checked(float("inf"), "x", allow_inf=True) == float("inf")
+    for bad in (float("nan"), float("inf"), float("-inf")):
+        with pytest.raises(NonFiniteInCheck, match="x is"):
+            checked(bad, "x")
+    with pytest.raises(NonFiniteInCheck):
+        checked(float("nan"), "x", allow_inf=True)

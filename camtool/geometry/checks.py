@@ -12,6 +12,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from ..errors import checked
 from ..motion.characteristics import characteristics
 from .contact import contacts, dwell_pressure_angle, governing_pressure_angle
 from .parallel import ParallelGeometry, Plate, path_points, synthesise
@@ -189,7 +190,7 @@ def problems(g: ParallelGeometry, plates: tuple[Plate, Plate], first_only: bool 
     found = _closure_problems(g, plates, theta_h_min_outer(law, n, Gm, lc))
     kmax, at = _pitch_curvature(g, plates)
     rho_min = 1.0 / kmax if kmax > 0 else math.inf
-    undercut = rho_min <= r
+    undercut = checked(rho_min, "the pitch curve's smallest radius", allow_inf=True) <= r
     under = theta_h_min_undercut(law, n, Gm, lc)
     if undercut:
         found.append(

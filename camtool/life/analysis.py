@@ -9,7 +9,7 @@ from pathlib import Path
 
 import numpy as np
 
-from ..errors import BadInput
+from ..errors import BadInput, checked
 from . import factors as fx
 from . import hertz, indexer, rating
 from .load import LoadHistory, book_two_level, cycle_history, equivalent_load
@@ -49,9 +49,9 @@ class LifeResult:
     def failures(self) -> list[str]:
         """The required checks that fail: the system life against life_h, the Hertz pressure."""
         out = []
-        if self.required_life_h is not None and self.system_life_h < self.required_life_h:
+        if self.required_life_h is not None and checked(self.system_life_h, "the system life") < self.required_life_h:
             out.append(self._life_shortfall())
-        if self.hertz is not None and self.hertz["pressure_MPa"] > self.hertz["allowable_MPa"]:
+        if self.hertz is not None and checked(self.hertz["pressure_MPa"], "the Hertz pressure") > self.hertz["allowable_MPa"]:
             out.append(f"life.contact: Hertz pressure {self.hertz['pressure_MPa']:.0f} MPa exceeds the allowable "
                        f"{self.hertz['allowable_MPa']:.0f} MPa: a larger roller, a wider cam or a larger size")
         return out

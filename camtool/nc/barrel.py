@@ -24,7 +24,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 from ..dialects.base import Comment, CompOff, Coolant, Feed, Program, Rapid, Spindle, StretchedFeed
-from ..errors import CheckFailed
+from ..errors import CheckFailed, checked
 from .cylinder import NodeTable, groove_table
 
 
@@ -52,8 +52,8 @@ def build_barrel_job(name: str, m, law) -> BarrelJob:
     gain_min, gain_max = delta * min(gains), delta * max(gains)
     width_min, width_max = m.cutter_diameter_mm + 2 * gain_min, m.cutter_diameter_mm + 2 * gain_max
     if delta > 0 and cyl.groove_tolerance_mm is not None:
-        lo, hi = (cyl.groove_width_mm + t for t in cyl.groove_tolerance_mm)
-        if width_min < lo - 1e-9 or width_max > hi + 1e-9:
+        lo, hi = (checked(cyl.groove_width_mm + t, "the groove's tolerance band") for t in cyl.groove_tolerance_mm)
+        if checked(width_min, "the groove width") < lo - 1e-9 or checked(width_max, "the groove width") > hi + 1e-9:
             worst = min(rows, key=lambda r: r["gain"]) if width_min < lo - 1e-9 else max(rows, key=lambda r: r["gain"])
             raise CheckFailed(
                 f"machining.cutter_radius_offset_mm: delta {delta:g} mm leaves the groove {width_min:.3f} ... "

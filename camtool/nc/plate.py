@@ -14,7 +14,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from ..dialects.base import ArcMove, CallSub, Comment, CompOff, CompOn, Coolant, Feed, Program, Rapid, Spindle
-from ..errors import BadInput, CheckFailed
+from ..errors import BadInput, CheckFailed, checked
 from ..fitting.arcspline import fit_arc_spline
 from ..fitting.biarc import fit_biarcs, tangents_of
 from ..fitting.path import (
@@ -293,7 +293,7 @@ def _walls_to_cut(contour: Contour, m, R: float):
     if m.cut == "groove":
         half = m.groove_width_mm / 2.0
         tight, at = concave_radii(contour, "both")
-        if tight <= half:
+        if checked(tight, "the centre line's smallest radius", allow_inf=True) <= half:
             x, y = contour.points[at]
             raise BadInput(
                 f"machining.groove_width_mm: the groove's centre line turns with a radius of {tight:.3f} mm at "
@@ -312,7 +312,7 @@ def _walls_to_cut(contour: Contour, m, R: float):
                 ("outer wall", offset_both(contour, half, "out"), "out", a)]
     tool = "out" if m.cut == "outside" else "in"
     concave, at = concave_radii(contour, tool)
-    if concave < R:
+    if checked(concave, "the contour's smallest concave radius", allow_inf=True) < R:
         x, y = contour.points[at]
         raise CheckFailed(
             f"gouge: the contour bends round the cutter with a radius of {concave:.3f} mm at ({x:.3f}, {y:.3f}), "

@@ -5,6 +5,7 @@ from __future__ import annotations
 import math
 import shutil
 
+from ..errors import checked
 from ..fitting.path import Arc, Line, compensated_path, distance_to_polyline, offset_path, path_length, sample_path
 from ..verify.backplot import deviation, elements, parse, parse_bk211, rs274_positions, run_rs274
 
@@ -136,8 +137,9 @@ def plate_failures(report: dict, tolerance: float) -> list[str]:
     elif rs.get("accepted"):
         readings.append(("rs274's reading: ", rs["walls"], "tool_centre_deviation_mm", rs["gouge_mm"]))
     for who, walls, key, gouge in readings:
+        checked(gouge, f"{who}the gouge", allow_inf=False)
         for w in walls:
-            if w[key] > tolerance:
+            if checked(w[key], f"{who}{w['wall']}'s deviation", allow_inf=True) > tolerance:
                 out.append(f"{who}{w['wall']}: the tool centre deviates {w[key]:.4f} mm from its true curve, more "
                            f"than the tolerance {tolerance:g} mm")
         if gouge > tolerance:

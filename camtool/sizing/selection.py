@@ -9,7 +9,7 @@ from __future__ import annotations
 from dataclasses import asdict, dataclass, field
 from pathlib import Path
 
-from ..errors import BadInput
+from ..errors import BadInput, checked
 from ..life.factors import life_factor
 from ..motion.characteristics import characteristics
 from . import torques as tq
@@ -80,8 +80,8 @@ class SizingResult:
 
     @property
     def feasible(self) -> bool:
-        return self.selection is not None and self.selection.margin >= 1.0 and (
-            self.selection.static_torque_Nm >= self.torques.dwell
+        return self.selection is not None and checked(self.selection.margin, "the size's margin") >= 1.0 and (
+            self.selection.static_torque_Nm >= checked(self.torques.dwell, "M_P")
         )
 
     def as_dict(self) -> dict:
@@ -152,8 +152,9 @@ def _inertia_parts(load) -> list[dict]:
 
 def _select(catalog: Catalog, M_V: float, M_P: float, rate: float) -> CatalogSize | None:
     """Smallest size whose rating at `rate` carries M_V and whose static limit carries M_P (Eq 5-14)."""
+    M_V, M_P = checked(M_V, "M_V"), checked(M_P, "M_P")
     for s in sorted(catalog.sizes, key=lambda s: s.center_distance_mm):
-        if catalog.rated_torque(s, rate) >= M_V and s.static_torque_Nm >= M_P:
+        if checked(catalog.rated_torque(s, rate), f"the rating of {s.size}") >= M_V and s.static_torque_Nm >= M_P:
             return s
     return None
 

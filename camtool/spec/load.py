@@ -8,6 +8,7 @@ Every problem becomes a `SpecProblem` (file line, field path, message with the f
 from __future__ import annotations
 
 import difflib
+import math
 import typing
 from dataclasses import dataclass
 from pathlib import Path
@@ -155,6 +156,14 @@ def _format_path(path: tuple) -> str:
     return out
 
 
+def _non_finite_text(value) -> bool:
+    """A string that reads as a non-finite float ("nan", "-inf", "1e400")."""
+    try:
+        return isinstance(value, str) and not math.isfinite(float(value))
+    except ValueError:
+        return False
+
+
 def _message(err: dict, candidates: list[type[BaseModel]]) -> str:
     kind = err["type"]
     ctx = err.get("ctx") or {}
@@ -164,7 +173,9 @@ def _message(err: dict, candidates: list[type[BaseModel]]) -> str:
     if kind in bounds:
         limit = next(iter(ctx.values()))
         return f"must be {bounds[kind]} {limit:g}, got {shown}"
-    if kind in ("float_parsing", "float_type", "finite_number"):
+    if kind == "finite_number" or (kind == "float_parsing" and _non_finite_text(got)):
+        return f"must be a finite number, got {shown}"
+    if kind in ("float_parsing", "float_type"):
         return f"must be a number, got {shown}"
     if kind in ("int_parsing", "int_type", "int_from_float"):
         return f"must be a whole number, got {shown}"

@@ -39,15 +39,17 @@ Point2 = tuple[float, float]
 
 
 class Section(BaseModel):
-    """Base of every spec section: unknown keys are rejected, values are validated on edit."""
+    """Base of every spec section: unknown keys are rejected, values are validated on edit, and
+    no number may be NaN or infinite (nor the strings "nan" and "inf"): a check that compares a
+    NaN passes or fails for no reason."""
 
-    model_config = ConfigDict(extra="forbid", validate_assignment=True, frozen=False)
+    model_config = ConfigDict(extra="forbid", validate_assignment=True, frozen=False, allow_inf_nan=False)
 
 
 class MotionSpec(BaseModel):
     """A motion law by name with its parameters, e.g. `{law: msc, F: 0.3333}` (book 3.1)."""
 
-    model_config = ConfigDict(extra="allow")
+    model_config = ConfigDict(extra="allow", allow_inf_nan=False)
 
     law: str = Field(description="registered law name; `camtool laws` lists them")
 
