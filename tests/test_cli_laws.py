@@ -12,7 +12,9 @@ KEYS = {"name", "params", "Cv", "Am_pos", "Am_neg", "AVmax", "Jm_pos", "Jm_neg"}
 def test_laws_json_lists_table_3_1(runner, cli):
     r = runner.invoke(cli, ["laws", "--json"])
     assert r.exit_code == 0
-    rows = {row["name"]: row for row in json.loads(r.stdout)}
+    doc = json.loads(r.stdout)
+    assert isinstance(doc, dict) and set(doc) == {"laws"}  # one JSON object, as --help says
+    rows = {row["name"]: row for row in doc["laws"]}
     assert KEYS <= set(next(iter(rows.values())))
     ms = rows["modified_sine"]
     assert printed(ms["Cv"], "1.76") and printed(ms["Am_pos"], "5.53") and printed(ms["AVmax"], "5.46")
@@ -30,7 +32,7 @@ def test_laws_json_lists_table_3_1(runner, cli):
 def test_laws_single_with_param(runner, cli):
     r = runner.invoke(cli, ["laws", "msc", "-p", "F=0.5", "--json"])
     assert r.exit_code == 0
-    (row,) = json.loads(r.stdout)
+    (row,) = json.loads(r.stdout)["laws"]
     assert row["params"] == {"F": 0.5} and printed(row["Cv"], "1.28")
 
 
@@ -80,3 +82,43 @@ def test_plot_without_matplotlib(runner, cli, tmp_path, monkeypatch):
     assert r.exit_code == 2
     assert "pip install 'camtool[plot]'" in r.output
     assert not out.exists() and list(tmp_path.iterdir()) == []
+
+
+@pytest.mark.parametrize("suffix,magic", [(".jpg", b"\xff\xd8\xff"), (".jpeg", b"\xff\xd8\xff"), (".svg", b"<?xml"),
+                                          (".pdf", b"%PDF")])
+def test_plot_format_follows_the_suffix(runner, cli, tmp_path, suffix, magic):
+    pytest.importorskip("matplotlib")
+    out = tmp_path / f"ms{suffix}"
+    r = runner.invoke(cli, ["laws", "modified_sine", "--plot", str(out)])
+    assert r.exit_code == 0, r.output
+    assert out.read_bytes()[: len(magic)] == magic
+
+
+def test_plot_unknown_suffix_refused(runner, cli, tmp_path):
+    out = tmp_path / "ms.bmp"
+    r = runner.invoke(cli, ["laws", "modified_sine", "--plot", str(out)])
+    assert r.exit_code == 2 and "write a figure as .png, .jpg, .jpeg, .svg, .pdf" in r.output
+    assert list(tmp_path.iterdir()) == []
+
+
+def test_plot_title_keeps_the_sign_of_infinity(tmp_path, monkeypatch):
+    """The constant-velocity law's Am- and Jm- are -inf: the title shows −∞, not ∞."""
+    pytest.importorskip("matplotlib")
+    from camtool.motion import get_law
+    from camtool.motion.characteristics import characteristics
+    from camtool.plots import motion
+
+    titles = []
+    real = motion.pyplot
+
+    def spy():
+        plt = real()
+        orig = plt.Figure.suptitle
+        monkeypatch.setattr(plt.Figure, "suptitle", lambda self, t, **kw: (titles.append(t), orig(self, t, **kw))[1])
+        return plt
+
+    monkeypatch.setattr(motion, "pyplot", spy)
+    law = get_law("constant_velocity")
+    motion.plot_law(law, characteristics(law), tmp_path / "cv.png")
+    (title,) = titles
+    assert "Am +∞/−∞" in title and "Jm +∞/−∞" in title

@@ -176,6 +176,9 @@ def test_points_source_and_integer_round_trip(runner, cli, tmp_path):
     assert r.exit_code == 0, r.output
     r2, d2 = run_json(runner, cli, spec, "--integer-units", "0.001")
     assert r2.exit_code == 0
+    assert "decimal words" in d2["rs274"]["skipped"]  # said, not left out
+    r3 = runner.invoke(cli, ["gcode", str(spec), "--integer-units", "0.001", "-o", str(tmp_path / "e.nc")])
+    assert r3.exit_code == 0 and "rs274: not run: rs274 reads decimal words" in r3.output
     a = parse(d["program"]).moves
     b = parse(d2["program"], integer_unit=0.001).moves
     assert len(a) == len(b)

@@ -340,3 +340,17 @@ def test_nearest_feasible_is_accepted(runner, cli, tmp_path, angle, pitch):
     # one step short of the suggested index angle is still infeasible: the suggestion is the nearest
     spec.write_text(HOOK % (round(nf["index_angle_deg"] - checks.NEAREST_ANGLE_STEP_DEG, 6), pitch))
     assert runner.invoke(cli, ["profile", str(spec), "--json"]).exit_code == 3
+
+
+def test_cam_body_keys_carry_their_units(runner, cli):
+    """3.5's body values are reported in mm under _mm keys (they were mm under _m keys)."""
+    d = json.loads(runner.invoke(cli, ["profile", str(SPEC), "--json"]).stdout)
+    body = d["cam_body"]
+    assert not any(k.endswith("_m") for k in body)
+    l, r, c, Z = 45.0, 8.0, 100.0, 8
+    H = 2 * l * math.sin(math.pi / Z)
+    assert body["largest_lift_mm"] == pytest.approx(H) and body["width_mm"] == pytest.approx(H - 2 * r)
+    assert body["width_limit_mm"] == pytest.approx(2 * (l - r))
+    assert body["max_outer_radius_mm"] == pytest.approx(c - math.sqrt(l**2 - (H - 2 * r) ** 2 / 4))
+    assert body["min_outer_radius_mm"] == pytest.approx(c - l)
+    assert d["outer_radius_mm"] > body["max_outer_radius_mm"]  # a reference of the radial type, no bound here

@@ -32,7 +32,8 @@ def _record(law, chars) -> dict:
 @click.command()
 @click.argument("law_name", metavar="[LAW]", required=False)
 @click.option("-p", "--param", "params", multiple=True, metavar="NAME=VALUE", help="Law parameter, e.g. F=0.3333.")
-@click.option("--plot", "plot_path", type=click.Path(dir_okay=False), help="Draw S, v, a, j of LAW to a PNG.")
+@click.option("--plot", "plot_path", type=click.Path(dir_okay=False),
+              help="Draw S, v, a, j of LAW to a figure (.png, .jpg, .svg or .pdf).")
 @json_option
 @force_option
 def laws(law_name, params, plot_path, as_json, force):
@@ -40,7 +41,8 @@ def laws(law_name, params, plot_path, as_json, force):
 
     Values are computed from each law's definition: Cv = max v, Am = max/min a,
     AVmax = max(v·a), Jm = max/min j, and T, v where S = 0.25, 0.5, 0.75 (Tables 3-1, 3-2).
-    In --json, unbounded values (the book's ∞) are null and listed under "unbounded".
+    --json prints one object, {"laws": [...]}, a record per law; unbounded values (the book's ∞)
+    are null there and listed under "unbounded".
 
     \b
     Example:
@@ -58,6 +60,9 @@ def laws(law_name, params, plot_path, as_json, force):
     if params and not law_name:
         raise BadInput("--param needs a LAW, e.g. camtool laws msc -p F=0.5")
     if plot_path:
+        from ..plots import figure_format
+
+        figure_format(plot_path)
         check_writable(plot_path, force)
     try:
         selected = [get_law(law_name, **_parse_params(params))] if law_name else [get_law(n) for n in law_names()]
@@ -72,7 +77,7 @@ def laws(law_name, params, plot_path, as_json, force):
             plot_law(*rows[0], tmp)
 
     if as_json:
-        emit_json([_record(law, c) for law, c in rows])
+        emit_json({"laws": [_record(law, c) for law, c in rows]})
         return
     from rich.table import Table
 

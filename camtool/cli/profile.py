@@ -67,7 +67,8 @@ def _report(result, out) -> None:
 @spec_argument
 @click.option("--dxf", "dxf_path", type=click.Path(dir_okay=False), help="Write a DXF drawing (mm, R2010).")
 @click.option("--csv", "csv_path", type=click.Path(dir_okay=False), help="Write the contour points (mm).")
-@click.option("--plot", "plot_path", type=click.Path(dir_okay=False), help="Draw plates and pressure angle to a PNG.")
+@click.option("--plot", "plot_path", type=click.Path(dir_okay=False),
+              help="Draw plates and pressure angle to a figure (.png, .jpg, .svg or .pdf).")
 @click.option("--allow-infeasible", is_flag=True, help="Exit 0 and write outputs even when a check fails.")
 @json_option
 @force_option
@@ -91,6 +92,10 @@ def profile(spec, dxf_path, csv_path, plot_path, allow_infeasible, as_json, forc
     from ..spec import load_spec
     from .options import about
 
+    if plot_path:
+        from ..plots import figure_format
+
+        figure_format(plot_path)
     outputs = [p for p in (dxf_path, csv_path, plot_path) if p]
     for p in outputs:
         check_writable(p, force)

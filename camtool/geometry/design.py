@@ -60,7 +60,8 @@ class ProfileResult:
             "theta_h_min_undercut_deg": deg(rep.theta_h_min_undercut_rad),
             "outer_radius_mm": rep.outer_radius_m * mm,
             "root_radius_mm": rep.root_radius_m * mm,
-            "cam_body": {k: (v * mm if k.endswith("_m") else v) for k, v in rep.body.items()},
+            "cam_body": {(k[:-2] + "_mm" if k.endswith("_m") else k): (v * mm if k.endswith("_m") else v)
+                         for k, v in rep.body.items()},
             "conjugacy_error_deg": conj.conjugacy_error_deg if conj else None,
             "min_clearance_mm": conj.min_clearance if conj else None,
             "points": {str(k): len(v) for k, v in self.contours.items()},

@@ -8,11 +8,11 @@ import numpy as np
 
 from ..motion.characteristics import Characteristics
 from ..motion.laws import MotionLaw
-from . import pyplot
+from . import pyplot, save
 
 
 def plot_law(law: MotionLaw, chars: Characteristics, path: Path) -> None:
-    """Draw S, v, a, j of `law` into the PNG file `path`."""
+    """Draw S, v, a, j of `law` into the figure file `path` (PNG, JPEG, SVG or PDF by suffix)."""
     plt = pyplot()
     breaks = law.curve.breakpoints
     # sample every segment separately so that jumps are drawn as jumps, not slopes
@@ -32,13 +32,15 @@ def plot_law(law: MotionLaw, chars: Characteristics, path: Path) -> None:
     axes[-1].set_xlim(0, 1)
 
     def f(x):
-        return "∞" if np.isinf(x) else f"{x:.4g}"
+        """Signed, with a true minus sign, and the book's ∞ for an unbounded value."""
+        text = "∞" if np.isinf(x) else f"{abs(x):.4g}"
+        return ("−" if x < 0 else "+") + text
 
     fig.suptitle(
-        f"{law.label()} — Cv {f(chars.Cv)}, Am +{f(chars.Am_pos)}/{f(chars.Am_neg)}, "
-        f"(v·a)max {f(chars.AVmax)}, Jm +{f(chars.Jm_pos)}/{f(chars.Jm_neg)}",
+        f"{law.label()} — Cv {f(chars.Cv)[1:]}, Am {f(chars.Am_pos)}/{f(chars.Am_neg)}, "
+        f"(v·a)max {f(chars.AVmax)}, Jm {f(chars.Jm_pos)}/{f(chars.Jm_neg)}",
         fontsize=9,
     )
     fig.tight_layout()
-    fig.savefig(path, dpi=120, format="png")
+    save(fig, path)
     plt.close(fig)

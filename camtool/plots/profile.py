@@ -6,7 +6,7 @@ from pathlib import Path
 
 import numpy as np
 
-from . import pyplot
+from . import pyplot, save
 
 
 def plot_parallel(result, path: Path) -> None:
@@ -43,5 +43,5 @@ def plot_parallel(result, path: Path) -> None:
     bx.grid(True, alpha=0.3)
     bx.legend(fontsize=8)
     fig.tight_layout()
-    fig.savefig(path, dpi=120, format="png")
+    save(fig, path)
     plt.close(fig)
