@@ -26,9 +26,14 @@ RS274_DIGITS = 1e-4
 CLEARANCE_STEP_MM = 0.05
 
 
+#: Two Z positions [mm] are the same depth when this close: depths are words, read back exactly.
+SAME_DEPTH_MM = 1e-6
+
+
 def _at_depth(moves, z):
     """The feed moves at depth z (both ends there)."""
-    return [m for m in moves if m.kind != "rapid" and abs(m.start[2] - z) < 1e-6 and abs(m.end[2] - z) < 1e-6]
+    return [m for m in moves if m.kind != "rapid" and abs(m.start[2] - z) < SAME_DEPTH_MM
+            and abs(m.end[2] - z) < SAME_DEPTH_MM]
 
 
 def _wall_moves(moves, start, cursor: int, near: float):
