@@ -119,6 +119,6 @@ def test_plot_title_keeps_the_sign_of_infinity(tmp_path, monkeypatch):
 
     monkeypatch.setattr(motion, "pyplot", spy)
     law = get_law("constant_velocity")
-    motion.plot_law(law, characteristics(law), tmp_path / "cv.png")
+    motion.plot_law(law, characteristics(law), "png")
     (title,) = titles
     assert "Am +∞/−∞" in title and "Jm +∞/−∞" in title

@@ -77,16 +77,17 @@ def gcode(spec, output, dialect, arc_format, integer_units, table_csv, as_json, 
     """
     from pathlib import Path
 
-    from ..atomic import check_writable, write_text
+    from ..atomic import Outputs
     from ..dialects.base import get_dialect
+    from ..errors import BadInput
     from ..nc.plate import build_plate_job
     from ..nc.verify_job import plate_failures, verify_plate
     from ..spec import load_spec
     from .options import about
 
-    for path in (output, table_csv):
-        if path:
-            check_writable(path, force)
+    outputs = Outputs(force, **{"-o": output, "--table": table_csv})
+    if as_json and outputs.uses_stdout:
+        raise BadInput("--json writes to standard output; give -o and --table file names")
     spec_obj = load_spec(spec)
     with about(spec):
         m = spec_obj.require("machining", command="gcode")
@@ -94,10 +95,8 @@ def gcode(spec, output, dialect, arc_format, integer_units, table_csv, as_json, 
     if m.cylinder is not None:
         from .gcode_cylinder import run_cylinder
 
-        return run_cylinder(spec, spec_obj, m, name, output, table_csv, integer_units, as_json, force)
+        return run_cylinder(spec, spec_obj, m, name, outputs, integer_units, as_json)
     if table_csv:
-        from ..errors import BadInput
-
         raise BadInput("--table: node tables are for cylindrical cams (machining.cylinder); this spec mills a plate cam")
     with about(spec):
         if name == "bk211" and (m.fit != "lines" or m.compensation != "none"):
@@ -121,8 +120,6 @@ def gcode(spec, output, dialect, arc_format, integer_units, table_csv, as_json, 
     blocks = count_blocks(text)
     failures = plate_failures(report, m.tolerance_mm)
     rs = report["rs274"]
-    if output and not failures:
-        write_text(output, text, force)
     result = {
         "dialect": name,
         "tolerance_mm": m.tolerance_mm,
@@ -142,4 +139,4 @@ def gcode(spec, output, dialect, arc_format, integer_units, table_csv, as_json, 
             out.print("offset registers: " + ", ".join(f"{k} = {v:.4f} mm" for k, v in report["registers"].items()))
         out.print(rs274_line(rs))
 
-    emit_program(text, result, output, as_json, failures, summary)
+    emit_program(text, result, outputs, {}, as_json, failures, summary)

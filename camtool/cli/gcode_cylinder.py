@@ -33,8 +33,7 @@ def _table_csv(rows) -> str:
     return buf.getvalue()
 
 
-def run_cylinder(spec, spec_obj, m, name, output, table_csv, integer_units, as_json, force):
-    from ..atomic import write_text
+def run_cylinder(spec, spec_obj, m, name, outputs, integer_units, as_json):
     from ..dialects.base import get_dialect
     from ..errors import BadInput
     from ..nc.barrel import build_barrel_job
@@ -72,11 +71,8 @@ def run_cylinder(spec, spec_obj, m, name, output, table_csv, integer_units, as_j
         failures.append("rs274 reads the program differently: " + ("its cut misses nodes of the table"
                         if not rs["nodes_reached"] else "the tool does not return to the origin"))
     blocks = count_blocks(text)
-    if not failures:
-        if output:
-            write_text(output, text, force)
-        if table_csv:
-            write_text(table_csv, _table_csv(job.table.rows), force)
+    output = outputs.targets["-o"].given if "-o" in outputs else None
+    table_csv = outputs.targets["--table"].given if "--table" in outputs else None
     result = {
         "dialect": name,
         "blocks": blocks,
@@ -106,4 +102,5 @@ def run_cylinder(spec, spec_obj, m, name, output, table_csv, integer_units, as_j
             out.print(f"micro compensation {m.cutter_radius_offset_mm:g} mm: groove {job.width_min_mm:.3f} ... "
                       f"{job.width_max_mm:.3f} mm; offsets " + ", ".join(f"{p['flank']} {p['offset_mm']:.3f}" for p in job.passes))
 
-    emit_program(text, result, output, as_json, failures, summary)
+    contents = {"--table": _table_csv(job.table.rows)} if table_csv else {}
+    emit_program(text, result, outputs, contents, as_json, failures, summary)

@@ -50,7 +50,7 @@ def laws(law_name, params, plot_path, as_json, force):
       camtool laws msc -p F=0.3333 --json
       camtool laws modified_sine --plot ms.png
     """
-    from ..atomic import atomic_path, check_writable
+    from ..atomic import Outputs
     from ..errors import BadInput
     from ..motion import get_law, law_names
     from ..motion.characteristics import characteristics
@@ -59,11 +59,13 @@ def laws(law_name, params, plot_path, as_json, force):
         raise BadInput("--plot needs a LAW, e.g. camtool laws modified_sine --plot ms.png")
     if params and not law_name:
         raise BadInput("--param needs a LAW, e.g. camtool laws msc -p F=0.5")
+    outputs = Outputs(force, **{"--plot": plot_path})
     if plot_path:
         from ..plots import figure_format
 
-        figure_format(plot_path)
-        check_writable(plot_path, force)
+        figure_fmt = figure_format(plot_path)
+        if as_json and outputs.uses_stdout:
+            raise BadInput("--plot -: --json writes to standard output too; give the figure a file name")
     try:
         selected = [get_law(law_name, **_parse_params(params))] if law_name else [get_law(n) for n in law_names()]
     except ValueError as exc:
@@ -73,8 +75,9 @@ def laws(law_name, params, plot_path, as_json, force):
     if plot_path:
         from ..plots.motion import plot_law
 
-        with atomic_path(plot_path, force) as tmp:
-            plot_law(*rows[0], tmp)
+        outputs.write({"--plot": plot_law(*rows[0], figure_fmt)})
+        if outputs.uses_stdout:
+            return
 
     if as_json:
         emit_json({"laws": [_record(law, c) for law, c in rows]})

@@ -7,13 +7,17 @@ from __future__ import annotations
 
 import importlib
 import os
+import signal
 import sys
 import traceback
 
 import click
 
 from .. import __version__
-from ..errors import EXIT_INTERNAL, CamtoolError
+from ..errors import EXIT_BAD_INPUT, EXIT_INTERNAL, CamtoolError
+
+EXIT_INTERRUPTED = 130  # Ctrl-C, as shells report SIGINT
+EXIT_TERMINATED = 143  # SIGTERM
 
 # name -> (module, function); modules are imported only when the command is listed or run
 COMMANDS = {
@@ -40,22 +44,59 @@ class CamtoolGroup(click.Group):
         return getattr(importlib.import_module(module), attr)
 
     def invoke(self, ctx):
+        previous = signal.signal(signal.SIGTERM, _terminate) if _main_thread() else None
         try:
             return super().invoke(ctx)
         except (click.exceptions.Exit, click.exceptions.Abort, click.ClickException):
             raise
+        except KeyboardInterrupt:
+            click.echo("camtool: interrupted; nothing was written", err=True)
+            ctx.exit(EXIT_INTERRUPTED)
+        except Terminated:
+            click.echo("camtool: terminated; nothing was written", err=True)
+            ctx.exit(EXIT_TERMINATED)
         except CamtoolError as exc:
-            click.echo(f"camtool: error: {exc}", err=True)
+            click.echo(f"camtool: error: {one_line(str(exc))}", err=True)
             ctx.exit(exc.exit_code)
+        except PermissionError as exc:
+            click.echo(f"camtool: error: {exc.filename or 'a file'}: permission denied", err=True)
+            ctx.exit(EXIT_BAD_INPUT)
         except Exception as exc:  # a bug: say so in one line, traceback on request
             if os.environ.get("CAMTOOL_DEBUG"):
                 traceback.print_exc()
             click.echo(
-                f"camtool: internal error: {exc.__class__.__name__}: {exc} "
+                f"camtool: internal error: {exc.__class__.__name__}: {one_line(str(exc))} "
                 "(please report it; set CAMTOOL_DEBUG=1 for the traceback)",
                 err=True,
             )
             ctx.exit(EXIT_INTERNAL)
+        finally:
+            if previous is not None:
+                signal.signal(signal.SIGTERM, previous)
+
+
+class Terminated(BaseException):
+    """SIGTERM, raised where the program is, so that every temporary file is removed on the way out."""
+
+
+def _terminate(signum, frame):
+    raise Terminated()
+
+
+def _main_thread() -> bool:
+    import threading
+
+    return threading.current_thread() is threading.main_thread()
+
+
+#: Longest message camtool prints for an error: a huge value in a spec is cut, not echoed whole.
+MAX_MESSAGE_CHARS = 500
+
+
+def one_line(text: str) -> str:
+    """An error message on one line, at most MAX_MESSAGE_CHARS long."""
+    text = " ".join(str(text).split())
+    return text if len(text) <= MAX_MESSAGE_CHARS else text[: MAX_MESSAGE_CHARS - 1] + "…"
 
 
 @click.group(cls=CamtoolGroup, context_settings={"help_option_names": ["-h", "--help"]})

@@ -87,31 +87,39 @@ def rs274_line(rs: dict) -> str:
     return "rs274: accepted" if rs["accepted"] else f"rs274: REJECTED: {rs['message']}"
 
 
-def emit_program(program: str, result: dict, output, as_json: bool, failures: list[str], summary) -> None:
-    """The end of `camtool gcode`: the JSON (with the program when it was not written to a file),
-    the program on stdout, or `summary(console, headline)` for people; then exit 3 on failures."""
+def emit_program(program: str, result: dict, outputs, contents: dict, as_json: bool, failures: list[str],
+                 summary) -> None:
+    """The end of `camtool gcode`: write `contents` (the program under "-o", the node table...)
+    unless a check failed; then the JSON (with the program when no file holds it), the program on
+    stdout when it has no file, or `summary(console, headline)` for people; exit 3 on failures.
+    A failed program is never printed as a program: it is in the JSON only."""
     from ..errors import EXIT_CHECK_FAILED
 
+    to_file = "-o" in outputs and outputs.targets["-o"].path is not None
+    if not failures:
+        outputs.write({"-o": program, **contents} if "-o" in outputs else contents)
     if as_json:
-        emit_json(result if output else {**result, "program": program})
-    elif not output:
+        emit_json(result if to_file else {**result, "program": program})
+    elif not outputs.uses_stdout and not to_file and not failures:
         click.echo(program, nl=False)
     else:
-        summary(console(), f"wrote {output}" if not failures else f"not written: {output}")
+        where = outputs.targets["-o"].given if "-o" in outputs else "standard output"
+        summary(console(stderr=outputs.uses_stdout or not to_file),
+                f"wrote {where}" if not failures else f"not written: {where}")
     if failures:
         for f in failures:
             click.echo(f"camtool: {f}", err=True)
         raise click.exceptions.Exit(EXIT_CHECK_FAILED)
 
 
-def console():
-    """A rich console on stdout (imported lazily)."""
+def console(stderr: bool = False):
+    """A rich console on stdout (imported lazily), or on stderr when an output took stdout."""
     import shutil
 
     from rich.console import Console
 
     # a pipe or CI log has no width: use a wide one rather than rich's 80 columns
-    return Console(highlight=False, width=shutil.get_terminal_size((150, 24)).columns)
+    return Console(highlight=False, width=shutil.get_terminal_size((150, 24)).columns, stderr=stderr)
 
 
 def fmt(value: float, digits: int = 4) -> str:

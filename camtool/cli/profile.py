@@ -86,47 +86,47 @@ def profile(spec, dxf_path, csv_path, plot_path, allow_infeasible, as_json, forc
     """
     from pathlib import Path
 
-    from ..atomic import atomic_path, check_writable
-    from ..errors import EXIT_CHECK_FAILED
+    from ..atomic import Outputs
+    from ..errors import EXIT_CHECK_FAILED, BadInput
     from ..geometry.design import design_parallel, profile_table
     from ..spec import load_spec
     from .options import about
 
+    outputs = Outputs(force, **{"--dxf": dxf_path, "--csv": csv_path, "--plot": plot_path})
+    if as_json and outputs.uses_stdout:
+        raise BadInput("--json writes to standard output; give the other outputs file names")
+    figure_fmt = None
     if plot_path:
         from ..plots import figure_format
 
-        figure_format(plot_path)
-    outputs = [p for p in (dxf_path, csv_path, plot_path) if p]
-    for p in outputs:
-        check_writable(p, force)
+        figure_fmt = figure_format(plot_path)
     spec_obj = load_spec(spec)
     with about(spec):
         result = design_parallel(spec_obj, Path(spec).parent)
     failed = not result.feasible or (result.conjugacy is not None and not result.conjugacy.locked)
     if not failed or allow_infeasible:
+        contents = {}
         if dxf_path:
-            from ..drawing.dxf import write_parallel_dxf
+            from ..drawing.dxf import parallel_dxf
 
-            with atomic_path(dxf_path, force) as tmp:
-                write_parallel_dxf(
-                    tmp, {k: result.drawn(v) for k, v in result.contours.items()},
-                    {k: [result.drawn(line) for line in v] for k, v in result.pitch.items()},
-                    {k: result.drawn(v) for k, v in result.rollers_at_start().items()},
-                    result.geometry.roller_radius_m * 1000.0, result.geometry.center_distance_m * 1000.0,
-                )
+            contents["--dxf"] = parallel_dxf(
+                {k: result.drawn(v) for k, v in result.contours.items()},
+                {k: [result.drawn(line) for line in v] for k, v in result.pitch.items()},
+                {k: result.drawn(v) for k, v in result.rollers_at_start().items()},
+                result.geometry.roller_radius_m * 1000.0, result.geometry.center_distance_m * 1000.0,
+            )
         if csv_path:
             lines = ["plate,x_mm,y_mm"] + [f"{p},{x:.6f},{y:.6f}" for p, x, y in profile_table(result)]
-            with atomic_path(csv_path, force) as tmp:
-                tmp.write_text("\n".join(lines) + "\n", encoding="utf-8")
+            contents["--csv"] = "\n".join(lines) + "\n"
         if plot_path:
             from ..plots.profile import plot_parallel
 
-            with atomic_path(plot_path, force) as tmp:
-                plot_parallel(result, tmp)
+            contents["--plot"] = plot_parallel(result, figure_fmt)
+        outputs.write(contents)
     if as_json:
         emit_json(result.as_dict())
     else:
-        _report(result, console())
+        _report(result, console(stderr=outputs.uses_stdout))
     if failed and not allow_infeasible:
         click.echo("camtool: the design is infeasible (see above); --allow-infeasible writes it anyway", err=True)
         raise click.exceptions.Exit(EXIT_CHECK_FAILED)

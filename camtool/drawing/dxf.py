@@ -7,6 +7,7 @@ the origin and the follower centre at (c, 0).
 
 from __future__ import annotations
 
+import io
 from pathlib import Path
 
 LAYERS = {
@@ -14,9 +15,8 @@ LAYERS = {
 }
 
 
-def write_parallel_dxf(path: Path, contours_mm, pitch_mm, rollers_mm, roller_radius_mm: float,
-                       center_distance_mm: float) -> None:
-    """Write the drawing to `path`.
+def parallel_dxf(contours_mm, pitch_mm, rollers_mm, roller_radius_mm: float, center_distance_mm: float) -> bytes:
+    """The drawing as the bytes of a DXF file.
 
     contours_mm: {1: (N, 2) points, 2: ...} closed contours; pitch_mm: {1: [(M, 2) ...], 2: ...}
     open polylines; rollers_mm: {1: [(x, y) ...], 2: ...} roller centres.
@@ -39,7 +39,9 @@ def write_parallel_dxf(path: Path, contours_mm, pitch_mm, rollers_mm, roller_rad
             msp.add_circle((float(x), float(y)), roller_radius_mm, dxfattribs={"layer": f"ROLLERS{plate}"})
     msp.add_point((0.0, 0.0), dxfattribs={"layer": "CENTRES"})
     msp.add_point((float(center_distance_mm), 0.0), dxfattribs={"layer": "CENTRES"})
-    doc.saveas(path)
+    stream = io.StringIO()
+    doc.write(stream)
+    return stream.getvalue().encode(doc.output_encoding)
 
 
 def audit(path: Path) -> tuple[int, int]:

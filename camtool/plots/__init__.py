@@ -23,16 +23,22 @@ FORMATS = {".png": "png", ".jpg": "jpeg", ".jpeg": "jpeg", ".svg": "svg", ".pdf"
 
 
 def figure_format(path) -> str:
-    """The format a figure file's suffix asks for; an unknown suffix is bad input (exit 2)."""
+    """The format a figure file's suffix asks for, once matplotlib is known to be there; an
+    unknown suffix or a missing matplotlib is bad input (exit 2), found before any work."""
     from pathlib import Path
 
     suffix = Path(path).suffix.lower()
-    if suffix not in FORMATS:
+    if suffix not in FORMATS and str(path) not in ("-", "/dev/stdout"):
         raise BadInput(f"--plot {path}: write a figure as {', '.join(FORMATS)} (by the file's suffix)")
-    return FORMATS[suffix]
+    pyplot()
+    return FORMATS.get(suffix, "png")
 
 
-def save(fig, path, target=None) -> None:
-    """Write `fig` to `path` in the format of `target`'s suffix (the file it becomes; default
-    `path` itself)."""
-    fig.savefig(path, dpi=120, format=figure_format(target or path))
+def render(fig, fmt: str) -> bytes:
+    """The figure as a file's bytes in format `fmt` (`figure_format`), and the figure closed."""
+    import io
+
+    buf = io.BytesIO()
+    fig.savefig(buf, dpi=120, format=fmt)
+    pyplot().close(fig)
+    return buf.getvalue()

@@ -2,17 +2,15 @@
 
 from __future__ import annotations
 
-from pathlib import Path
-
 import numpy as np
 
 from ..motion.characteristics import Characteristics
 from ..motion.laws import MotionLaw
-from . import pyplot, save
+from . import pyplot, render
 
 
-def plot_law(law: MotionLaw, chars: Characteristics, path: Path) -> None:
-    """Draw S, v, a, j of `law` into the figure file `path` (PNG, JPEG, SVG or PDF by suffix)."""
+def plot_law(law: MotionLaw, chars: Characteristics, fmt: str = "png") -> bytes:
+    """S, v, a, j of `law` as a figure file's bytes in format `fmt` (png, jpeg, svg, pdf)."""
     plt = pyplot()
     breaks = law.curve.breakpoints
     # sample every segment separately so that jumps are drawn as jumps, not slopes
@@ -42,5 +40,4 @@ def plot_law(law: MotionLaw, chars: Characteristics, path: Path) -> None:
         fontsize=9,
     )
     fig.tight_layout()
-    save(fig, path)
-    plt.close(fig)
+    return render(fig, fmt)

@@ -2,15 +2,13 @@
 
 from __future__ import annotations
 
-from pathlib import Path
-
 import numpy as np
 
-from . import pyplot, save
+from . import pyplot, render
 
 
-def plot_parallel(result, path: Path) -> None:
-
+def plot_parallel(result, fmt: str = "png") -> bytes:
+    """Both plates with their rollers and the governing pressure angle, as a figure file's bytes."""
     plt = pyplot()
     g = result.geometry
     fig, (ax, bx) = plt.subplots(1, 2, figsize=(12, 5.5), gridspec_kw={"width_ratios": [1.2, 1]})
@@ -43,5 +41,4 @@ def plot_parallel(result, path: Path) -> None:
     bx.grid(True, alpha=0.3)
     bx.legend(fontsize=8)
     fig.tight_layout()
-    save(fig, path)
-    plt.close(fig)
+    return render(fig, fmt)
