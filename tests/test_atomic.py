@@ -195,17 +195,7 @@ def test_profile_checks_every_output_before_work(runner, cli, tmp_path, monkeypa
     assert list(tmp_path.iterdir()) == []
 
 
-def test_profile_without_matplotlib_writes_nothing(runner, cli, tmp_path, monkeypatch):
-    import builtins
-
-    real_import = builtins.__import__
-
-    def no_mpl(name, *a, **kw):
-        if name.startswith("matplotlib"):
-            raise ImportError("no matplotlib")
-        return real_import(name, *a, **kw)
-
-    monkeypatch.setattr(builtins, "__import__", no_mpl)
+def test_profile_without_matplotlib_writes_nothing(runner, cli, tmp_path, monkeypatch, no_matplotlib):
     monkeypatch.chdir(tmp_path)
     r = runner.invoke(cli, ["profile", str(PARALLEL), "--dxf", "a.dxf", "--csv", "a.csv", "--plot", "a.png"])
     assert r.exit_code == 2 and "pip install 'camtool[plot]'" in r.output

@@ -66,17 +66,7 @@ def test_plot_written_and_not_overwritten(runner, cli, tmp_path):
     assert sorted(p.name for p in tmp_path.iterdir()) == ["ms.png"]
 
 
-def test_plot_without_matplotlib(runner, cli, tmp_path, monkeypatch):
-    import builtins
-
-    real_import = builtins.__import__
-
-    def no_mpl(name, *a, **kw):
-        if name.startswith("matplotlib"):
-            raise ImportError("no matplotlib")
-        return real_import(name, *a, **kw)
-
-    monkeypatch.setattr(builtins, "__import__", no_mpl)
+def test_plot_without_matplotlib(runner, cli, tmp_path, no_matplotlib):
     out = tmp_path / "x.png"
     r = runner.invoke(cli, ["laws", "cycloid", "--plot", str(out)])
     assert r.exit_code == 2
