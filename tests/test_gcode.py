@@ -405,3 +405,53 @@ def test_plate_failures_name_the_reading():
                    "rs274's reading: gouge: the cutter reaches 0.0500 mm into the material (leads included)"]
     assert plate_failures({"walls": [], "gouge_mm": 0.0, "rs274": {"accepted": False, "message": "bad"}}, 0.01) == [
         "rs274 rejects the program: bad"]
+
+
+@pytest.mark.parametrize("name", ['"cam)\\nG00 Z-50 X0 Y0\\n(x"', '"cam (rev 2)"', '"Nocken ÄÖÜ 凸轮 %; [x] \\t tab"'])
+def test_free_text_never_reaches_the_program_live(runner, cli, tmp_path, name):
+    """The spec's name goes into a comment: parentheses, line breaks, control characters, '%' and
+    non-ASCII are removed, so no text can close the comment and leave live words."""
+    spec = tmp_path / "s.yaml"
+    spec.write_text(re.sub(r"^name: .*$", f"name: {name}", EX1.read_text(), count=1, flags=re.M))
+    r, d = run_json(runner, cli, spec)
+    assert r.exit_code == 0, r.output
+    lines = d["program"].splitlines()
+    title = lines[2]
+    assert title.startswith("(") and title.endswith(")") and title.count("(") == 1 and title.count(")") == 1
+    assert all(32 <= ord(ch) < 127 for ch in d["program"].replace("\n", ""))
+    assert not any(ln.startswith("G00 Z-50") for ln in lines)
+    assert lines[3].startswith("G21 G90")  # the set-up follows the title directly
+    assert d["program"].count("%") == 2
+    if shutil.which("rs274"):
+        assert d["rs274"]["accepted"], d["rs274"]
+
+
+def test_feed_and_speed_words(runner, cli, tmp_path):
+    """F and S are written as plain numbers whatever their size (no exponent), within the spec's bounds."""
+    spec = tmp_path / "s.yaml"
+    text = EX1.read_text().replace("spindle_rpm: 450 ", "spindle_rpm: 99999.4 ").replace("feed_mm_min: 200 ", "feed_mm_min: 12.5 ")
+    spec.write_text(text)
+    r, d = run_json(runner, cli, spec)
+    assert r.exit_code == 0, r.output
+    assert "S99999 M03" in d["program"] and "F12.5" in d["program"] and "e+" not in d["program"]
+    spec.write_text(EX1.read_text().replace("spindle_rpm: 450 ", "spindle_rpm: 1234567 "))
+    r = runner.invoke(cli, ["gcode", str(spec)])
+    assert r.exit_code == 2 and "machining.spindle_rpm: must be <= 100000" in r.output
+
+
+@pytest.mark.parametrize("unit", ["-0.001", "0", "1e-9", "nan", "inf", "2"])
+def test_integer_units_validated(runner, cli, unit):
+    r = runner.invoke(cli, ["gcode", str(EX1), "--integer-units", unit])
+    assert r.exit_code == 2 and "'--integer-units'" in r.output and "0.0001 to 1 mm" in r.output
+    assert len(r.output.strip().splitlines()) == 1
+
+
+def test_words_longer_than_the_control_holds_are_refused():
+    from camtool.dialects.base import Feed, Program, get_dialect
+
+    prog = Program(1, "t", blocks=[Feed(123456.0, 0.0)])
+    with pytest.raises(ValueError, match="more than 8 digits"):
+        get_dialect("fanuc").render(prog)
+    with pytest.raises(ValueError, match="more than 8 digits"):
+        get_dialect("fanuc", integer_unit=0.0001).render(Program(1, "t", blocks=[Feed(12345.0, 0.0)]))
+    assert "X99999999" in get_dialect("fanuc", integer_unit=0.001).render(Program(1, "t", blocks=[Feed(99999.999, 0.0)]))

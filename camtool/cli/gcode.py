@@ -46,13 +46,28 @@ def _piece_corners(pts, piece, min_turn_deg: float = 0.5):
     return [int(i) for i in np.nonzero(piece != np.roll(piece, 1))[0] if turn[i] > min_turn_deg]
 
 
+#: The least increments --integer-units accepts [mm]: IS-C (0.0001) to a whole millimetre.
+INTEGER_UNIT_RANGE_MM = (1e-4, 1.0)
+
+
+def _unit(value):
+    """--integer-units: a finite least increment within INTEGER_UNIT_RANGE_MM, or None."""
+    import math
+
+    lo, hi = INTEGER_UNIT_RANGE_MM
+    if value is not None and not (math.isfinite(value) and lo <= value <= hi):
+        raise click.BadParameter(f"the least increment must be a number from {lo:g} to {hi:g} mm, got {value:g}",
+                                 param_hint="'--integer-units'")
+    return value
+
+
 @click.command()
 @spec_argument
 @click.option("-o", "--output", type=click.Path(dir_okay=False), help="Write the program here (else to stdout).")
 @click.option("--dialect", type=click.Choice(["fanuc", "bk211"]), help="Override machining.dialect.")
 @click.option("--arc-format", type=click.Choice(["ij", "r"]), default="ij", show_default=True, help="Arc centre words.")
-@click.option("--integer-units", type=float, default=None, metavar="UNIT",
-              help="Integer least-increment words, e.g. 0.001 (FANUC 3MA style).")
+@click.option("--integer-units", type=float, default=None, metavar="UNIT", callback=lambda ctx, p, v: _unit(v),
+              help="Integer least-increment words, e.g. 0.001 (FANUC 3MA style): 0.0001 to 1 mm.")
 @click.option("--table", "table_csv", type=click.Path(dir_okay=False), default=None, metavar="FILE.csv",
               help="Cylindrical cams: write the node table (Table 11-1) here.")
 @json_option

@@ -34,6 +34,25 @@ COMMANDS = {
 class CamtoolGroup(click.Group):
     """Loads commands on demand and turns camtool errors into one-line messages."""
 
+    def main(self, args=None, prog_name=None, complete_var=None, standalone_mode=True, **extra):
+        """click's main, with usage errors on one line (exit 2) like every other bad input."""
+        try:
+            rv = super().main(args, prog_name, complete_var, standalone_mode=False, **extra)
+        except click.exceptions.UsageError as exc:
+            where = exc.ctx.command_path if exc.ctx is not None else "camtool"
+            click.echo(f"{where}: error: {one_line(exc.format_message())} (see '{where} --help')", err=True)
+            rv = exc.exit_code
+        except click.exceptions.Abort:
+            click.echo("camtool: interrupted; nothing was written", err=True)
+            rv = EXIT_INTERRUPTED
+        except click.ClickException as exc:
+            click.echo(f"camtool: error: {one_line(exc.format_message())}", err=True)
+            rv = exc.exit_code
+        code = rv if isinstance(rv, int) else 0
+        if standalone_mode:
+            sys.exit(code)
+        return code
+
     def list_commands(self, ctx):
         return sorted(COMMANDS)
 

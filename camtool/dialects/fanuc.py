@@ -21,6 +21,9 @@ from .base import (
 )
 
 HALF_CIRCLE_GUARD_DEG = 1.0
+#: Digits of least increments a FANUC dimension word holds (X, Y, Z, A, I, J, R): 8, so
+#: 99999.999 mm at 0.001 mm and 9999.9999 mm at 0.0001 mm.
+MAX_WORD_DIGITS = 8
 
 
 @register
@@ -39,11 +42,28 @@ class Fanuc(Dialect):
         self.unit = integer_unit or 10.0**-decimals  # the finest step the words can state
 
     def num(self, value: float) -> str:
+        """A dimension word's number: integer least increments, or a decimal with `decimals`
+        places and its point kept ("12."); at most MAX_WORD_DIGITS digits of increments, else
+        ValueError."""
         if self.integer_unit:
-            return str(int(round(value / self.integer_unit)))
-        text = f"{value:.{self.decimals}f}".rstrip("0")
-        text = text if not text.endswith(".") else text  # keep the decimal point: "12."
-        return "0." if text in ("-0.", "0.", "-0") else text
+            text = str(int(round(value / self.integer_unit)))
+        else:
+            text = f"{value:.{self.decimals}f}".rstrip("0")
+            text = "0." if text in ("-0.", "0.", "-0") else text
+        if round(abs(value) / self.unit) >= 10**MAX_WORD_DIGITS:  # the control counts in increments
+            raise ValueError(f"the coordinate {value:.4f} mm needs more than {MAX_WORD_DIGITS} digits at "
+                             f"{self.unit:g} mm per increment; FANUC words hold {MAX_WORD_DIGITS}")
+        return text
+
+    @staticmethod
+    def feed_word(feed: float) -> str:
+        """F in mm/min: a whole number, or one decimal below 100 (never an exponent)."""
+        return f"F{feed:.0f}" if feed >= 100 or float(feed).is_integer() else f"F{feed:.1f}".rstrip("0").rstrip(".")
+
+    @staticmethod
+    def speed_word(rpm: float) -> str:
+        """S in r/min, a whole number."""
+        return f"S{round(rpm):d}"
 
     def word(self, letter: str, value: float | None) -> str:
         return "" if value is None else f"{letter}{self.num(value)}"
@@ -86,7 +106,7 @@ class Fanuc(Dialect):
             if isinstance(b, (Rapid, Feed)):
                 words = [w for w in axes(b) if w]
                 if words or not self.incremental:
-                    feed = f"F{b.feed:g}" if not isinstance(b, Rapid) and b.feed else ""
+                    feed = self.feed_word(b.feed) if not isinstance(b, Rapid) and b.feed else ""
                     lines.append(" ".join(w for w in ("G00" if isinstance(b, Rapid) else "G01", *words, feed) if w))
             elif isinstance(b, ArcMove):
                 if self.incremental:
@@ -98,14 +118,14 @@ class Fanuc(Dialect):
                 else:
                     words = [g, self.word("X", b.x), self.word("Y", b.y), self.word("I", b.i), self.word("J", b.j)]
                 if b.feed:
-                    words.append(f"F{b.feed:g}")
+                    words.append(self.feed_word(b.feed))
                 lines.append(" ".join(words))
             elif isinstance(b, CompOn):
                 lines.append(f"{'G41' if b.side == 'left' else 'G42'} D{b.offset_number}")
             elif isinstance(b, CompOff):
                 lines.append("G40")
             elif isinstance(b, Spindle):
-                lines.append(f"S{b.rpm:g} {'M03' if b.cw else 'M04'}")
+                lines.append(f"{self.speed_word(b.rpm)} {'M03' if b.cw else 'M04'}")
             elif isinstance(b, Coolant):
                 lines.append("M08" if b.on else "M09")
             elif isinstance(b, Comment):

@@ -398,8 +398,8 @@ class Machining(Section):
         "outside", description="outside: a disc cam; inside: a pocket wall; groove: the contour is a groove's centre line"
     )
     groove_width_mm: Positive | None = Field(None, description="width of the groove, with cut: groove")
-    feed_mm_min: Positive = 200.0
-    spindle_rpm: Positive = 1200.0
+    feed_mm_min: Annotated[float, Field(gt=0, le=100_000)] = Field(200.0, description="cutting feed, at most 100000 mm/min")
+    spindle_rpm: Annotated[float, Field(gt=0, le=100_000)] = Field(1200.0, description="spindle speed, at most 100000 r/min")
     depth_mm: Positive | None = None
     depth_passes_mm: list[Positive] | None = None
     contour: Contour | None = None
