@@ -42,14 +42,14 @@ def parallel_cam_contour(cutter_radius=8.0):
     """Plate 1 of specs/parallel-4stop.yaml, offset outwards by the cutter radius (mm)."""
     from pathlib import Path
 
-    from camtool.cli.gcode import _contour
+    from camtool.nc.plate import spec_contour
     from camtool.nc.plate import offset_contour
     from camtool.spec.load import load_spec
     from camtool.spec.model import Machining
 
     path = Path(__file__).resolve().parent.parent / "specs" / "parallel-4stop.yaml"
     m = Machining(cutter_diameter_mm=2 * cutter_radius, contour={"source": "cam1"})
-    c = offset_contour(_contour(load_spec(path), m, path.parent), cutter_radius)
+    c = offset_contour(spec_contour(load_spec(path), m, path.parent), cutter_radius)
     Q = np.vstack([c.points, c.points[:1]])
     return Q, np.vstack([c.tangents, c.tangents[:1]])
 

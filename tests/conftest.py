@@ -14,9 +14,26 @@ def printed(value: float, text: str) -> bool:
 
 @pytest.fixture
 def runner():
+    """A CliRunner that holds `camtool check` to its promise: whenever a command refuses a spec as
+    bad input (exit 2, with the spec named in the message), `check` must refuse it too. A section
+    one command needs and the spec does not have is no fault of the spec ("missing section")."""
     from click.testing import CliRunner
 
-    return CliRunner()
+    class CheckingRunner(CliRunner):
+        def invoke(self, cli, args=None, **kw):
+            result = super().invoke(cli, args, **kw)
+            args = [str(a) for a in (args or [])]
+            if result.exit_code == 2 and args and args[0] != "check":
+                for spec in (a for a in args[1:] if a.endswith((".yaml", ".yml")) and Path(a).is_file()):
+                    if spec in result.output and "missing section" not in result.output:
+                        checked = super().invoke(cli, ["check", spec])
+                        assert checked.exit_code == 2, (
+                            f"`camtool {args[0]}` refused {spec} as bad input but `camtool check` passed it:\n"
+                            f"{result.output}"
+                        )
+            return result
+
+    return CheckingRunner()
 
 
 @pytest.fixture

@@ -123,14 +123,14 @@ def test_welder_on_a_circle_and_a_wave():
 def test_parallel_cam_plate_needs_no_more_blocks_than_welding():
     """The issue's criterion on a real plate-cam contour: plate 1 of specs/parallel-4stop.yaml,
     tool-centre path of a 16 mm cutter, at 0.01 mm, against the welder on a 0.05 mm polyline."""
-    from camtool.cli.gcode import _contour
+    from camtool.nc.plate import spec_contour
     from camtool.nc.plate import offset_contour
     from camtool.spec.load import load_spec
     from camtool.spec.model import Machining
     from conftest import SPECS
 
     spec = SPECS / "parallel-4stop.yaml"
-    c = offset_contour(_contour(load_spec(spec), Machining(cutter_diameter_mm=16, contour={"source": "cam1"}), SPECS), 8.0)
+    c = offset_contour(spec_contour(load_spec(spec), Machining(cutter_diameter_mm=16, contour={"source": "cam1"}), SPECS), 8.0)
     Q = np.vstack([c.points, c.points[:1]])
     T = np.vstack([c.tangents, c.tangents[:1]])
     els = fit_arc_spline(Q, T, 0.01, breaks=c.corners, closed=True)

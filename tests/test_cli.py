@@ -68,7 +68,7 @@ def test_check_json_and_folder(runner, cli):
 
 BAD_CASES = {
     "misspelt key": ("mass_kg: 31", "mas_kg: 31", "load.bodies[0].mas_kg: unknown key; did you mean 'mass_kg'?"),
-    "negative mass": ("mass_kg: 1,", "mass_kg: -1,", "load.bodies[1].mass_kg: must be > 0, got -1"),
+    "negative mass": ("mass_kg: 1,", "mass_kg: -1,", "load.bodies[1].mass_kg: must be > 0 kg, got -1"),
     "word for number": ("stops: 6", "stops: six", "indexer.stops: must be a whole number, got 'six'"),
 }
 
@@ -146,3 +146,43 @@ def test_schema_validates_bundled_specs(runner, cli):
         jsonschema.validate(yaml.safe_load(path.read_text()), doc)
     with pytest.raises(jsonschema.ValidationError):
         jsonschema.validate({"name": "x", "life_h": 5, "typo": 1}, doc)
+
+
+# `camtool check` checks what the commands check (issue 12 section 6) ---------------------------
+
+EX1_TEXT = (SPECS / "book-5.12-ex1.yaml").read_text()
+CYL_TEXT = (SPECS / "book-11.1-cylindrical-cam.yaml").read_text()
+PLATE_TEXT = (SPECS / "book-11.2-example1.yaml").read_text()
+
+
+@pytest.mark.parametrize(
+    "text,message",
+    [
+        (EX1_TEXT.replace("catalog: cf3 ", "catalog: cf9 "), "catalog: 'cf9' is neither a built-in"),
+        (EX1_TEXT.replace("catalog: cf3 ", "catalog: vendor.yaml "), "no such catalogue file"),
+        (EX1_TEXT.replace("dwell_time_s: 0.29 ", "dwell_time_s: 100 "), "timing"),
+        (EX1_TEXT.replace("index_angle_deg: 150 ", "index_angle_deg: 170 "), "index_angle_deg: 170 not offered"),
+        (EX1_TEXT.replace("mass_kg: 31,", "mass_kg: .inf,"), "must be a finite number"),
+        (PLATE_TEXT.replace("dialect: fanuc", "dialect: bk211"), "BK211 programs move in straight increments"),
+        (PLATE_TEXT.replace("machining:\n", "machining:\n  cylinder: " + "{lift_mm: 55, lift_angle_deg: 80, rollers: 18, "
+                            "roller_pitch_radius_mm: 158.366, cam_diameter_mm: 150, groove_width_mm: 22, "
+                            "groove_depth_mm: 16}\n"), "not both"),
+        (PLATE_TEXT.replace("depth_passes_mm: [8, 5, 1]", "depth_passes_mm: [8, 5]"), "passes add up to 13"),
+        (PLATE_TEXT.replace("groove_width_mm: 24", "groove_width_mm: 16"), "wider than the groove"),
+    ],
+    ids=["cf9", "no-file", "dwell-off", "angle-not-offered", "inf", "bk211-biarc", "contour-and-cylinder",
+         "passes", "groove-narrower-than-cutter"],
+)
+def test_check_reports_what_the_commands_refuse(runner, cli, tmp_path, text, message):
+    spec = tmp_path / "s.yaml"
+    spec.write_text(text)
+    r = runner.invoke(cli, ["check", str(spec)])
+    assert r.exit_code == 2, r.output
+    assert message in r.output
+
+
+def test_check_survives_a_symlink_loop(runner, cli, tmp_path):
+    (tmp_path / "a.yaml").symlink_to(tmp_path / "b.yaml")
+    (tmp_path / "b.yaml").symlink_to(tmp_path / "a.yaml")
+    r = runner.invoke(cli, ["check", str(tmp_path / "a.yaml"), str(SPECS / "book-5.12-ex1.yaml")])
+    assert r.exit_code == 2 and "symbolic link" in r.output and "ok  " in r.output

@@ -361,7 +361,8 @@ def test_bk211_block_limit(runner, cli, tmp_path):
     spec = _bk_spec(tmp_path)
     spec.write_text(spec.read_text().replace("tolerance_mm: 0.02", "tolerance_mm: 0.01"))
     r = runner.invoke(cli, ["gcode", str(spec)])
-    assert r.exit_code == 2 and "three digits" in r.output
+    # a valid spec whose program outgrows the control: a failed requirement (exit 3), with the fix
+    assert r.exit_code == 3 and "three digits" in r.output and "coarser machining.tolerance_mm" in r.output
 
 
 @pytest.mark.parametrize("tol", [0.08, 0.1, 0.2, 0.5])

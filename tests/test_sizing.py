@@ -158,7 +158,7 @@ def test_fixture_ratio_warning(tmp_path):
         ("index_angle_deg: 150", "index_angle_deg: 155", "indexer.index_angle_deg: 155 not offered"),
         ("dwell_time_s: 0.29 ", "dwell_time_s: 0.35 ", "timing.dwell_time_s: 0.35 contradicts"),
         ("mass_kg: 31, diameter_m: 0.5", "mass_kg: 31", "load.bodies[0].diameter_m: required"),
-        ("catalog: cf3", "catalog: nothere.yaml", "catalog: 'nothere.yaml' is neither"),
+        ("catalog: cf3", "catalog: nothere.yaml", "catalog: 'nothere.yaml': no such catalogue file"),
         ("  kind: parallel ", "  size: 999P\n  kind: parallel ", "indexer.size: '999P' is not in catalogue"),
         ("  kind: parallel", "  kind: barrel", "indexer.kind: catalogue CF3 has no barrel indexers"),
     ],
@@ -219,3 +219,55 @@ def test_asymmetric_law_sized_on_its_larger_power_side():
     assert characteristics(mirror).AVmax < -characteristics(mirror).AVmin
     assert cm.k == pytest.approx(cf.k, rel=1e-6) and cm.Ca == pytest.approx(cf.Ca, rel=1e-9)
     assert cf.power_ratio == pytest.approx(10.11 / 6.11, abs=0.002)
+
+
+VENDOR = """
+series: ACME
+designation: {indexer: "%s"}
+sizes:
+  - {size: S2, center_distance_mm: 150, static_torque_Nm: 2000,
+     rating_table: {rates_per_min: [10, 200], torque_Nm: [1500, 900]}, output_inertia_kgm2: {std: 0.05}}
+configurations:
+  - {kind: parallel, stops: [6], index_angles_deg: [150], motion: {law: modified_sine}, inertia: std}
+"""
+
+
+@pytest.mark.parametrize("template", ["{0}", "{series.__class__.__mro__}", "{size!r}", "{stops:>999999}"])
+def test_designation_templates_are_not_evaluated(tmp_path, template):
+    """A catalogue is data: its designation template takes only the named placeholders, filled
+    by substitution; anything else is refused as bad input, never formatted."""
+    (tmp_path / "v.yaml").write_text(VENDOR % template)
+    with pytest.raises(BadInput, match="designation.indexer: unknown placeholder"):
+        load_catalog(str(tmp_path / "v.yaml"))
+
+
+def test_designation_filled(tmp_path):
+    (tmp_path / "v.yaml").write_text(VENDOR % "{series}-{size}/{stops}x{angle} {size}")
+    spec = edited(tmp_path, "catalog: cf3", "catalog: v.yaml")
+    assert size_indexer(load_spec(spec), base_dir=tmp_path).selection.designation == "ACME-S2/6x150 S2"
+
+
+@pytest.mark.parametrize(
+    "catalog,message",
+    [
+        ("/bin/ls", "nor a catalogue file (.yaml)"),
+        ("../../../../etc/passwd", "nor a catalogue file (.yaml)"),
+        ("x" * 300 + ".yaml", "no such catalogue file"),
+        ("cf9", "nor a catalogue file (.yaml)"),
+        ("missing.yaml", "no such catalogue file"),
+        ("binary.yaml", "binary file"),
+        ("latin1.yaml", "not UTF-8"),
+        ("passwd.yaml", "must be a mapping"),
+    ],
+)
+def test_catalogue_is_confined_data(runner, cli, tmp_path, catalog, message):
+    """Only a YAML catalogue, relative to the spec, of bounded size; errors quote at most a short
+    piece of the offending line."""
+    (tmp_path / "binary.yaml").write_bytes(b"series: \x00\x01\x02")
+    (tmp_path / "latin1.yaml").write_bytes("series: Mütze\n".encode("latin-1"))
+    (tmp_path / "passwd.yaml").write_text("root:x:0:0:root:/root:/bin/bash " * 20 + "\n" + "daemon:x:1:1\n" * 50)
+    spec = edited(tmp_path, "catalog: cf3", f"catalog: {catalog}")
+    for args in (["size", str(spec)], ["check", str(spec)]):
+        r = runner.invoke(cli, args)
+        assert r.exit_code == 2, r.output
+        assert message in r.output and len(r.output) < 400 and "daemon" not in r.output

@@ -50,7 +50,7 @@ def test_misspelt_key_names_path_and_suggestion():
 
 def test_negative_mass():
     (msg,) = problems(GOOD.replace("mass_kg: 1,", "mass_kg: -1,"))
-    assert msg == "t.yaml:11: load.bodies[1].mass_kg: must be > 0, got -1"
+    assert msg == "t.yaml:11: load.bodies[1].mass_kg: must be > 0 kg, got -1"
 
 
 def test_word_for_number():

@@ -20,7 +20,9 @@ def _spec_files(paths: tuple[str, ...]) -> list:
 @click.argument("specs", nargs=-1, required=True, type=click.Path(path_type=str))
 @json_option
 def check(specs, as_json):
-    """Validate one or more SPEC files (or folders of *.yaml) against the spec schema.
+    """Validate one or more SPEC files (or folders of *.yaml): the schema, and every rule that
+    size, life, profile and gcode enforce as bad input (catalogue, timing, cam geometry,
+    contour, machining plan), without their heavy work.
 
     Every error is listed with its file line and field path, for example
     `spec.yaml:14: load.bodies[1].mass_kg: must be > 0, got -3`.
@@ -31,6 +33,9 @@ def check(specs, as_json):
       camtool check specs/book-5.12-ex1.yaml
       camtool check specs/
     """
+    from pathlib import Path
+
+    from ..api.preflight import preflight
     from ..errors import BadInput
     from ..spec import SpecInvalid, load_spec
 
@@ -41,6 +46,14 @@ def check(specs, as_json):
             spec = load_spec(path)
             entry["name"] = spec.name
             entry["sections"] = [k for k, v in spec if v is not None and k != "name"]
+            found = preflight(spec, Path(path).parent)
+            if found:
+                entry["valid"] = False
+                entry["problems"] = [
+                    {"line": None, "path": "", "message": msg,
+                     "text": msg if msg.startswith(str(path)) else f"{path}: {msg}"}
+                    for msg in found
+                ]
         except SpecInvalid as exc:
             entry["valid"] = False
             entry["problems"] = [

@@ -7,45 +7,6 @@ import click
 from .options import count_blocks, emit_program, force_option, json_option, rs274_line, spec_argument
 
 
-def _contour(spec, m, base_dir):
-    from ..errors import BadInput
-    from ..nc.plate import Contour, contour_from_elements
-
-    c = m.contour
-    if c is None:
-        raise BadInput("machining.contour: missing; give source: cam1 | cam2, points, or start + elements")
-    if c.source:
-        from ..geometry.design import design_parallel
-
-        from ..geometry.parallel import contour_points
-
-        result = design_parallel(spec, base_dir, verify=False)
-        if not result.feasible:
-            raise BadInput(f"machining.contour.source: the cam is infeasible ({result.report.problems[0]})")
-        # the true profile, far denser than any NC tolerance (chords of 1e-5 mm)
-        plate = result.plates[int(c.source[-1]) - 1]
-        pts, piece = contour_points(result.geometry, plate, 1e-8)
-        corners = _piece_corners(pts, piece)
-        return Contour.from_points(result.drawn(pts), corners=corners)
-    if c.points:
-        from ..fitting.newton import densify
-
-        # the list curve's true shape is its parabolic interpolant (appendix 1), sampled finely
-        return Contour.from_points(densify(c.points, m.tolerance_mm * 0.02))
-    return contour_from_elements(c.start, c.elements)
-
-
-def _piece_corners(pts, piece, min_turn_deg: float = 0.5):
-    """Junctions of the contour's pieces where the direction jumps (the tips where two rollers'
-    paths meet); tangent junctions (onto the dwell arcs) are not corners."""
-    import numpy as np
-
-    from ..fitting.path import turn_angles_deg
-
-    turn = turn_angles_deg(pts)
-    return [int(i) for i in np.nonzero(piece != np.roll(piece, 1))[0] if turn[i] > min_turn_deg]
-
-
 #: The least increments --integer-units accepts [mm]: IS-C (0.0001) to a whole millimetre.
 INTEGER_UNIT_RANGE_MM = (1e-4, 1.0)
 
@@ -95,7 +56,7 @@ def gcode(spec, output, dialect, arc_format, integer_units, table_csv, as_json, 
     from ..atomic import Outputs
     from ..dialects.base import get_dialect
     from ..errors import BadInput
-    from ..nc.plate import build_plate_job
+    from ..nc.plate import build_plate_job, spec_contour
     from ..nc.verify_job import plate_failures, verify_plate
     from ..spec import load_spec
     from .options import about
@@ -114,14 +75,10 @@ def gcode(spec, output, dialect, arc_format, integer_units, table_csv, as_json, 
     if table_csv:
         raise BadInput("--table: node tables are for cylindrical cams (machining.cylinder); this spec mills a plate cam")
     with about(spec):
-        if name == "bk211" and (m.fit != "lines" or m.compensation != "none"):
-            from ..errors import BadInput
-
-            raise BadInput(
-                "machining.fit: BK211 programs move in straight increments of the tool centre (Table 11-2, "
-                "11.1.7 item 4); use fit: lines and compensation: none"
-            )
-        contour = _contour(spec_obj, m, Path(spec).parent)
+        problem = m.dialect_problem(name)
+        if problem:
+            raise BadInput(f"--dialect {name}: {problem}")
+        contour = spec_contour(spec_obj, m, Path(spec).parent)
         writer = get_dialect(name, arc_format=arc_format, integer_unit=integer_units)
         resolution = getattr(writer, "unit", None) or integer_units or 1e-4
         job = build_plate_job(spec_obj.name, contour, m, arcs=name != "bk211", resolution=resolution)

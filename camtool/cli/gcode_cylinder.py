@@ -42,10 +42,7 @@ def run_cylinder(spec, spec_obj, m, name, outputs, integer_units, as_json):
 
     cyl = m.cylinder
     with about(spec):
-        try:
-            job = build_barrel_job(spec_obj.name, m, cyl.motion.build())
-        except ValueError as exc:
-            raise BadInput(f"machining.cylinder.guide_arcs: {exc}") from None
+        job = build_barrel_job(spec_obj.name, m, cyl.motion.build())
         if name == "bk211":
             writer = get_dialect("bk211", unit=cyl.linear_unit_mm, rotary_unit=1.0 / cyl.rotary_pulses_per_deg)
             units = (cyl.linear_unit_mm, 1.0 / cyl.rotary_pulses_per_deg, cyl.linear_unit_mm)

@@ -20,6 +20,7 @@ The listing moves only in straight increments, so this writer refuses arcs: use 
 
 from __future__ import annotations
 
+from ..errors import CheckFailed
 from .base import ArcMove, Comment, CompOff, CompOn, Coolant, Dialect, Program, Rapid, Spindle, StretchedFeed, register
 
 MAX_BLOCKS = 999
@@ -92,6 +93,7 @@ class BK211(Dialect):
             emit(words)
             pos = target
         emit(["M02"])
-        if len(out) > MAX_BLOCKS:
-            raise ValueError(f"BK211 numbers blocks with three digits; this program needs {len(out)} blocks")
+        if len(out) > MAX_BLOCKS:  # the program is valid input made too long: a failed requirement
+            raise CheckFailed(f"BK211 numbers blocks with three digits; this program needs {len(out)} blocks: "
+                              "allow a coarser machining.tolerance_mm")
         return "\n".join(f"N{i + 1:03d} {ln} CR" for i, ln in enumerate(out)) + "\n"

@@ -12,6 +12,8 @@ from __future__ import annotations
 
 import numpy as np
 
+from ..errors import BadInput
+
 
 def _quad(p0, p1, p2, s0, s1, s2, s):
     """Lagrange quadratic through (s_k, p_k), evaluated at s (row-wise)."""
@@ -41,6 +43,10 @@ def interpolate(points, u, closed: bool = True):
     return 0.5 * (left + right)
 
 
+#: Most points a densified list curve may have (memory and time stay bounded).
+MAX_DENSE_POINTS = 2_000_000
+
+
 def densify(points, tolerance: float, closed: bool = True, max_rounds: int = 30):
     """Insert interpolated points until every chord lies within `tolerance` of the interpolant."""
     P = np.asarray(points, float)
@@ -62,5 +68,10 @@ def densify(points, tolerance: float, closed: bool = True, max_rounds: int = 30)
         bad = sag > tolerance
         if not np.any(bad):
             break
+        if len(u) + int(bad.sum()) > MAX_DENSE_POINTS:
+            raise BadInput(
+                f"machining.contour.points: following the list curve within {tolerance:.3g} mm needs more than "
+                f"{MAX_DENSE_POINTS} points; allow a larger machining.tolerance_mm"
+            )
         u = np.sort(np.concatenate([u, mid[bad]]))
     return interpolate(P, u % n if closed else np.minimum(u, n - 1 - 1e-12), closed)

@@ -24,7 +24,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 from ..dialects.base import Comment, CompOff, Coolant, Feed, Program, Rapid, Spindle, StretchedFeed
-from ..errors import CheckFailed, checked
+from ..errors import BadInput, CheckFailed, checked
 from .cylinder import NodeTable, groove_table
 
 
@@ -44,7 +44,10 @@ class BarrelJob:
 def build_barrel_job(name: str, m, law) -> BarrelJob:
     """The program for the groove of `m.cylinder` with the machining section `m`."""
     cyl = m.cylinder
-    table = groove_table(cyl, law)
+    try:
+        table = groove_table(cyl, law)
+    except ValueError as exc:  # guide arcs that cannot join the groove
+        raise BadInput(f"machining.cylinder.guide_arcs: {exc}") from None
     rows = table.rows
     R_f = m.cutter_diameter_mm / 2.0
     delta = m.cutter_radius_offset_mm

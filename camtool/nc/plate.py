@@ -84,6 +84,40 @@ def contour_from_elements(start, elements) -> Contour:
     return c
 
 
+def spec_contour(spec, m, base_dir=None) -> "Contour":
+    """The contour the spec's machining section names, in mm: a plate of its parallel cam
+    (source: cam1 | cam2), a list curve (points, densified to its parabolic interpolant) or lines
+    and arcs; BadInput (exit 2) when it cannot be made."""
+    c = m.contour
+    if c is None:
+        raise BadInput("machining.contour: missing; give source: cam1 | cam2, points, or start + elements")
+    if c.source:
+        from ..geometry.design import design_parallel
+        from ..geometry.parallel import contour_points
+
+        result = design_parallel(spec, base_dir, verify=False)
+        if not result.feasible:
+            raise BadInput(f"machining.contour.source: the cam is infeasible ({result.report.problems[0]})")
+        # the true profile, far denser than any NC tolerance (chords of 1e-5 mm)
+        plate = result.plates[int(c.source[-1]) - 1]
+        pts, piece = contour_points(result.geometry, plate, 1e-8)
+        corners = piece_corners(pts, piece)
+        return Contour.from_points(result.drawn(pts), corners=corners)
+    if c.points:
+        from ..fitting.newton import densify
+
+        # the list curve's true shape is its parabolic interpolant (appendix 1), sampled finely
+        return Contour.from_points(densify(c.points, m.tolerance_mm * 0.02))
+    return contour_from_elements(c.start, c.elements)
+
+
+def piece_corners(pts, piece, min_turn_deg: float = 0.5):
+    """Junctions of the contour's pieces where the direction jumps (the tips where two rollers'
+    paths meet); tangent junctions (onto the dwell arcs) are not corners."""
+    turn = turn_angles_deg(pts)
+    return [int(i) for i in np.nonzero(piece != np.roll(piece, 1))[0] if turn[i] > min_turn_deg]
+
+
 def curvature(c: Contour) -> np.ndarray:
     """Signed curvature [1/mm] at each point of a contour (positive where it turns left, towards
     the body of a ccw contour), from the circle through each point and its neighbours."""
@@ -400,19 +434,23 @@ def _room(w_elements, lead_in, lead_out, side, offset, R, material, tolerance) -
     return material.clearance(np.concatenate([e.sample(16) for e in tool])) >= R - tolerance
 
 
-def build_plate_job(name: str, contour: Contour, m, arcs: bool = True, resolution: float = 1e-4) -> PlateJob:
-    """The program for milling `contour` (mm) with the machining section `m`; `arcs=False`
-    (a control that moves in straight increments only) takes straight leads. `resolution` is the
-    dialect's least increment, which the rounding of the words takes from the tolerance.
+@dataclass
+class PlatePlan:
+    """What a plate job will do, settled before any fitting: every input rule (exit 2) and the
+    gouge check of the contour (exit 3) have passed once this exists."""
 
-    `m.cut` says which side the material is on: `outside` (a disc cam, the cutter outside the
-    contour), `inside` (a pocket wall, the cutter inside) or `groove` (the contour is the centre
-    line of a groove of `m.groove_width_mm`; both walls are cut, as in Table 11-3).
-    `m.compensation` chooses climb (g41) or conventional (g42) milling, with M03: outside that
-    runs clockwise, inside counter-clockwise; a groove runs clockwise for g41, which climbs its
-    inner wall (and so mills the outer wall conventionally), as 11.2 example 1 does. Without
-    compensation (`none`) the tool-centre curves are programmed, climbing.
-    """
+    contour: Contour  # the reference contour, started where the leads go
+    targets: list  # (name, wall, tool side of the reference, offset of the tool centre)
+    depths: list[float]
+    fit_tolerance: float
+    material: "Material"
+    clockwise: bool  # the direction of travel about the ccw reference
+
+
+def plan_plate_job(contour: Contour, m, resolution: float = 1e-4) -> PlatePlan:
+    """Check the machining section `m` against `contour` (mm) and settle the walls, the depths,
+    the fit's share of the tolerance and the direction of travel. `resolution` is the dialect's
+    least increment, which the rounding of the words takes from the tolerance."""
     R = m.cutter_diameter_mm / 2.0
     depth = m.depth_mm if m.depth_mm is not None else 1.0
     passes = m.depth_passes_mm or [depth]
@@ -426,17 +464,38 @@ def build_plate_job(name: str, contour: Contour, m, arcs: bool = True, resolutio
             f"machining.tolerance_mm: {m.tolerance_mm:g} mm leaves no room for the fit at words of {resolution:g} mm; "
             f"allow at least {2 * resolution:g} mm"
         )
-
+    if m.cut == "groove" and m.compensation != "none" and m.program_number + 1 > 9999:
+        raise BadInput("machining.program_number: a groove's contour goes into subprogram number + 1; "
+                       "use a number below 9999")
     if contour.exact is None:
         contour = _rotate(contour, _start_index(contour))
     targets = _walls_to_cut(contour, m, R)
-    groove = m.cut == "groove"
     material = _material(m.cut, [(n, w.points) for n, w, _, _ in targets])
     # the direction of travel about the ccw reference: climb milling with M03 keeps the material
     # on the cutter's right (outside: clockwise; a pocket: counter-clockwise; a groove's inner wall:
     # clockwise)
     climb = m.compensation != "g42"
     clockwise = climb if m.cut in ("outside", "groove") else not climb
+    return PlatePlan(contour, targets, depths, fit_tol, material, clockwise)
+
+
+def build_plate_job(name: str, contour: Contour, m, arcs: bool = True, resolution: float = 1e-4) -> PlateJob:
+    """The program for milling `contour` (mm) with the machining section `m` (`plan_plate_job`);
+    `arcs=False` (a control that moves in straight increments only) takes straight leads.
+
+    `m.cut` says which side the material is on: `outside` (a disc cam, the cutter outside the
+    contour), `inside` (a pocket wall, the cutter inside) or `groove` (the contour is the centre
+    line of a groove of `m.groove_width_mm`; both walls are cut, as in Table 11-3).
+    `m.compensation` chooses climb (g41) or conventional (g42) milling, with M03: outside that
+    runs clockwise, inside counter-clockwise; a groove runs clockwise for g41, which climbs its
+    inner wall (and so mills the outer wall conventionally), as 11.2 example 1 does. Without
+    compensation (`none`) the tool-centre curves are programmed, climbing.
+    """
+    plan = plan_plate_job(contour, m, resolution)
+    R = m.cutter_diameter_mm / 2.0
+    contour, targets, depths, fit_tol = plan.contour, plan.targets, plan.depths, plan.fit_tolerance
+    material, clockwise = plan.material, plan.clockwise
+    groove = m.cut == "groove"
 
     def directed(elements):
         return [reversed_element(e) for e in reversed(elements)] if clockwise else list(elements)
@@ -473,9 +532,6 @@ def build_plate_job(name: str, contour: Contour, m, arcs: bool = True, resolutio
     prog = Program(m.program_number, name)
     sub = None
     if shared is not None and len(walls) > 1:
-        if m.program_number + 1 > 9999:
-            raise BadInput("machining.program_number: the groove's contour goes into subprogram number + 1; "
-                           "use a number below 9999")
         sub = Program(m.program_number + 1, "contour", blocks=[_block(e) for e in shared])
         prog.subprograms.append(sub)
     b = prog.blocks

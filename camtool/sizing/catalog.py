@@ -6,18 +6,19 @@ A catalogue is a YAML file (format in docs/sizing.md). `cf3` is built in
 
 from __future__ import annotations
 
+import re
 from importlib import resources
 from pathlib import Path
 from typing import Annotated, Literal
 
 import numpy as np
-from pydantic import Field, ValidationError, model_validator
+from pydantic import Field, ValidationError, field_validator, model_validator
 
 from ..errors import BadInput
-from ..spec.model import MotionSpec, Section
+from ..spec.model import MotionSpec, Section, span
 
 BUILTIN = ("cf3",)
-Positive = Annotated[float, Field(gt=0)]
+Positive = span(0, 1e9)  # a catalogue's torques, rates, distances and inertias: finite and positive
 
 
 class RatingTable(Section):
@@ -71,8 +72,28 @@ class Rating(Section):
 
 
 class Designation(Section):
-    indexer: str = "{series} {size}-{stops}-{angle}"
-    oscillator: str = "{series} H{stroke}-{size}-{angle}"
+    """How the catalogue names a unit: templates with the placeholders {series}, {size}, {stops}
+    and {angle} ({stroke} for an oscillator), filled by plain substitution, never evaluated."""
+
+    indexer: str = Field("{series} {size}-{stops}-{angle}", max_length=100)
+    oscillator: str = Field("{series} H{stroke}-{size}-{angle}", max_length=100)
+
+    @field_validator("indexer", "oscillator")
+    @classmethod
+    def _known_placeholders(cls, v, info):
+        allowed = PLACEHOLDERS[info.field_name]
+        for name in re.findall(r"\{([^{}]*)\}", v):
+            if name not in allowed:
+                raise ValueError(f"unknown placeholder {{{name[:20]}}}; use {', '.join('{' + a + '}' for a in allowed)}")
+        return v
+
+
+PLACEHOLDERS = {"indexer": ("series", "size", "stops", "angle"), "oscillator": ("series", "size", "stroke", "angle")}
+
+
+def fill(template: str, **values) -> str:
+    """`template` with each {name} replaced by its value (no format mini-language, no attributes)."""
+    return re.sub(r"\{(\w+)\}", lambda m: str(values.get(m.group(1), m.group(0))), template)
 
 
 class Catalog(Section):
@@ -157,29 +178,37 @@ class Catalog(Section):
 
     def designation_of(self, size: CatalogSize, indexer) -> str:
         if indexer.kind == "oscillator":
-            return self.designation.oscillator.format(
-                series=self.series, size=size.size, stroke=f"{indexer.stroke_deg:g}", angle=f"{indexer.rise_angle_deg:g}"
-            )
-        return self.designation.indexer.format(
-            series=self.series, size=size.size, stops=indexer.stops, angle=f"{indexer.index_angle_deg:g}"
-        )
+            return fill(self.designation.oscillator, series=self.series, size=size.size,
+                        stroke=f"{indexer.stroke_deg:g}", angle=f"{indexer.rise_angle_deg:g}")
+        return fill(self.designation.indexer, series=self.series, size=size.size, stops=indexer.stops,
+                    angle=f"{indexer.index_angle_deg:g}")
 
 
 def load_catalog(name_or_path: str | None, base: Path | None = None) -> Catalog:
     """The built-in catalogue `name_or_path`, or a catalogue YAML file (relative to `base`)."""
     from ..spec.load import parse_yaml, problems_from
 
+    from ..spec.load import read_text_file
+
     name = name_or_path or "cf3"
     if name.lower() in BUILTIN:
         text = resources.files("camtool.data").joinpath(f"{name.lower()}.yaml").read_text(encoding="utf-8")
         source = f"built-in catalogue {name}"
     else:
+        shown = name if len(name) <= 60 else name[:59] + "…"
+        if not name.lower().endswith((".yaml", ".yml")):
+            raise BadInput(f"catalog: {shown!r} is neither a built-in catalogue ({', '.join(BUILTIN)}) nor a "
+                           "catalogue file (.yaml); give cf3 or the path of a catalogue YAML, relative to the spec")
         path = Path(name)
         if not path.is_absolute() and base is not None:
             path = base / path
-        if not path.is_file():
-            raise BadInput(f"catalog: {name!r} is neither a built-in catalogue ({', '.join(BUILTIN)}) nor a file")
-        text, source = path.read_text(encoding="utf-8"), str(path)
+        try:
+            exists = path.is_file()
+        except OSError:
+            exists = False
+        if not exists:
+            raise BadInput(f"catalog: {shown!r}: no such catalogue file (paths are relative to the spec)")
+        text, source = read_text_file(path, "catalogue"), str(path)
     data, node = parse_yaml(text, source)
     try:
         return Catalog.model_validate(data)

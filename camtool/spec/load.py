@@ -46,29 +46,78 @@ class SpecInvalid(BadInput):
 # YAML -----------------------------------------------------------------------------------------
 
 
+#: What a spec (or catalogue) file may be: its size, how deep its nesting goes, how many aliases
+#: it may use (each one is expanded where it is used), and the digits of an integer literal.
+MAX_FILE_BYTES = 1_000_000
+MAX_DEPTH = 40
+MAX_ALIASES = 200
+MAX_INT_DIGITS = 18
+
+
 class _UniqueKeyLoader(yaml.SafeLoader):
-    """SafeLoader that refuses duplicate keys (a repeated key would silently hide the first)."""
+    """SafeLoader that refuses duplicate keys (a repeated key would silently hide the first) and
+    keys that are not plain scalars, and honours merge keys (`<<: *base`), whose keys the
+    mapping's own ones override."""
 
 
 def _construct_mapping(loader: yaml.SafeLoader, node: yaml.MappingNode, deep: bool = False):
-    loader.flatten_mapping(node)
     seen: dict = {}
     for key_node, _ in node.value:
+        if not isinstance(key_node, yaml.ScalarNode):
+            raise yaml.constructor.ConstructorError(
+                None, None, "a key must be a plain name, not a list or a mapping", key_node.start_mark
+            )
+        if key_node.tag == "tag:yaml.org,2002:merge":
+            continue
         key = loader.construct_object(key_node, deep=deep)
         if key in seen:
             raise yaml.constructor.ConstructorError(
                 None, None, f"duplicate key {key!r} (first on line {seen[key]})", key_node.start_mark
             )
         seen[key] = key_node.start_mark.line + 1
+    loader.flatten_mapping(node)  # merged keys first, so the mapping's own keys win
     return loader.construct_mapping(node, deep=deep)
 
 
+def _construct_int(loader: yaml.SafeLoader, node: yaml.ScalarNode):
+    """An integer literal; one of more than MAX_INT_DIGITS digits becomes a float (possibly
+    infinite), which the spec's ranges then refuse with the field's name."""
+    text = str(node.value).replace("_", "")
+    digits = sum(ch.isdigit() for ch in text)
+    if digits > MAX_INT_DIGITS and text.lstrip("+-").isdigit():
+        return float(text)
+    return yaml.constructor.SafeConstructor.construct_yaml_int(loader, node)
+
+
 _UniqueKeyLoader.add_constructor(yaml.resolver.BaseResolver.DEFAULT_MAPPING_TAG, _construct_mapping)
+_UniqueKeyLoader.add_constructor("tag:yaml.org,2002:int", _construct_int)
+
+
+def _check_shape(text: str, source: str) -> None:
+    """Refuse, before composing, a document nested deeper than MAX_DEPTH or with more than
+    MAX_ALIASES aliases (an alias bomb): the event stream is read without recursion."""
+    depth = aliases = 0
+    for event in yaml.parse(text, Loader=_UniqueKeyLoader):
+        if isinstance(event, (yaml.MappingStartEvent, yaml.SequenceStartEvent)):
+            depth += 1
+            if depth > MAX_DEPTH:
+                raise BadInput(f"{source}:{event.start_mark.line + 1}: nested more than {MAX_DEPTH} levels deep; "
+                               "a spec needs a few")
+        elif isinstance(event, (yaml.MappingEndEvent, yaml.SequenceEndEvent)):
+            depth -= 1
+        elif isinstance(event, yaml.AliasEvent):
+            aliases += 1
+            if aliases > MAX_ALIASES:
+                raise BadInput(f"{source}:{event.start_mark.line + 1}: more than {MAX_ALIASES} aliases (*name); "
+                               "write the values out")
 
 
 def parse_yaml(text: str, source: str):
     """Parse YAML text into (data, node tree). Malformed YAML raises BadInput with the line."""
+    if len(text) > MAX_FILE_BYTES:
+        raise BadInput(f"{source}: {len(text)} characters; a spec or catalogue holds at most {MAX_FILE_BYTES}")
     try:
+        _check_shape(text, source)
         node = yaml.compose(text, Loader=_UniqueKeyLoader)
         data = yaml.load(text, Loader=_UniqueKeyLoader)
     except yaml.MarkedYAMLError as exc:
@@ -76,9 +125,32 @@ def parse_yaml(text: str, source: str):
         line = f":{mark.line + 1}" if mark else ""
         problem = exc.problem or exc.context or "malformed YAML"
         raise BadInput(f"{source}{line}: malformed YAML: {problem}; fix the syntax") from None
-    except yaml.YAMLError as exc:  # pragma: no cover - other YAML errors carry no mark
-        raise BadInput(f"{source}: malformed YAML: {exc}") from None
+    except yaml.YAMLError as exc:  # other YAML errors carry no mark
+        raise BadInput(f"{source}: malformed YAML: {str(exc)[:200]}") from None
+    except RecursionError:  # a very long chain of merges or aliases
+        raise BadInput(f"{source}: nested too deeply to read; flatten the document") from None
     return data, node
+
+
+def read_text_file(path: Path, what: str) -> str:
+    """The text of a spec or catalogue file, at most MAX_FILE_BYTES, UTF-8; BadInput otherwise."""
+    try:
+        if not path.is_file():
+            if path.is_symlink() and not path.exists():
+                raise BadInput(f"{path}: a symbolic link that leads nowhere (or in a loop); give the {what} file itself")
+            raise BadInput(f"{path}: no such {what} file" if not path.exists() else f"{path}: not a regular file")
+        size = path.stat().st_size
+        if size > MAX_FILE_BYTES:
+            raise BadInput(f"{path}: {size} bytes; a {what} file holds at most {MAX_FILE_BYTES}")
+        with open(path, "rb") as fh:
+            raw = fh.read(MAX_FILE_BYTES + 1)
+        if b"\0" in raw:
+            raise BadInput(f"{path}: a binary file, not a YAML {what}")
+        return raw.decode("utf-8")
+    except UnicodeDecodeError as exc:
+        raise BadInput(f"{path}: not UTF-8 text (byte {exc.start}); save the {what} as UTF-8 YAML") from None
+    except OSError as exc:
+        raise BadInput(f"{str(path)[:200]}: cannot read the {what} ({exc.strerror or exc.__class__.__name__})") from None
 
 
 def _line_of(node, path: tuple) -> int | None:
@@ -156,6 +228,24 @@ def _format_path(path: tuple) -> str:
     return out
 
 
+#: Units by the suffix of a field's name, for messages.
+UNITS = {"_mm": " mm", "_m": " m", "_kg": " kg", "_s": " s", "_N": " N", "_Nm": " N·m", "_deg": " deg",
+         "_rpm": " r/min", "_per_min": " per minute", "_h": " h", "_cSt": " cSt", "_kgm2": " kg·m²", "_MPa": " MPa",
+         "_GPa": " GPa", "_C": " °C", "_pct": " %", "_HRC": " HRC", "_min": " mm/min"}
+
+
+def unit_of(field: str) -> str:
+    """The unit a field's name carries (`mass_kg` -> " kg"), or nothing."""
+    for suffix in sorted(UNITS, key=len, reverse=True):
+        if field.endswith(suffix):
+            return UNITS[suffix]
+    return ""
+
+
+#: Longest piece of a wrong value that a message quotes.
+MAX_SHOWN_CHARS = 60
+
+
 def _non_finite_text(value) -> bool:
     """A string that reads as a non-finite float ("nan", "-inf", "1e400")."""
     try:
@@ -169,10 +259,13 @@ def _message(err: dict, candidates: list[type[BaseModel]]) -> str:
     ctx = err.get("ctx") or {}
     got = err.get("input")
     shown = repr(got) if not isinstance(got, (dict, list)) else type(got).__name__
+    if len(shown) > MAX_SHOWN_CHARS:
+        shown = shown[: MAX_SHOWN_CHARS - 1] + "…"
     bounds = {"greater_than": ">", "greater_than_equal": ">=", "less_than": "<", "less_than_equal": "<="}
     if kind in bounds:
         limit = next(iter(ctx.values()))
-        return f"must be {bounds[kind]} {limit:g}, got {shown}"
+        field = next((step for step in reversed(err["loc"]) if isinstance(step, str)), "")
+        return f"must be {bounds[kind]} {limit:g}{unit_of(field)}, got {shown}"
     if kind == "finite_number" or (kind == "float_parsing" and _non_finite_text(got)):
         return f"must be a finite number, got {shown}"
     if kind in ("float_parsing", "float_type"):
@@ -234,11 +327,6 @@ def validate(data, source: str = "spec", node=None) -> Spec:
 def load_spec(path: str | Path) -> Spec:
     """Read and validate a spec file. All failures raise BadInput (exit 2)."""
     path = Path(path)
-    try:
-        text = path.read_text(encoding="utf-8")
-    except FileNotFoundError:
-        raise BadInput(f"{path}: no such spec file") from None
-    except (IsADirectoryError, PermissionError, UnicodeDecodeError) as exc:
-        raise BadInput(f"{path}: cannot read the spec ({exc.__class__.__name__})") from None
+    text = read_text_file(path, "spec")
     data, node = parse_yaml(text, str(path))
     return validate(data, str(path), node)

@@ -26,16 +26,46 @@ def _fraction(value):
     return value
 
 
-Positive = Annotated[float, Field(gt=0)]
+def span(lo: float, hi: float, *, lo_open: bool = True) -> Any:
+    """A float field limited to (lo, hi] ([lo, hi] with lo_open=False): every physical field has
+    a finite range a real machine can have, so no absurd value reaches the numerics."""
+    return Annotated[float, Field(gt=lo, le=hi) if lo_open else Field(ge=lo, le=hi)]
+
+
+def whole(lo: int, hi: int) -> Any:
+    """A whole-number field limited to [lo, hi]."""
+    return Annotated[int, Field(ge=lo, le=hi)]
+
+
+# The ranges, by quantity (the message names the unit from the field's suffix).
+BodyLength = span(0, 100)  # m: a load's dimensions
+BodyOffset = span(0, 100, lo_open=False)  # m
+Mass = span(0, 1e6)  # kg
+Inertia = span(0, 1e7)  # kg m^2
+Force = span(-1e8, 1e8, lo_open=False)  # N
+ForceMagnitude = span(0, 1e8, lo_open=False)  # N
+Load_N = span(0, 1e9)  # N: bearing loads and ratings
+MachineLength = span(0, 10_000)  # mm: a cam, a cutter, a depth
+MachineOffset = span(0, 10_000, lo_open=False)  # mm
+CamLength = span(0, 5_000)  # mm: centre distance and the turret
+Coordinate = span(-10_000, 10_000, lo_open=False)  # mm: contour points
+Speed = span(0, 100_000)  # r/min
+Rate = span(0, 100_000)  # per minute
+Count = whole(1, 10_000)
+Point2 = tuple[Coordinate, Coordinate]
 _FRACTION_SCHEMA = {
     "anyOf": [
-        {"type": "number", "exclusiveMinimum": 0},
+        {"type": "number", "minimum": 1e-3, "maximum": 1e3},
         {"type": "string", "pattern": r"^\s*\d+\s*/\s*[1-9]\d*\s*$", "description": "a fraction, e.g. 1/6"},
     ]
 }
-PositiveRatio = Annotated[float, BeforeValidator(_fraction), Field(gt=0), WithJsonSchema(_FRACTION_SCHEMA)]
-NonNegative = Annotated[float, Field(ge=0)]
-Point2 = tuple[float, float]
+PositiveRatio = Annotated[float, BeforeValidator(_fraction), Field(ge=1e-3, le=1e3), WithJsonSchema(_FRACTION_SCHEMA)]
+
+
+#: Longest free text of a spec (a name, a note, a path).
+MAX_TEXT_CHARS = 500
+#: Longest list of a spec (bodies, points, elements, passes, components).
+MAX_ITEMS = 100_000
 
 
 class Section(BaseModel):
@@ -43,7 +73,8 @@ class Section(BaseModel):
     no number may be NaN or infinite (nor the strings "nan" and "inf"): a check that compares a
     NaN passes or fails for no reason."""
 
-    model_config = ConfigDict(extra="forbid", validate_assignment=True, frozen=False, allow_inf_nan=False)
+    model_config = ConfigDict(extra="forbid", validate_assignment=True, frozen=False, allow_inf_nan=False,
+                              str_max_length=MAX_TEXT_CHARS)
 
 
 class MotionSpec(BaseModel):
@@ -107,10 +138,10 @@ class Timing(Section):
     """
 
     input: Literal["continuous", "start_stop"] = "continuous"
-    index_time_s: Positive | None = Field(None, description="t1")
-    dwell_time_s: NonNegative | None = Field(None, description="t2")
-    input_speed_rpm: Positive | None = Field(None, description="n_e, continuous input speed")
-    index_rate_per_min: Positive | None = Field(None, description="n_n, indexes per minute")
+    index_time_s: span(1e-3, 1e5) | None = Field(None, description="t1, 0.001 s to 100000 s")
+    dwell_time_s: span(0, 1e6, lo_open=False) | None = Field(None, description="t2")
+    input_speed_rpm: Speed | None = Field(None, description="n_e, continuous input speed")
+    index_rate_per_min: Rate | None = Field(None, description="n_n, indexes per minute")
 
     @model_validator(mode="after")
     def _enough(self):
@@ -129,26 +160,26 @@ class Timing(Section):
 
 class _Body(Section):
     name: str | None = None
-    count: Annotated[int, Field(ge=1)] = 1
+    count: Count = 1
     side: Literal["output", "driven"] = Field(
         "output", description="driven bodies are reflected to the output by i^2"
     )
 
 
 class _Mass(_Body):
-    mass_kg: Positive
+    mass_kg: Mass
 
 
 class Disc(_Mass):
     """Solid disc or cylinder about its own axis (Table 5-2)."""
 
     shape: Literal["disc"]
-    diameter_m: Positive
+    diameter_m: BodyLength
 
 
 class _Annulus(_Mass):
-    outer_diameter_m: Positive
-    inner_diameter_m: NonNegative
+    outer_diameter_m: BodyLength
+    inner_diameter_m: BodyOffset
 
     @model_validator(mode="after")
     def _inner_smaller(self):
@@ -164,41 +195,41 @@ class HollowDisc(_Annulus):
 
 
 class _Offset(_Mass):
-    offset_m: NonNegative = Field(0.0, description="f, distance of the rotation axis from the centroid")
+    offset_m: BodyOffset = Field(0.0, description="f, distance of the rotation axis from the centroid")
 
 
 class CylinderTransverse(_Offset):
     """Solid cylinder about a transverse axis through (or offset from) its centre (Table 5-2)."""
 
     shape: Literal["cylinder_transverse"]
-    diameter_m: Positive
-    length_m: Positive
+    diameter_m: BodyLength
+    length_m: BodyLength
 
 
 class HollowCylinderTransverse(_Annulus):
     """Hollow cylinder about a transverse axis, optionally offset by f (Table 5-2)."""
 
     shape: Literal["hollow_cylinder_transverse"]
-    length_m: Positive
-    offset_m: NonNegative = Field(0.0, description="f, distance of the rotation axis from the centroid")
+    length_m: BodyLength
+    offset_m: BodyOffset = Field(0.0, description="f, distance of the rotation axis from the centroid")
 
 
 class Plate(_Offset):
     """Rectangular plate a x b about the axis normal to it, optionally offset by f (Table 5-2)."""
 
     shape: Literal["plate"]
-    length_m: Positive = Field(description="a")
-    width_m: Positive = Field(description="b")
+    length_m: BodyLength = Field(description="a")
+    width_m: BodyLength = Field(description="b")
 
 
 class HollowPlate(_Offset):
     """Rectangular frame: plate a x b with a rectangular hole a1 x b1 (Table 5-2)."""
 
     shape: Literal["hollow_plate"]
-    length_m: Positive = Field(description="a")
-    width_m: Positive = Field(description="b")
-    inner_length_m: Positive = Field(description="a1")
-    inner_width_m: Positive = Field(description="b1")
+    length_m: BodyLength = Field(description="a")
+    width_m: BodyLength = Field(description="b")
+    inner_length_m: BodyLength = Field(description="a1")
+    inner_width_m: BodyLength = Field(description="b1")
 
     @model_validator(mode="after")
     def _hole_inside(self):
@@ -211,21 +242,21 @@ class PointMass(_Mass):
     """A mass whose size is small against its radius: J = m r^2 (Table 5-2)."""
 
     shape: Literal["point"]
-    radius_m: NonNegative
+    radius_m: BodyOffset
 
 
 class ThinRing(_Mass):
     """A thin ring (mass on a circle of radius R): J = m R^2 (Table 5-2)."""
 
     shape: Literal["thin_ring"]
-    radius_m: Positive
+    radius_m: BodyLength
 
 
 class GivenInertia(_Body):
     """A moment of inertia taken from CAD or a data sheet."""
 
     shape: Literal["inertia"]
-    inertia_kgm2: Positive
+    inertia_kgm2: Inertia
 
 
 Body = Annotated[
@@ -245,27 +276,27 @@ BODY_SHAPES = (
 class Friction(Section):
     """Friction on the output during the index: M_F = G_F r_F mu i (Eq 5-9)."""
 
-    normal_force_N: NonNegative = 0.0
-    radius_m: NonNegative = 0.0
+    normal_force_N: ForceMagnitude = 0.0
+    radius_m: BodyOffset = 0.0
     mu: Annotated[float, Field(ge=0, le=1)] = 0.0
 
 
 class TangentialForce(Section):
     """An external tangential force at a radius on the driven member (Eq 5-10, 5-12)."""
 
-    force_N: float = 0.0
-    radius_m: NonNegative = 0.0
+    force_N: Force = 0.0
+    radius_m: BodyOffset = 0.0
 
 
 class Load(Section):
     """What the output drives (book 5.1-5.8)."""
 
     ratio: PositiveRatio = Field(1.0, description="i = speed of the driven member / speed of the output; 1/6 allowed")
-    bodies: list[Body] = Field(default_factory=list)
+    bodies: list[Body] = Field(default_factory=list, max_length=1000)
     friction: Friction = Field(default_factory=Friction)
     external_index: TangentialForce = Field(default_factory=TangentialForce)
     external_dwell: TangentialForce = Field(default_factory=TangentialForce)
-    fixture_center_distance_m: Positive | None = Field(
+    fixture_center_distance_m: BodyLength | None = Field(
         None, description="L_s, for the check L_s/L <= 4 (Eq 5-15)"
     )
 
@@ -280,14 +311,16 @@ class Cam(Section):
     stops: Annotated[int, Field(ge=1, le=60)] = Field(description="n")
     rollers_per_index: Literal[1, 2, 4] = Field(2, description="Gm (Eq 3-1)")
     index_angle_deg: Annotated[float, Field(gt=0, lt=360)] = Field(description="theta_h")
-    center_distance_mm: Positive = Field(description="c")
-    roller_pitch_radius_mm: Positive = Field(description="l")
-    roller_radius_mm: Positive
-    roller_width_mm: Positive | None = None
+    center_distance_mm: CamLength = Field(description="c")
+    roller_pitch_radius_mm: CamLength = Field(description="l")
+    roller_radius_mm: CamLength
+    roller_width_mm: CamLength | None = None
     motion: MotionSpec = Field(default_factory=lambda: MotionSpec(law="modified_sine"))
     cam_rotation: Literal["cw", "ccw"] = "ccw"
-    chord_tolerance_mm: Positive | None = Field(0.001, description="largest chord sag of the sampled contour")
-    points: Annotated[int, Field(ge=16)] | None = Field(None, description="or points per plate, even by arc length")
+    chord_tolerance_mm: span(1e-5, 1.0, lo_open=False) | None = Field(
+        0.001, description="largest chord sag of the sampled contour, 0.00001 mm to 1 mm"
+    )
+    points: whole(16, 200_000) | None = Field(None, description="or points per plate, even by arc length")
 
     @model_validator(mode="after")
     def _geometry(self):
@@ -326,17 +359,27 @@ class Contour(Section):
     """The plate contour to mill: from the cam synthesis, a point list, or lines and arcs."""
 
     source: Literal["cam1", "cam2"] | None = None
-    points: list[Point2] | None = None
+    points: list[Point2] | None = Field(None, max_length=MAX_ITEMS)
     start: Point2 | None = None
-    elements: list[Element] | None = None
+    elements: list[Element] | None = Field(None, min_length=1, max_length=10_000)
 
     @model_validator(mode="after")
     def _one_source(self):
         given = [k for k in ("source", "points", "elements") if getattr(self, k) is not None]
         if len(given) != 1:
             raise ValueError("give exactly one of source, points or elements")
-        if self.points is not None and len(self.points) < 3:
-            raise ValueError("points needs at least 3 points")
+        if self.points is not None:
+            pts = list(self.points)
+            if len(pts) > 1 and pts[0] == pts[-1]:
+                pts = pts[:-1]  # a closing repeat of the first point is allowed
+            if len(pts) < 3:
+                raise ValueError("points needs at least 3 distinct points")
+            for i in range(len(pts)):
+                if pts[i] == pts[i - 1]:
+                    raise ValueError(f"points[{i}] repeats the point before it; remove it")
+            area = 0.5 * sum(a[0] * b[1] - b[0] * a[1] for a, b in zip(pts, pts[1:] + pts[:1]))
+            if abs(area) < 1e-9:
+                raise ValueError("points lie on one line; a contour must enclose an area")
         if self.elements is not None and self.start is None:
             raise ValueError("elements needs start: [x, y]")
         return self
@@ -345,10 +388,10 @@ class Contour(Section):
 class Backlash(Section):
     """Backlash take-up distance per axis (book 11.1.7 items 1-2)."""
 
-    x: NonNegative | None = None
-    y: NonNegative | None = None
-    z: NonNegative | None = None
-    rotary_deg: NonNegative | None = None
+    x: span(0, 100, lo_open=False) | None = None
+    y: span(0, 100, lo_open=False) | None = None
+    z: span(0, 100, lo_open=False) | None = None
+    rotary_deg: span(0, 360, lo_open=False) | None = None
 
 
 class GuideArcs(Section):
@@ -356,31 +399,31 @@ class GuideArcs(Section):
     an S curve, from outside the cam's end face into the first dwell groove; the exit mirrors it
     out of the other end."""
 
-    radii_mm: tuple[Positive, Positive]
-    axial_mm: Positive
+    radii_mm: tuple[MachineLength, MachineLength]
+    axial_mm: MachineLength
     angle_deg: Annotated[float, Field(gt=0, lt=360)]
 
 
 class Cylinder(Section):
     """A cylindrical (barrel) cam groove to mill on X + rotary table (book 11.1)."""
 
-    lift_mm: Positive
+    lift_mm: MachineLength
     lift_angle_deg: Annotated[float, Field(gt=0, lt=360)]
     motion: MotionSpec = Field(default_factory=lambda: MotionSpec(law="simple_harmonic"))
-    rollers: Annotated[int, Field(ge=2)]
-    roller_pitch_radius_mm: Positive
-    cam_diameter_mm: Positive
-    groove_width_mm: Positive
-    groove_depth_mm: Positive
-    groove_tolerance_mm: tuple[float, float] | None = None  # width deviations allowed (22F8: 0.020, 0.053)
-    step_deg: Positive = 1.0
-    linear_unit_mm: Positive = 0.01
-    rotary_pulses_per_deg: Positive = 80.0
-    chord_tolerance_mm: Positive = 0.02
+    rollers: whole(2, 360)
+    roller_pitch_radius_mm: MachineLength
+    cam_diameter_mm: MachineLength
+    groove_width_mm: MachineLength
+    groove_depth_mm: MachineLength
+    groove_tolerance_mm: tuple[span(-10, 10, lo_open=False), span(-10, 10, lo_open=False)] | None = None  # 22F8: 0.020, 0.053
+    step_deg: span(0.01, 30, lo_open=False) = 1.0
+    linear_unit_mm: span(1e-4, 1, lo_open=False) = 0.01
+    rotary_pulses_per_deg: span(0, 10_000) = 80.0
+    chord_tolerance_mm: span(1e-4, 10, lo_open=False) = 0.02
     node_step: Literal["angle", "chord"] = "angle"  # every step_deg, or as few as chord_tolerance_mm allows
-    track_x_mm: float = 0.0  # X of the first dwell groove's centre line (book: -21.50)
-    dwell_deg: NonNegative = 0.0  # each straight dwell groove, before and after the cam curve (book: 292)
-    approach_mm: Positive = 20.0  # X feed onto the first node, after the take-up (book: 20)
+    track_x_mm: Coordinate = 0.0  # X of the first dwell groove's centre line (book: -21.50)
+    dwell_deg: span(0, 3600, lo_open=False) = 0.0  # each straight dwell groove, before and after the cam curve (book: 292)
+    approach_mm: MachineLength = 20.0  # X feed onto the first node, after the take-up (book: 20)
     guide_arcs: GuideArcs | None = None
 
 
@@ -388,25 +431,25 @@ class Machining(Section):
     """NC programming (book chapter 11)."""
 
     dialect: Literal["fanuc", "bk211"] = "fanuc"
-    tolerance_mm: Positive = 0.01
+    tolerance_mm: span(1e-4, 10, lo_open=False) = Field(0.01, description="0.0001 mm to 10 mm")
     fit: Literal["arc_spline", "biarc", "lines"] = "arc_spline"
-    cutter_diameter_mm: Positive
+    cutter_diameter_mm: MachineLength
     compensation: Literal["g41", "g42", "none"] = Field(
         "g41", description="g41: climb milling, g42: conventional (with M03), none: program the tool-centre path"
     )
     cut: Literal["outside", "inside", "groove"] = Field(
         "outside", description="outside: a disc cam; inside: a pocket wall; groove: the contour is a groove's centre line"
     )
-    groove_width_mm: Positive | None = Field(None, description="width of the groove, with cut: groove")
+    groove_width_mm: MachineLength | None = Field(None, description="width of the groove, with cut: groove")
     feed_mm_min: Annotated[float, Field(gt=0, le=100_000)] = Field(200.0, description="cutting feed, at most 100000 mm/min")
     spindle_rpm: Annotated[float, Field(gt=0, le=100_000)] = Field(1200.0, description="spindle speed, at most 100000 r/min")
-    depth_mm: Positive | None = None
-    depth_passes_mm: list[Positive] | None = None
+    depth_mm: MachineLength | None = None
+    depth_passes_mm: list[MachineLength] | None = Field(None, max_length=100)
     contour: Contour | None = None
     cylinder: Cylinder | None = None
     program_number: Annotated[int, Field(ge=1, le=9999)] = 1
     backlash_takeup_mm: Backlash | None = None
-    cutter_radius_offset_mm: NonNegative = 0.0
+    cutter_radius_offset_mm: span(0, 10, lo_open=False) = 0.0
 
     @field_validator("depth_passes_mm")
     @classmethod
@@ -415,11 +458,23 @@ class Machining(Section):
             raise ValueError("depth_passes_mm must list at least one pass")
         return v
 
+    def dialect_problem(self, dialect: str) -> str | None:
+        """What keeps `dialect` from writing this machining section, or None."""
+        if dialect == "bk211" and (self.fit != "lines" or self.compensation != "none"):
+            return ("BK211 programs move in straight increments of the tool centre (Table 11-2, 11.1.7 item 4); "
+                    "use fit: lines and compensation: none")
+        return None
+
     @model_validator(mode="after")
     def _cut_and_fit(self):
+        if (self.contour is not None) == (self.cylinder is not None) and self.contour is not None:
+            raise ValueError("give contour (a plate cam) or cylinder (a cylindrical cam's groove), not both")
+        problem = self.dialect_problem(self.dialect) if self.cylinder is None else None
+        if problem:
+            raise ValueError(problem)
         if (self.cut == "groove") != (self.groove_width_mm is not None):
             raise ValueError("give groove_width_mm with cut: groove, and only then")
-        if self.fit == "lines" and self.compensation != "none":
+        if self.fit == "lines" and self.compensation != "none" and self.cylinder is None:
             raise ValueError(
                 f"fit: lines with compensation: {self.compensation} cannot hold the tolerance (the control's offset of "
                 "a chord polygon bulges at every vertex); use fit: arc_spline or biarc, or compensation: none"
@@ -435,11 +490,11 @@ BearingKind = Literal["roller", "ball", "spherical_roller", "tapered_roller", "s
 class RatingGeometry(Section):
     """Inputs of the dynamic load rating of a roller bearing or cam follower (Eq 4-9)."""
 
-    f_c: Positive = Field(description="geometry and material coefficient, from ISO 281's table")
-    rows: Annotated[int, Field(ge=1)] = Field(1, description="i, rows of rollers")
-    rolling_elements: Annotated[int, Field(ge=1)] = Field(description="Z, rollers per row")
-    effective_length_mm: Positive = Field(description="L_a, roller length less chamfers")
-    diameter_mm: Positive = Field(description="D_a, roller diameter")
+    f_c: span(0, 1000) = Field(description="geometry and material coefficient, from ISO 281's table")
+    rows: whole(1, 10) = Field(1, description="i, rows of rollers")
+    rolling_elements: whole(1, 1000) = Field(description="Z, rollers per row")
+    effective_length_mm: span(0, 1000) = Field(description="L_a, roller length less chamfers")
+    diameter_mm: span(0, 1000) = Field(description="D_a, roller diameter")
     contact_angle_deg: Annotated[float, Field(ge=0, lt=90)] = 0.0
 
 
@@ -448,12 +503,12 @@ class LifeComponent(Section):
 
     name: str = Field(min_length=1)
     kind: BearingKind = "roller"
-    dynamic_rating_N: Positive | None = Field(None, description="C, from the data sheet")
+    dynamic_rating_N: Load_N | None = Field(None, description="C, from the data sheet")
     rating: RatingGeometry | None = Field(None, description="or C by Eq 4-9")
-    equivalent_load_N: Positive | None = Field(
+    equivalent_load_N: Load_N | None = Field(
         None, description="P; omit for a cam follower to use the load history of the sizing sections"
     )
-    speed_rpm: Positive = Field(description="mean speed of the part")
+    speed_rpm: Speed = Field(description="mean speed of the part")
 
     @model_validator(mode="after")
     def _one_rating(self):
@@ -465,8 +520,8 @@ class LifeComponent(Section):
 class Oil(Section):
     """Oil by its ISO VG data; its viscosity at operating temperature follows ASTM D341."""
 
-    viscosity_40C_cSt: Positive
-    viscosity_100C_cSt: Positive
+    viscosity_40C_cSt: span(2, 1e5, lo_open=False) = Field(description="2 cSt up: ASTM D341's range")
+    viscosity_100C_cSt: span(2, 1e5, lo_open=False) = Field(description="2 cSt up: ASTM D341's range")
 
     @model_validator(mode="after")
     def _thinner_when_hot(self):
@@ -476,18 +531,18 @@ class Oil(Section):
 
 
 class BacklashStage(Section):
-    backlash_deg: NonNegative = Field(description="sum of the play of this stage")
-    speed_ratio: Positive = Field(description="K, speed of this stage / speed of the indexer input")
+    backlash_deg: span(0, 90, lo_open=False) = Field(description="sum of the play of this stage")
+    speed_ratio: span(0, 1e4) = Field(description="K, speed of this stage / speed of the indexer input")
 
 
 class Clearance(Section):
     """The clearance factor a4 (4.4.6): given, from a measured acceleration, or the book's 1.2."""
 
-    a4: Annotated[float, Field(ge=1)] | None = None
-    measured_accel_ratio: Annotated[float, Field(ge=1)] | None = Field(
+    a4: span(1, 10, lo_open=False) | None = None
+    measured_accel_ratio: span(1, 100, lo_open=False) | None = Field(
         None, description="B/A, measured peak output acceleration over the cam law's (Eq 4-25)"
     )
-    input_stages: list[BacklashStage] | None = Field(None, description="input train play (Eq 4-28)")
+    input_stages: list[BacklashStage] | None = Field(None, max_length=100, description="input train play (Eq 4-28)")
 
     @model_validator(mode="after")
     def _not_both(self):
@@ -499,25 +554,25 @@ class Clearance(Section):
 class FollowerLoad(Section):
     """How the output torque reaches the cam follower (4.4.1): Q = T / (l cos phi)."""
 
-    pitch_radius_mm: Positive | None = Field(None, description="l; default cam.roller_pitch_radius_mm")
+    pitch_radius_mm: CamLength | None = Field(None, description="l; default cam.roller_pitch_radius_mm")
     pressure_angle_deg: Annotated[float, Field(ge=0, lt=80)] | None = Field(
         None, description="one pressure angle for the whole cycle; omit to take the history of the cam section"
     )
-    rollers_in_contact: Annotated[int, Field(ge=1)] = 1
+    rollers_in_contact: whole(1, 100) = 1
 
 
 class Contact(Section):
     """Roller against cam for the Hertz check (Eq 4-7)."""
 
-    roller_radius_mm: Positive | None = Field(None, description="default cam.roller_radius_mm")
-    cam_radius_mm: float | None = Field(
+    roller_radius_mm: span(0, 1000) | None = Field(None, description="default cam.roller_radius_mm")
+    cam_radius_mm: span(-10_000, 10_000, lo_open=False) | None = Field(
         None, description="cam curvature radius at the contact: convex > 0, concave < 0, omit for flat"
     )
-    length_mm: Positive | None = Field(None, description="contact length; default cam.roller_width_mm")
-    load_N: Positive | None = Field(None, description="default: the peak roller load of the cycle")
-    E_GPa: Positive = 212.0
+    length_mm: span(0, 1000) | None = Field(None, description="contact length; default cam.roller_width_mm")
+    load_N: Load_N | None = Field(None, description="default: the peak roller load of the cycle")
+    E_GPa: span(0, 1000) = 212.0
     poisson: Annotated[float, Field(ge=0, lt=0.5)] = 0.3
-    allowable_MPa: Positive = 4000.0
+    allowable_MPa: span(0, 1e5) = 4000.0
 
     @field_validator("cam_radius_mm")
     @classmethod
@@ -533,14 +588,14 @@ class Life(Section):
     reliability_pct: Annotated[float, Field(ge=90, le=99.9)] = 90.0
     reliability_standard: Literal["iso281_2007", "iso281_1990"] = "iso281_2007"
     material: Literal["air_melted", "vacuum_degassed", "vacuum_melted"] = "air_melted"
-    oil_viscosity_cSt: Positive | None = Field(None, description="nu_T at operating temperature (a3)")
+    oil_viscosity_cSt: span(0.1, 1e5, lo_open=False) | None = Field(None, description="nu_T at operating temperature (a3)")
     oil: Oil | None = Field(None, description="or the oil's 40/100 C data with operating_temperature_C")
     operating_temperature_C: Annotated[float, Field(ge=-40, le=300)] = 40.0
     hardness_HRC: Annotated[float, Field(gt=20, le=70)] = 60.0
     clearance: Clearance = Field(default_factory=Clearance)
     follower: FollowerLoad | None = None
     contact: Contact | None = None
-    components: list[LifeComponent] = Field(min_length=1)
+    components: list[LifeComponent] = Field(min_length=1, max_length=100)
 
     @model_validator(mode="after")
     def _one_oil(self):
@@ -555,20 +610,20 @@ class Life(Section):
 class Printed(Section):
     """Values as a source prints them, in its own (possibly mixed) units."""
 
-    J_T: float | None = Field(None, description="total inertia as printed (the book rounds it before use)")
-    M_J: float | None = None
-    M_D: float | None = None
-    M_V: float | None = None
-    M_e: float | None = None
-    P_kW: float | None = None
+    J_T: span(-1e12, 1e12, lo_open=False) | None = Field(None, description="total inertia as printed (the book rounds it before use)")
+    M_J: span(-1e12, 1e12, lo_open=False) | None = None
+    M_D: span(-1e12, 1e12, lo_open=False) | None = None
+    M_V: span(-1e12, 1e12, lo_open=False) | None = None
+    M_e: span(-1e12, 1e12, lo_open=False) | None = None
+    P_kW: span(-1e12, 1e12, lo_open=False) | None = None
 
 
 class PrintedCoefficients(Section):
     """Catalogue coefficients as a source prints them (5.12: "from the catalogue: Cv, Ca, k")."""
 
-    Cv: Positive | None = None
-    Ca: Positive | None = None
-    k: Positive | None = None
+    Cv: span(0, 100) | None = None
+    Ca: span(0, 1000) | None = None
+    k: span(0, 100) | None = None
 
 
 class Reference(Section):
@@ -578,7 +633,7 @@ class Reference(Section):
     printed: Printed = Field(default_factory=Printed)
     coefficients: PrintedCoefficients = Field(default_factory=PrintedCoefficients)
     size: str | None = Field(None, description="the size the source selected")
-    notes: list[str] = Field(default_factory=list)
+    notes: list[str] = Field(default_factory=list, max_length=100)
 
 
 # the document -------------------------------------------------------------------------------
@@ -587,11 +642,11 @@ class Reference(Section):
 class Spec(Section):
     """A camtool design spec. Each command needs some sections; `require` names what is missing."""
 
-    name: str = Field(min_length=1)
+    name: str = Field(min_length=1, max_length=200)
     indexer: Indexer | None = None
     timing: Timing | None = None
     load: Load | None = None
-    life_h: Positive | None = Field(None, description="required life L in hours (Table 5-1)")
+    life_h: span(0, 1e7) | None = Field(None, description="required life L in hours (Table 5-1)")
     catalog: str | None = Field(None, description="built-in catalogue name, or a path to a catalogue YAML")
     cam: Cam | None = None
     machining: Machining | None = None

@@ -1,0 +1,55 @@
+"""Every rule that a command enforces as bad input (exit 2), run without the command's heavy
+work, so that `camtool check` reports what `size`, `life`, `profile` and `gcode` would refuse.
+
+Each rule has one home, in the module of the command that needs it; this module only calls
+them: the sizing chain (timing, catalogue, configuration) and the life chain are cheap and run
+whole; the cam's geometry rules; and the machining section's contour and plan, up to the fit.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+from ..errors import BadInput, CheckFailed
+
+
+def preflight(spec, base_dir: Path | None = None) -> list[str]:
+    """The bad-input messages the commands would give for this spec (empty when none)."""
+    found: list[str] = []
+
+    def run(rule) -> None:
+        try:
+            rule()
+        except BadInput as exc:
+            found.append(str(exc))
+        except CheckFailed:
+            pass  # a failed result (exit 3), not bad input
+
+    if all(getattr(spec, s) is not None for s in ("indexer", "timing", "load")):
+        from ..sizing.selection import size_indexer
+
+        run(lambda: size_indexer(spec, base_dir))
+    if spec.life is not None:
+        from ..life.analysis import life_analysis
+
+        run(lambda: life_analysis(spec, base_dir))
+    if spec.cam is not None:
+        from ..geometry.design import geometry_from_spec
+
+        run(lambda: geometry_from_spec(spec.cam))
+    if spec.machining is not None:
+        run(lambda: _machining(spec, base_dir))
+    return list(dict.fromkeys(found))
+
+
+def _machining(spec, base_dir) -> None:
+    m = spec.machining
+    if m.cylinder is not None:
+        from ..nc.barrel import build_barrel_job
+
+        build_barrel_job(spec.name, m, m.cylinder.motion.build())
+        return
+    from ..dialects.base import get_dialect
+    from ..nc.plate import plan_plate_job, spec_contour
+
+    plan_plate_job(spec_contour(spec, m, base_dir), m, get_dialect(m.dialect).unit)
