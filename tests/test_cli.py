@@ -186,3 +186,74 @@ def test_check_survives_a_symlink_loop(runner, cli, tmp_path):
     (tmp_path / "b.yaml").symlink_to(tmp_path / "a.yaml")
     r = runner.invoke(cli, ["check", str(tmp_path / "a.yaml"), str(SPECS / "book-5.12-ex1.yaml")])
     assert r.exit_code == 2 and "symbolic link" in r.output and "ok  " in r.output
+
+
+# no hang, no crash: bounds on sizes and on the work they imply (issue 12 sections 3-4) ---------
+
+PAR_TEXT = (SPECS / "parallel-4stop.yaml").read_text()
+PLATE1_TEXT = (SPECS / "parallel-4stop-plate1.yaml").read_text()
+DEEP = "name: x\nload: " + "[" * 600 + "]" * 600 + "\n"
+
+
+@pytest.mark.parametrize(
+    "command,text,message",
+    [
+        ("profile", PAR_TEXT.replace("chord_tolerance_mm: 0.001", "points: 100000000"), "cam.points: must be <= 200000"),
+        ("gcode", CYL_TEXT.replace("    step_deg: 1", "    step_deg: 0.00001"), "step_deg: must be >= 0.01 deg"),
+        ("gcode", PLATE_TEXT.replace("tolerance_mm: 0.01", "tolerance_mm: 1e-15"), "tolerance_mm: must be >= 0.0001 mm"),
+        ("profile", PAR_TEXT.replace("chord_tolerance_mm: 0.001", "chord_tolerance_mm: 1e-9"), "must be >= 1e-05 mm"),
+        ("profile", PAR_TEXT.replace("center_distance_mm: 100 ", "center_distance_mm: 58251873 "), "must be <= 5000 mm"),
+        ("gcode", "name: x\nmachining:\n  cutter_diameter_mm: 10\n  contour:\n    points: [[0, 0], [6.7e+6, 0], [0, 10]]\n",
+         "must be <= 10000"),
+        ("gcode", PLATE1_TEXT.replace("tolerance_mm: 0.01", "tolerance_mm: 0.0001"), "camtool fits at most 1e+06"),
+        ("size", EX1_TEXT.replace("index_time_s: 0.21 ", "index_time_s: 1e-200 ").replace("  dwell_time_s: 0.29 ", "  #"),
+         "index_time_s: must be > 0.001 s"),
+        ("size", EX1_TEXT.replace("count: 6}", "count: " + "1" * 400 + "}", 1), "count: must be a finite number"),
+        ("check", DEEP, "nested more than 40 levels deep"),
+        ("check", "name: x\n? [a, b]\n: 1\n", "a key must be a plain name"),
+        ("size", EX1_TEXT.replace("stops: 6  ", "stops: " + "9" * 5000 + " "), "indexer.stops"),
+        ("life", (SPECS / "rotary-table-life.yaml").read_text().replace("viscosity_100C_cSt: 8.7", "viscosity_100C_cSt: 0.001"),
+         "must be >= 2 cSt"),
+    ],
+    ids=["points", "step_deg", "tolerance", "chord", "centre-distance", "far-point", "length-per-tolerance",
+         "index-time", "huge-count", "deep-nesting", "complex-key", "5000-digits", "viscosity"],
+)
+def test_absurd_sizes_refused_quickly(runner, cli, tmp_path, command, text, message):
+    spec = tmp_path / "s.yaml"
+    spec.write_text(text)
+    r = runner.invoke(cli, [command, str(spec)])
+    assert r.exit_code == 2, r.output
+    assert message in r.output and "Traceback" not in r.output and len(r.output) < 600
+
+
+def test_merge_keys_override(runner, cli, tmp_path):
+    """YAML merge keys: the mapping's own keys win over the merged ones (no duplicate-key error)."""
+    spec = tmp_path / "s.yaml"
+    spec.write_text(EX1_TEXT.replace(
+        "    - {name: table, shape: disc, mass_kg: 31, diameter_m: 0.5}",
+        "    - &b {name: table, shape: disc, mass_kg: 31, diameter_m: 0.5}\n    - {<<: *b, name: spare, mass_kg: 5}"))
+    r = runner.invoke(cli, ["size", str(spec), "--json"])
+    assert r.exit_code == 0, r.output
+    parts = {p["name"]: p["inertia_kgm2"] for p in json.loads(r.stdout)["inertia_parts"]}
+    assert parts["spare"] == pytest.approx(5 * 0.5**2 / 8)
+
+
+def test_laws_parameter_overflow(runner, cli):
+    for value in ("1e400", "1" * 5000, "1/0"):
+        r = runner.invoke(cli, ["laws", "msc", "-p", f"F={value}"])
+        assert r.exit_code == 2 and "F must be" in r.output and len(r.output) < 200
+
+
+def test_contour_points_bounded(monkeypatch):
+    """A chord tolerance that would need more points than MAX_CONTOUR_POINTS says so before sampling."""
+    import math
+
+    from camtool.errors import BadInput
+    from camtool.geometry import parallel
+    from camtool.motion import get_law
+
+    monkeypatch.setattr(parallel, "MAX_CONTOUR_POINTS", 500)
+    g = parallel.ParallelGeometry(4, 2, math.radians(180), 0.1, 0.045, 0.008, get_law("modified_sine"))
+    plate, _ = parallel.synthesise(g)
+    with pytest.raises(BadInput, match="cam.chord_tolerance_mm: a piece of the contour would need"):
+        parallel.contour_points(g, plate, 1e-8)

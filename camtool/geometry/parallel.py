@@ -26,6 +26,8 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from ..errors import BadInput
+
 J = np.array([[0.0, -1.0], [1.0, 0.0]])  # rotation by +90 deg
 
 
@@ -196,6 +198,8 @@ class Plate:
 
 
 _MAX_STEP_M = 0.5e-3  # longest chord of a sampled contour, whatever its curvature
+#: Most points a sampled piece of a plate contour may have (the spec's `points` allows as many).
+MAX_CONTOUR_POINTS = 200_000
 _PATH_SAMPLES = 6001  # samples of each roller path for the topology of the body
 _MEET_M = 1e-14  # Newton's method stops when two offsets are this close
 _JOINT_M = 1e-9  # two paths whose ends are this close continue each other (a dwell into an index)
@@ -399,6 +403,12 @@ def sample_piece(g: ParallelGeometry, piece: Piece, chord_tolerance_m: float, mi
     step = math.sqrt(8.0 * chord_tolerance_m / kappa) if kappa > 0 else length
     step = min(step, _MAX_STEP_M)
     n = max(min_points, int(math.ceil(length / step)) + 1)
+    if n > MAX_CONTOUR_POINTS:
+        raise BadInput(
+            f"cam.chord_tolerance_mm: a piece of the contour would need {n} points at chords of "
+            f"{chord_tolerance_m * 1000:.3g} mm (at most {MAX_CONTOUR_POINTS}); allow at least "
+            f"{chord_tolerance_m * 1000 * (n / MAX_CONTOUR_POINTS) ** 2:.2g} mm, or give cam.points"
+        )
     # equal arc-length spacing
     s = np.concatenate([[0.0], np.cumsum(seg)])
     return np.interp(np.linspace(0.0, length, n), s, t)

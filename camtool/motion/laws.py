@@ -11,6 +11,7 @@ a = d2S/dT2, j = d3S/dT3.
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 from fractions import Fraction
 from typing import Callable, Mapping
@@ -44,9 +45,18 @@ class Param:
 
     def check(self, value) -> float:
         try:
-            value = float(Fraction(value.replace(" ", ""))) if isinstance(value, str) else float(value)
+            if isinstance(value, str):
+                text = value.replace(" ", "")
+                if len(text) > 40:
+                    raise ValueError
+                value = float(Fraction(text))
+            else:
+                value = float(value)
+        except OverflowError:
+            value = math.inf
         except (TypeError, ValueError, ZeroDivisionError):
-            raise ValueError(f"{self.name} must be a number, got {value!r}") from None
+            shown = repr(value) if len(repr(value)) <= 40 else repr(value)[:39] + "…"
+            raise ValueError(f"{self.name} must be a number, got {shown}") from None
         lo_ok = value >= self.low if self.low_inclusive else value > self.low
         hi_ok = value <= self.high if self.high_inclusive else value < self.high
         if not (lo_ok and hi_ok and np.isfinite(value)):

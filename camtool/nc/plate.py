@@ -22,6 +22,16 @@ from ..fitting.path import (
 )
 
 CLEARANCE_Z_MM = 5.0
+#: Longest contour, in tolerances, that a job fits: the fit and its verification grow with the
+#: contour's length over the tolerance (plate 1 of specs/parallel-4stop.yaml, 450 mm: 3 s at
+#: 0.01 mm, 11 s at 0.001 mm; a 8400 mm contour at 0.006 mm, 1.4e6 tolerances, 49 s and 1 GB), so
+#: this keeps a job well inside a minute.
+MAX_LENGTH_PER_TOLERANCE = 1.0e6
+#: Chord of the true profile sampled from a synthesised cam: a share of the NC tolerance, and no
+#: finer than TRUE_CHORD_MM (the arc spline needs the dense truth: at 1 % of 0.01 mm it uses 21
+#: arcs on plate 1 of specs/parallel-4stop.yaml where 1e-5 mm chords let it find 18).
+TRUE_CHORD_SHARE = 0.001
+TRUE_CHORD_MM = 1e-5
 #: Share of the tolerance the fit may use; the rest covers word rounding and the control's offset.
 FIT_SHARE = 0.85
 
@@ -98,9 +108,10 @@ def spec_contour(spec, m, base_dir=None) -> "Contour":
         result = design_parallel(spec, base_dir, verify=False)
         if not result.feasible:
             raise BadInput(f"machining.contour.source: the cam is infeasible ({result.report.problems[0]})")
-        # the true profile, far denser than any NC tolerance (chords of 1e-5 mm)
+        # the true profile, far denser than the NC tolerance (chords of 0.1 % of it, 1e-5 mm at the finest)
         plate = result.plates[int(c.source[-1]) - 1]
-        pts, piece = contour_points(result.geometry, plate, 1e-8)
+        chord_mm = max(TRUE_CHORD_MM, TRUE_CHORD_SHARE * m.tolerance_mm)
+        pts, piece = contour_points(result.geometry, plate, chord_mm / 1000.0)
         corners = piece_corners(pts, piece)
         return Contour.from_points(result.drawn(pts), corners=corners)
     if c.points:
@@ -463,6 +474,13 @@ def plan_plate_job(contour: Contour, m, resolution: float = 1e-4) -> PlatePlan:
         raise BadInput(
             f"machining.tolerance_mm: {m.tolerance_mm:g} mm leaves no room for the fit at words of {resolution:g} mm; "
             f"allow at least {2 * resolution:g} mm"
+        )
+    length = float(np.sum(np.linalg.norm(np.diff(np.vstack([contour.points, contour.points[:1]]), axis=0), axis=1)))
+    if length / m.tolerance_mm > MAX_LENGTH_PER_TOLERANCE:
+        raise BadInput(
+            f"machining.tolerance_mm: the contour is {length:.0f} mm long, {length / m.tolerance_mm:.3g} tolerances; "
+            f"camtool fits at most {MAX_LENGTH_PER_TOLERANCE:.3g} (about a minute of work): allow at least "
+            f"{length / MAX_LENGTH_PER_TOLERANCE:.2g} mm"
         )
     if m.cut == "groove" and m.compensation != "none" and m.program_number + 1 > 9999:
         raise BadInput("machining.program_number: a groove's contour goes into subprogram number + 1; "
