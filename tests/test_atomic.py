@@ -8,7 +8,7 @@ import sys
 
 import pytest
 
-from camtool.atomic import TEMP_PREFIX, Outputs, commit, remove_stale_temps, write_text
+from camtool.atomic import TEMP_PREFIX, Outputs, remove_stale_temps, write_text
 from camtool.errors import BadInput
 from conftest import SPECS
 

@@ -64,6 +64,10 @@ class CamtoolGroup(click.Group):
 
     def invoke(self, ctx):
         previous = signal.signal(signal.SIGTERM, _terminate) if _main_thread() else None
+        from .. import progress
+
+        words = [*getattr(ctx, "_protected_args", []), *ctx.args]  # the subcommand and its words, not yet parsed
+        progress.enable(progress.wanted("--json" in words))
         try:
             return super().invoke(ctx)
         except (click.exceptions.Exit, click.exceptions.Abort, click.ClickException):

@@ -37,6 +37,7 @@ import math
 
 import numpy as np
 
+from .. import progress
 from .biarc import _Curve, _corner_tangents, _merge_lines, _stops, arc_from_tangent, fit_biarcs
 from .weld import weld_joints
 
@@ -209,6 +210,7 @@ def _optimise(st: _Stretch, s_init, theta_start, end, th_init=None, aim=None):
     (s, theta_0, e, largest deviation of each arc) or None."""
     from scipy.optimize import minimize
 
+    progress.tick()
     n = len(s_init) - 1
     if end is not None and n - 1 + (theta_start is None) < 1:
         return None  # nothing left to move to meet the end tangent

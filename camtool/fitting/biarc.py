@@ -15,6 +15,7 @@ import math
 
 import numpy as np
 
+from .. import progress
 from .path import Arc, Line
 
 _J = np.array([[0.0, -1.0], [1.0, 0.0]])
@@ -187,6 +188,7 @@ def fit_biarcs(points, tangents, tolerance: float, max_radius: float = 1e4, brea
         i = a
         while i < b:
             def build(j, i=i):
+                progress.tick()
                 els = biarc(curve.p[i], t_start(i), curve.p[j], t_end(j), max_radius)
                 return els if _deviation(curve, els, i, j, tolerance) <= tolerance else None
 

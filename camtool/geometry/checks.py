@@ -12,6 +12,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from .. import progress
 from ..errors import checked
 from ..motion.characteristics import characteristics
 from .contact import contacts, dwell_pressure_angle, governing_pressure_angle
@@ -323,7 +324,16 @@ def nearest_feasible(g: ParallelGeometry) -> dict:
     written in (0.1 deg up, 0.1 mm down) and are None where no such design exists: the index
     angle must leave at least 1 deg of dwell, and neighbouring rollers must not overlap.
     """
+    with progress.task("searching the nearest feasible design") as bar:
+        return _nearest(g, bar)
+
+
+def _nearest(g: ParallelGeometry, bar) -> dict:
     from dataclasses import replace
+
+    def is_feasible_(candidate):
+        bar.advance()
+        return is_feasible(candidate)
 
     law, n, Gm = g.law, g.stops, g.rollers_per_index
     c_mm, l_mm = g.center_distance_m * 1000.0, g.pitch_radius_m * 1000.0
@@ -334,7 +344,7 @@ def nearest_feasible(g: ParallelGeometry) -> dict:
     count = int(math.floor((math.degrees(g.cycle_angle_rad) - 1.0 - theta_0) / da + 1e-9))
     guess = math.degrees(max(theta_h_min_outer(law, n, Gm, l_mm / c_mm), theta_h_min_undercut(law, n, Gm, l_mm / c_mm)))
     i = _first_feasible(
-        lambda i: is_feasible(replace(g, index_angle_rad=math.radians(theta_0 + i * da))),
+        lambda i: is_feasible_(replace(g, index_angle_rad=math.radians(theta_0 + i * da))),
         int(math.ceil((guess - theta_0) / da)), count,
     ) if count >= 1 else None
     angle = round(theta_0 + i * da, 6) if i is not None else None
@@ -346,7 +356,7 @@ def nearest_feasible(g: ParallelGeometry) -> dict:
     lc_guess = largest_feasible_l_over_c(law, n, Gm, g.index_angle_rad)
     guess_l = lc_guess * c_mm if lc_guess else l_0 - dl
     j = _first_feasible(
-        lambda j: is_feasible(replace(g, pitch_radius_m=(l_0 - j * dl) / 1000.0)),
+        lambda j: is_feasible_(replace(g, pitch_radius_m=(l_0 - j * dl) / 1000.0)),
         int(math.ceil((l_0 - guess_l) / dl)), count,
     ) if count >= 1 else None
     pitch = round(l_0 - j * dl, 6) if j is not None else None

@@ -7,6 +7,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from .. import progress
 from ..errors import BadInput
 from . import checks
 from .parallel import ParallelGeometry, contour_points, path_points, roller_centre, synthesise
@@ -96,11 +97,17 @@ def geometry_from_spec(cam) -> ParallelGeometry:
 
 def design_parallel(spec, base_dir=None, verify: bool = True) -> ProfileResult:
     """Synthesise, check and (by simulation) verify the plates of the spec's cam section."""
-    from ..verify.conjugacy import simulate
-
     cam = spec.require("cam", command="profile")
     g = geometry_from_spec(cam)
+    with progress.task("synthesising the plates", total=3 if verify else 2) as bar:
+        return _design(g, cam, verify, bar)
+
+
+def _design(g, cam, verify, bar) -> ProfileResult:
+    from ..verify.conjugacy import simulate
+
     plates = synthesise(g)
+    bar.advance(description="checking the design")
     tol = cam.chord_tolerance_mm / 1000.0 if cam.chord_tolerance_mm else 0.001e-3
     contours, pitch = {}, {}
     for plate in plates:
@@ -111,6 +118,7 @@ def design_parallel(spec, base_dir=None, verify: bool = True) -> ProfileResult:
             lines.append(path_points(g, piece.path, t)[0])
         pitch[plate.number] = lines
     report = checks.check(g, plates, list(contours.values()))
+    bar.advance(description="simulating the mechanism")
     conj = None
     if verify and plates[0].closed and plates[1].closed:
         conj = simulate(

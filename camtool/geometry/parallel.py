@@ -263,7 +263,7 @@ def _nearest_parameter(q, centres, ts):
     n = len(ts[0])
     X, T = np.concatenate(centres), np.concatenate(ts)
     _, k = cKDTree(X).query(q)
-    path, j = k // n, k % n
+    path = k // n
     best, t_best = np.full(len(q), np.inf), T[k]
     for lo in (k - 1, k):
         ok = (lo >= path * n) & (lo + 1 < (path + 1) * n)

@@ -14,6 +14,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from ..dialects.base import ArcMove, CallSub, Comment, CompOff, CompOn, Coolant, Feed, Program, Rapid, Spindle
+from .. import progress
 from ..errors import BadInput, CheckFailed, checked
 from ..fitting.arcspline import fit_arc_spline
 from ..fitting.biarc import fit_biarcs, tangents_of
@@ -457,6 +458,16 @@ class PlatePlan:
     material: "Material"
     clockwise: bool  # the direction of travel about the ccw reference
 
+    def directed(self, elements) -> list:
+        """A ccw path turned into the direction of travel."""
+        return [reversed_element(e) for e in reversed(elements)] if self.clockwise else list(elements)
+
+    def side_of(self, tool: str) -> str:
+        """The cutter's side of the path as it runs ("left"/"right") for a tool side of the ccw
+        reference ("in" is its left)."""
+        left = (tool == "in") != self.clockwise
+        return "left" if left else "right"
+
 
 def plan_plate_job(contour: Contour, m, resolution: float = 1e-4) -> PlatePlan:
     """Check the machining section `m` against `contour` (mm) and settle the walls, the depths,
@@ -497,6 +508,33 @@ def plan_plate_job(contour: Contour, m, resolution: float = 1e-4) -> PlatePlan:
     return PlatePlan(contour, targets, depths, fit_tol, material, clockwise)
 
 
+def _wall(plan: "PlatePlan", m, target, register: int, shared, arcs: bool) -> Wall:
+    """One wall's pass: its programmed path (the shared one under compensation, with offset
+    register `register`, else its own fitted tool-centre curve), its side, and leads that fit
+    beside the material."""
+    wall_name, wall, tool, off = target
+    contour, R = plan.contour, m.cutter_diameter_mm / 2.0
+    tool_true = offset_both(contour, off, tool) if off > 0 else contour
+    if shared is not None:
+        elements, side = shared, plan.side_of(tool)
+        refuse_tight_concave_arcs(elements, off, m.fit, side)
+    else:
+        target_curve = tool_true if tool_true.exact is not None else _rotate(tool_true, _start_index(tool_true))
+        elements, side, register = plan.directed(_fit(target_curve, m.fit, plan.fit_tolerance)), None, None
+    for scale in LEAD_SCALES:
+        lead_in, lead_out = _leads(elements, side, off if side else 0.0, side or plan.side_of(tool), arcs, scale,
+                                   m.cut == "groove")
+        if _room(elements, lead_in, lead_out, side, off, R, plan.material, m.tolerance_mm):
+            break
+    else:
+        raise CheckFailed(
+            f"no room for the lead-in of the {wall_name}: even the smallest lead would cut into the material "
+            f"near ({elements[0].start[0]:.3f}, {elements[0].start[1]:.3f}); use a smaller cutter"
+        )
+    return Wall(wall_name, elements, lead_in, lead_out, side, register, off if side else 0.0,
+                tool_true.points, wall.points, contour.points if side else tool_true.points)
+
+
 def build_plate_job(name: str, contour: Contour, m, arcs: bool = True, resolution: float = 1e-4) -> PlateJob:
     """The program for milling `contour` (mm) with the machining section `m` (`plan_plate_job`);
     `arcs=False` (a control that moves in straight increments only) takes straight leads.
@@ -510,42 +548,19 @@ def build_plate_job(name: str, contour: Contour, m, arcs: bool = True, resolutio
     compensation (`none`) the tool-centre curves are programmed, climbing.
     """
     plan = plan_plate_job(contour, m, resolution)
-    R = m.cutter_diameter_mm / 2.0
-    contour, targets, depths, fit_tol = plan.contour, plan.targets, plan.depths, plan.fit_tolerance
-    material, clockwise = plan.material, plan.clockwise
-    groove = m.cut == "groove"
-
-    def directed(elements):
-        return [reversed_element(e) for e in reversed(elements)] if clockwise else list(elements)
-
-    def side_of(tool):  # "in" is the left of a ccw contour
-        return ("left" if tool == "in" else "right") if not clockwise else ("right" if tool == "in" else "left")
-
+    contour, targets, depths = plan.contour, plan.targets, plan.depths
     shared = None
-    if m.compensation != "none" and any(off > 0 for *_, off in targets):
-        shared = directed(_fit(contour, m.fit, fit_tol))  # one programmed path for every wall
     walls, registers = [], {}
-    for k, (wall_name, wall, tool, off) in enumerate(targets):
-        tool_true = offset_both(contour, off, tool) if off > 0 else contour
-        if shared is not None:
-            elements, side, register = shared, side_of(tool), k + 1
-            refuse_tight_concave_arcs(elements, off, m.fit, side)
-            registers[register] = off
-        else:
-            target = tool_true if tool_true.exact is not None else _rotate(tool_true, _start_index(tool_true))
-            elements, side, register = directed(_fit(target, m.fit, fit_tol)), None, None
-        tool_side = side or side_of(tool)
-        for scale in LEAD_SCALES:
-            lead_in, lead_out = _leads(elements, side, off if side else 0.0, tool_side, arcs, scale, groove)
-            if _room(elements, lead_in, lead_out, side, off, R, material, m.tolerance_mm):
-                break
-        else:
-            raise CheckFailed(
-                f"no room for the lead-in of the {wall_name}: even the smallest lead would cut into the material "
-                f"near ({elements[0].start[0]:.3f}, {elements[0].start[1]:.3f}); use a smaller cutter"
-            )
-        walls.append(Wall(wall_name, elements, lead_in, lead_out, side, register, off if side else 0.0,
-                          tool_true.points, wall.points, contour.points if side else tool_true.points))
+    with progress.task(f"fitting the {m.fit.replace('_', ' ')}", total=len(targets)) as bar:
+        if m.compensation != "none" and any(off > 0 for *_, off in targets):
+            shared = plan.directed(_fit(contour, m.fit, plan.fit_tolerance))  # one programmed path for every wall
+        for k, target in enumerate(targets):
+            bar.advance(0, f"fitting the {target[0]}" if shared is None else "leads")
+            walls.append(_wall(plan, m, target, k + 1, shared, arcs))
+            if walls[-1].register is not None:
+                registers[walls[-1].register] = walls[-1].offset_mm
+            bar.advance()
+    R = m.cutter_diameter_mm / 2.0
 
     prog = Program(m.program_number, name)
     sub = None
@@ -588,7 +603,7 @@ def build_plate_job(name: str, contour: Contour, m, arcs: bool = True, resolutio
         # an incremental control ends where it started: every axis back to zero (11.1.7 item 1)
         b.append(Rapid(z=0.0))
     b.append(Coolant(False))
-    return PlateJob(prog, walls, m.cut, R, depths, m.feed_mm_min, registers, material)
+    return PlateJob(prog, walls, m.cut, R, depths, m.feed_mm_min, registers, plan.material)
 
 
 def _block(e):

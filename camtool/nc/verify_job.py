@@ -5,6 +5,7 @@ from __future__ import annotations
 import math
 import shutil
 
+from .. import progress
 from ..errors import checked
 from ..fitting.path import Arc, Line, compensated_path, distance_to_polyline, offset_path, path_length, sample_path
 from ..verify.backplot import deviation, elements, parse, parse_bk211, rs274_positions, run_rs274
@@ -127,7 +128,9 @@ def verify_plate(text, job, integer_unit, tolerance, dialect: str = "fanuc", uni
         "rs274": None,
     }
     skipped = rs274_skip_reason(dialect, bool(integer_unit))
-    report["rs274"] = {"skipped": skipped} if skipped else _rs274_report(text, job, z, tolerance, unit, step)
+    with progress.task("running rs274") as bar:
+        report["rs274"] = {"skipped": skipped} if skipped else _rs274_report(text, job, z, tolerance, unit, step)
+        bar.advance()
     return report
 
 
