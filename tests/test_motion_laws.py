@@ -262,3 +262,9 @@ def test_regression_last_segment_end_rounds_below_one():
     law = get_law("asymmetric_modified_trapezoid", m=0.7432459968881748)
     assert law.curve.segments[-1].t1 < 1.0
     assert float(law(1.0).S) == pytest.approx(1.0, abs=1e-12)
+
+
+def test_a_parameter_called_name_is_just_unknown():
+    """get_law's own argument cannot be hit by a law parameter of the same name (fuzz seed 959)."""
+    with pytest.raises(ValueError, match="has no parameter 'name'"):
+        get_law("modified_sine", name=1)

@@ -152,3 +152,19 @@ def test_pocket_too_small_is_a_gouge(runner, cli, tmp_path):
     r = runner.invoke(cli, ["gcode", str(spec)])
     assert r.exit_code == 3 and "use a cutter of diameter <" in r.output
     assert math.isclose(float(re.search(r"diameter < ([\d.]+)", r.output).group(1)), 2 * B * B / A, rel_tol=2e-3)
+
+
+def test_contour_that_crosses_itself_is_bad_input(runner, cli, tmp_path):
+    """A figure-eight point list, and a groove whose inner wall would cross itself (the book's
+    contour with its R93 arc left out): named, with the fix, not a geometry library's error."""
+    spec = tmp_path / "s.yaml"
+    eight = [[0, 0], [20, 20], [40, 0], [20, -20], [0, 0.001], [-20, 20], [-40, 0], [-20, -20]]
+    spec.write_text(spec_text("outside", "g41").replace(json.dumps(ellipse(n=720).round(6).tolist()), json.dumps(eight)))
+    r = runner.invoke(cli, ["gcode", str(spec)])
+    assert r.exit_code == 2 and "machining.contour: the contour crosses itself" in r.output
+    from conftest import SPECS
+
+    text = (SPECS / "book-11.2-example1.yaml").read_text()
+    spec.write_text(text.replace("      - {to: [54.839003, -75.443248], center: [65, 17], dir: cw}                 # R93\n", ""))
+    r = runner.invoke(cli, ["gcode", str(spec)])
+    assert r.exit_code == 2 and "inner wall crosses itself near (" in r.output and "narrower groove" in r.output

@@ -241,8 +241,9 @@ def check(g: ParallelGeometry, plates: tuple[Plate, Plate], contours, search: bo
     if cts is not None:
         T, pos, neg = governing = governing_pressure_angle(cts)
         both = np.fmax(pos, neg)
-        gov_max = float(np.nanmax(both))
-        gov_T = float(T[int(np.nanargmax(both))])
+        if np.any(np.isfinite(both)):  # no flank in contact at all: nothing governs
+            gov_max = float(np.nanmax(both))
+            gov_T = float(T[int(np.nanargmax(both))])
         for plate in (1, 2):
             for roller in np.unique(cts.roller[cts.plate == plate]):
                 for sign in (+1, -1):

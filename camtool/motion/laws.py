@@ -296,7 +296,7 @@ def law_names() -> list[str]:
     return list(seen)
 
 
-def get_law(name: str, **params) -> MotionLaw:
+def get_law(name: str, /, **params) -> MotionLaw:
     """Look a law up by name (or alias) and bind its parameters; unset ones take defaults.
 
     Raises ValueError with a message that names the offending law or parameter.

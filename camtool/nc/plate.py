@@ -387,6 +387,18 @@ class Material:
         return float(min(distance_to_polyline(P, w).min() for w in self.walls))
 
 
+def _require_simple(points, what: str, fix: str) -> None:
+    """BadInput unless the closed polyline `points` is simple (crosses and touches itself nowhere)."""
+    import shapely
+
+    ring = shapely.LinearRing(np.asarray(points, float))
+    if not ring.is_simple:
+        reason = shapely.is_valid_reason(shapely.Polygon(ring))
+        xy = reason.split("[", 1)[1].rstrip("]").split() if "[" in reason else []
+        where = f" near ({float(xy[0]):.3f}, {float(xy[1]):.3f})" if len(xy) >= 2 else ""
+        raise BadInput(f"{what} crosses itself{where}; {fix}")
+
+
 def _material(cut: str, walls) -> Material:
     """The part's material: the body of a disc cam, everything about a pocket, or everything but
     the groove; a groove cut in one pass is the cutter's own sweep and is not checked."""
@@ -498,7 +510,11 @@ def plan_plate_job(contour: Contour, m, resolution: float = 1e-4) -> PlatePlan:
                        "use a number below 9999")
     if contour.exact is None:
         contour = _rotate(contour, _start_index(contour))
+    _require_simple(contour.points, "machining.contour: the contour", "make a closed contour that does not cross itself")
     targets = _walls_to_cut(contour, m, R)
+    for name, wall, _, _ in targets:
+        if name != "contour":
+            _require_simple(wall.points, f"machining.groove_width_mm: the groove's {name}", "use a narrower groove")
     material = _material(m.cut, [(n, w.points) for n, w, _, _ in targets])
     # the direction of travel about the ccw reference: climb milling with M03 keeps the material
     # on the cutter's right (outside: clockwise; a pocket: counter-clockwise; a groove's inner wall:
