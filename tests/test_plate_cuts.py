@@ -155,8 +155,10 @@ def test_pocket_too_small_is_a_gouge(runner, cli, tmp_path):
 
 
 def test_contour_that_crosses_itself_is_bad_input(runner, cli, tmp_path):
-    """A figure-eight point list, and a groove whose inner wall would cross itself (the book's
-    contour with its R93 arc left out): named, with the fix, not a geometry library's error."""
+    """A figure-eight point list is named as bad input, with the fix, not a geometry library's
+    error. The book's groove with its R93 arc left out has a corner in its centre line: the offset
+    of the wall on its inside crosses itself there until the loop is cut off, and the program that
+    results follows both walls (camtool's reading and rs274's) and leaves nothing uncut."""
     spec = tmp_path / "s.yaml"
     eight = [[0, 0], [20, 20], [40, 0], [20, -20], [0, 0.001], [-20, 20], [-40, 0], [-20, -20]]
     spec.write_text(spec_text("outside", "g41").replace(json.dumps(ellipse(n=720).round(6).tolist()), json.dumps(eight)))
@@ -166,5 +168,30 @@ def test_contour_that_crosses_itself_is_bad_input(runner, cli, tmp_path):
 
     text = (SPECS / "book-11.2-example1.yaml").read_text()
     spec.write_text(text.replace("      - {to: [54.839003, -75.443248], center: [65, 17], dir: cw}                 # R93\n", ""))
-    r = runner.invoke(cli, ["gcode", str(spec)])
-    assert r.exit_code == 2 and "inner wall crosses itself near (" in r.output and "narrower groove" in r.output
+    r = runner.invoke(cli, ["gcode", str(spec), "--json"])
+    assert r.exit_code == 0, r.output
+    d = json.loads(r.stdout)
+    for w in d["walls"]:
+        assert w["max_deviation_mm"] <= 0.01 and w["uncut_mm"] <= 0.01
+    if "skipped" not in d["rs274"]:
+        assert d["rs274"]["accepted"] and d["rs274"]["tool_centre_deviation_mm"] <= 0.01
+
+
+def test_sharp_inside_corners_cannot_be_reached(runner, cli, tmp_path):
+    """A square pocket: a round cutter leaves R (1/sin 45 - 1) in each corner. The program is
+    refused (exit 3), naming the stock left and where, instead of passing a wall it did not cut."""
+    spec = tmp_path / "s.yaml"
+    spec.write_text(
+        "name: square pocket\nmachining:\n  cutter_diameter_mm: 10\n  cut: inside\n  depth_mm: 2\n"
+        "  contour:\n    start: [0, 0]\n    elements: [{to: [40, 0]}, {to: [40, 40]}, {to: [0, 40]}, {to: [0, 0]}]\n"
+    )
+    r = runner.invoke(cli, ["gcode", str(spec), "--json"])
+    assert r.exit_code == 3, r.output
+    d = json.loads(r.stdout)
+    left = 5.0 * (math.sqrt(2) - 1)  # from the corner to the cutter's edge, along the diagonal
+    assert d["walls"][0]["uncut_mm"] == pytest.approx(left, abs=0.01)
+    assert any("cannot reach all of it" in f for f in d["failures"])
+    # the outside of the same square: the cutter rounds its corners and touches every point
+    spec.write_text(spec.read_text().replace("cut: inside", "cut: outside"))
+    d = json.loads(runner.invoke(cli, ["gcode", str(spec), "--json"]).stdout)
+    assert d["failures"] == [] and d["walls"][0]["uncut_mm"] < 0.01

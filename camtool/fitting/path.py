@@ -79,6 +79,17 @@ def reversed_element(e):
     return Line(e.end, e.start) if isinstance(e, Line) else Arc(e.end, e.start, e.center, not e.ccw)
 
 
+def halves(e) -> tuple:
+    """A line or arc split at the middle of its length."""
+    if isinstance(e, Line):
+        m = tuple((np.asarray(e.start) + np.asarray(e.end)) / 2.0)
+        return Line(e.start, m), Line(m, e.end)
+    a0 = math.atan2(e.start[1] - e.center[1], e.start[0] - e.center[0])
+    a = a0 + (0.5 if e.ccw else -0.5) * e.sweep
+    m = (e.center[0] + e.radius * math.cos(a), e.center[1] + e.radius * math.sin(a))
+    return Arc(e.start, m, e.center, e.ccw), Arc(m, e.end, e.center, e.ccw)
+
+
 def start_tangent(e) -> np.ndarray:
     """Unit direction of travel at the start of a line or arc."""
     if isinstance(e, Line):
@@ -128,7 +139,9 @@ def distance_to_path(q, elements) -> np.ndarray:
 
 def offset_path(elements, radius: float, side: str):
     """The path of a cutter centre `radius` to the `side` ("left"/"right") of a G1 path of
-    lines and arcs; a convex corner between elements gets an arc about the corner point."""
+    lines and arcs, as a control makes it: a convex corner between elements gets an arc about
+    the corner point; at a concave one (the path turns towards the cutter) both offsets are
+    trimmed to where they cross."""
     out = []
     sign = 1.0 if side == "left" else -1.0
 
@@ -144,26 +157,26 @@ def offset_path(elements, radius: float, side: str):
         t = c + (np.asarray(e.end) - c) * r / e.radius
         return Arc(tuple(s), tuple(t), e.center, e.ccw)
 
+    previous = None
     for e in elements:
         o = shifted(e)
         # a real corner opens a gap; word rounding leaves micrometres, which are no corner
         if out and math.dist(out[-1].end, o.start) > 1e-3 * max(1.0, radius):
             corner = e.start
-            a = np.asarray(out[-1].end) - np.asarray(corner)
-            b = np.asarray(o.start) - np.asarray(corner)
-            turn = a[0] * b[1] - a[1] * b[0]
+            t_in, t_out = end_tangent(previous), start_tangent(e)
+            turn = t_in[0] * t_out[1] - t_in[1] * t_out[0]
             prev = out[-1]
-            if isinstance(prev, Line) and isinstance(o, Line) and _concave(prev, o, sign):
-                # the offsets cross: trim both to the crossing
-                x = _cross_point(prev, o)
-                if x is not None:
-                    out[-1] = Line(prev.start, x)
-                    o = Line(x, o.end)
-                    out.append(o)
-                    continue
-            out.append(Arc(prev.end, o.start, tuple(corner), turn > 0))
+            x = _crossing(prev, o, corner) if sign * turn > 0 else None
+            if x is not None:  # concave: the offsets cross; trim both to the crossing
+                out[-1] = _ending_at(prev, x)
+                o = _starting_at(o, x)
+            else:
+                a = np.asarray(prev.end) - np.asarray(corner)
+                b = np.asarray(o.start) - np.asarray(corner)
+                out.append(Arc(prev.end, o.start, tuple(corner), a[0] * b[1] - a[1] * b[0] > 0))
         out.append(o)
-    return out
+        previous = e
+    return [e for e in out if e.length > 0]
 
 
 def compensated_path(entry, middle, exit, radius: float, side: str):
@@ -175,11 +188,49 @@ def compensated_path(entry, middle, exit, radius: float, side: str):
     return [e for e in out if e.length > 0]
 
 
-def _concave(a: Line, b: Line, sign: float) -> bool:
-    """Whether the turn from a into b bends towards the offset side."""
-    u = np.asarray(a.end) - np.asarray(a.start)
-    v = np.asarray(b.end) - np.asarray(b.start)
-    return sign * (u[0] * v[1] - u[1] * v[0]) > 0
+def _ending_at(e, x):
+    return Line(e.start, tuple(x)) if isinstance(e, Line) else Arc(e.start, tuple(x), e.center, e.ccw)
+
+
+def _starting_at(e, x):
+    return Line(tuple(x), e.end) if isinstance(e, Line) else Arc(tuple(x), e.end, e.center, e.ccw)
+
+
+def _circle_points(e):
+    """(centre, radius) of an arc, or None for a line."""
+    return None if isinstance(e, Line) else (np.asarray(e.center, float), e.radius)
+
+
+def _crossing(a, b, near):
+    """The crossing of the offset elements a (ending) and b (starting) nearest to the corner
+    `near`, from the full line or circle of each; None where they do not meet."""
+    ca, cb = _circle_points(a), _circle_points(b)
+    pts = []
+    if ca is None and cb is None:
+        x = _cross_point(a, b)
+        pts = [np.asarray(x)] if x is not None else []
+    elif ca is None or cb is None:
+        line, (c, r) = (a, cb) if ca is None else (b, ca)
+        p, d = np.asarray(line.start, float), np.asarray(line.end, float) - np.asarray(line.start, float)
+        f = p - c
+        A, B, C = d @ d, 2 * (f @ d), f @ f - r * r
+        disc = B * B - 4 * A * C
+        if disc >= 0 and A > 0:
+            pts = [p + t * d for t in ((-B - math.sqrt(disc)) / (2 * A), (-B + math.sqrt(disc)) / (2 * A))]
+    else:
+        (c1, r1), (c2, r2) = ca, cb
+        dvec = c2 - c1
+        dist = float(np.hypot(*dvec))
+        if 0 < dist <= r1 + r2 and dist >= abs(r1 - r2):
+            along = (r1 * r1 - r2 * r2 + dist * dist) / (2 * dist)
+            h = math.sqrt(max(r1 * r1 - along * along, 0.0))
+            base = c1 + along * dvec / dist
+            perp = np.array([-dvec[1], dvec[0]]) / dist
+            pts = [base + h * perp, base - h * perp]
+    if not pts:
+        return None
+    best = min(pts, key=lambda q: math.dist(q, near))
+    return tuple(best) if math.dist(best, near) < 10 * max(a.length, b.length, 1e-9) else None
 
 
 def _cross_point(a: Line, b: Line):

@@ -19,7 +19,8 @@ from ..errors import BadInput, CheckFailed, checked
 from ..fitting.arcspline import fit_arc_spline
 from ..fitting.biarc import fit_biarcs, tangents_of
 from ..fitting.path import (
-    Arc, Line, compensated_path, distance_to_polyline, end_tangent, reversed_element, start_tangent, turn_angles_deg,
+    Arc, Line, compensated_path, distance_to_polyline, end_tangent, halves, reversed_element, start_tangent,
+    turn_angles_deg,
 )
 
 CLEARANCE_Z_MM = 5.0
@@ -89,10 +90,22 @@ def contour_from_elements(start, elements) -> Contour:
     area = 0.5 * np.sum(pts[:, 0] * np.roll(pts[:, 1], -1) - np.roll(pts[:, 0], -1) * pts[:, 1])
     if area < 0:
         exact = [reversed_element(e) for e in reversed(exact)]
-        pts = np.concatenate([e.sample(max(8, int(e.length / 0.01)))[:-1] for e in exact])
+    exact = _seam_on_smooth(exact)
+    pts = np.concatenate([e.sample(max(8, int(e.length / 0.01)))[:-1] for e in exact])
     c = Contour.from_points(pts)
     c.exact = exact
     return c
+
+
+def _seam_on_smooth(exact: list) -> list:
+    """The closed run of lines and arcs started where it is smooth: where it closes on a corner,
+    at the middle of its longest element instead. The leads go at the start, and a lead onto a
+    corner has no room beside it and leaves the corner's offset arc out of the path."""
+    if float(start_tangent(exact[0]) @ end_tangent(exact[-1])) > math.cos(math.radians(1.0)):
+        return exact
+    k = max(range(len(exact)), key=lambda i: exact[i].length)
+    first, second = halves(exact[k])
+    return [second, *exact[k + 1:], *exact[:k], first]
 
 
 def spec_contour(spec, m, base_dir=None) -> "Contour":
@@ -184,7 +197,23 @@ def offset_contour(c: Contour, radius: float, tool: str = "out") -> Contour:
                 pts.append(P[i] + radius * np.array([math.cos(a), math.sin(a)]))
         else:
             pts.append(P[i] + radius * normal_out[i])
-    return Contour.from_points(np.array(pts))
+    return Contour.from_points(_without_loops(np.array(pts)))
+
+
+def _without_loops(pts: np.ndarray) -> np.ndarray:
+    """A closed offset polyline with the loops cut off that it makes where the contour bends
+    round the cutter more tightly than its radius (at a corner, or a tight concave stretch): the
+    boundary of the largest face of the noded polyline (shapely, exact noding)."""
+    import shapely
+
+    ring = shapely.LinearRing(pts)
+    if ring.is_simple:
+        return pts
+    faces = list(shapely.polygonize([shapely.unary_union(ring)]).geoms)
+    if not faces:
+        return pts
+    main = max(faces, key=lambda f: f.area)
+    return np.asarray(main.exterior.coords)[:-1]
 
 
 def offset_exact(exact, distance: float):
@@ -303,9 +332,19 @@ def _chord_ok(pts, i, j, tol):
     return bool(np.all(np.abs(d[0] * (mid[:, 1] - a[1]) - d[1] * (mid[:, 0] - a[0])) / L <= tol))
 
 
-def _start_index(c: Contour) -> int:
-    """Start the contour at its rightmost point: open space for the lead-in."""
-    return int(np.argmax(c.points[:, 0]))
+def _start_index(c: Contour, clear: float = 0.0) -> int:
+    """Start the contour at its rightmost point, for open space for the lead-in, among the points
+    at least `clear` (mm along the contour) from every corner (a lead onto a corner has no room
+    beside it); the rightmost of all when no point is that far from the corners."""
+    P = c.points
+    x = P[:, 0]
+    if not c.corners or clear <= 0:
+        return int(np.argmax(x))
+    s = np.concatenate([[0.0], np.cumsum(np.linalg.norm(np.diff(np.vstack([P, P[:1]]), axis=0), axis=1))])
+    total, s = s[-1], s[:-1]
+    gap = np.abs(s[:, None] - s[c.corners][None, :])
+    away = np.min(np.minimum(gap, total - gap), axis=1) >= min(clear, total / (4 * len(c.corners)))
+    return int(np.argmax(np.where(away, x, -np.inf))) if np.any(away) else int(np.argmax(x))
 
 
 def _rotate(c: Contour, k: int) -> Contour:
@@ -509,7 +548,7 @@ def plan_plate_job(contour: Contour, m, resolution: float = 1e-4) -> PlatePlan:
         raise BadInput("machining.program_number: a groove's contour goes into subprogram number + 1; "
                        "use a number below 9999")
     if contour.exact is None:
-        contour = _rotate(contour, _start_index(contour))
+        contour = _rotate(contour, _start_index(contour, 2.0 * R))
     _require_simple(contour.points, "machining.contour: the contour", "make a closed contour that does not cross itself")
     targets = _walls_to_cut(contour, m, R)
     for name, wall, _, _ in targets:
@@ -535,7 +574,9 @@ def _wall(plan: "PlatePlan", m, target, register: int, shared, arcs: bool) -> Wa
         elements, side = shared, plan.side_of(tool)
         refuse_tight_concave_arcs(elements, off, m.fit, side)
     else:
-        target_curve = tool_true if tool_true.exact is not None else _rotate(tool_true, _start_index(tool_true))
+        target_curve = tool_true
+        if tool_true.exact is None:
+            target_curve = _rotate(tool_true, _start_index(tool_true, 2.0 * R))
         elements, side, register = plan.directed(_fit(target_curve, m.fit, plan.fit_tolerance)), None, None
     for scale in LEAD_SCALES:
         lead_in, lead_out = _leads(elements, side, off if side else 0.0, side or plan.side_of(tool), arcs, scale,

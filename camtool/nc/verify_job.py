@@ -5,6 +5,8 @@ from __future__ import annotations
 import math
 import shutil
 
+import numpy as np
+
 from .. import progress
 from ..errors import checked
 from ..fitting.path import Arc, Line, compensated_path, distance_to_polyline, offset_path, path_length, sample_path
@@ -76,6 +78,16 @@ def _wall_distances(tool, wall_true) -> tuple[float, float]:
     return float(d.min()), float(d.max())
 
 
+def _uncut(tool, wall_true, radius: float) -> tuple[float, tuple[float, float]]:
+    """How far [mm] the cutter stays from the farthest point of the wall it should cut (0 when
+    every point of the wall is touched), and where: an inside corner sharper than the cutter, or
+    a neck narrower than it, is left standing."""
+    samples = sample_path(tool, CLEARANCE_STEP_MM)
+    d = distance_to_polyline(wall_true, samples, closed=False) - radius
+    i = int(np.argmax(d))
+    return max(0.0, float(d[i])), (float(wall_true[i][0]), float(wall_true[i][1]))
+
+
 def verify_plate(text, job, integer_unit, tolerance, dialect: str = "fanuc", unit: float = 0.01):
     """Measurements of the program against the true walls: for each wall, the two-sided deviation
     of the tool centre from the true tool-centre curve and its distance to the wall (read back by
@@ -92,14 +104,16 @@ def verify_plate(text, job, integer_unit, tolerance, dialect: str = "fanuc", uni
         mv, cursor = _wall_moves(moves, w.start, cursor, near)
         path = elements(mv)
         row = {"wall": w.name, "side": None, "register": None, "offset_mm": 0.0, "max_deviation_mm": math.inf,
-               "programmed_deviation_mm": math.inf, "wall_distance_mm": None}
+               "programmed_deviation_mm": math.inf, "wall_distance_mm": None, "uncut_mm": math.inf, "uncut_at": None}
         if path:
             side = mv[0].comp if mv[0].comp != "off" else None
             offset = job.registers.get(mv[0].register, 0.0) if side else 0.0
             tool = offset_path(path, offset, side) if side and offset > 0 else path
+            # a slot as wide as the cutter has its centre line for a wall: nothing to reach
+            uncut, at = _uncut(tool, w.wall_true, R) if w.name != "groove" else (0.0, None)
             row.update(side=side, register=mv[0].register if side else None, offset_mm=offset,
                        max_deviation_mm=deviation(tool, w.tool_centre_true, step),
-                       wall_distance_mm=_wall_distances(tool, w.wall_true))
+                       wall_distance_mm=_wall_distances(tool, w.wall_true), uncut_mm=uncut, uncut_at=at)
             row["programmed_deviation_mm"] = deviation(path, w.path_true, step)
             arcs += sum(isinstance(e, Arc) for e in path)
             lines += sum(isinstance(e, Line) for e in path)
@@ -144,6 +158,11 @@ def plate_failures(report: dict, tolerance: float) -> list[str]:
         out.append(f"rs274 rejects the program: {rs['message']}")
     elif rs.get("accepted"):
         readings.append(("rs274's reading: ", rs["walls"], "tool_centre_deviation_mm", rs["gouge_mm"]))
+    for w in report["walls"]:
+        if checked(w.get("uncut_mm", 0.0), f"{w['wall']}'s uncut stock", allow_inf=True) > tolerance:
+            at = f" near ({w['uncut_at'][0]:.3f}, {w['uncut_at'][1]:.3f})" if w.get("uncut_at") else ""
+            out.append(f"{w['wall']}: the cutter cannot reach all of it: {w['uncut_mm']:.4f} mm is left{at} (an inside "
+                       "corner sharper than the cutter, or a gap narrower than it); use a smaller cutter")
     for who, walls, key, gouge in readings:
         checked(gouge, f"{who}the gouge", allow_inf=False)
         for w in walls:
