@@ -248,3 +248,19 @@ def test_sigterm_to_a_running_command_leaves_no_temporary_file(tmp_path):
     names = [q.name for q in tmp_path.iterdir()]
     assert not any(n.startswith(TEMP_PREFIX) for n in names)
     assert names in ([], ["c.csv", "c.dxf"], ["c.dxf", "c.csv"])  # all or nothing
+
+
+@pytest.mark.parametrize("stderr_too", [False, True])
+def test_a_reader_that_goes_away_is_not_an_error(stderr_too):
+    """`camtool ... | head -1`: the reader closes the pipe early. camtool stops quietly with 141
+    (as shells report SIGPIPE), not 1 for a bug and not a Python complaint on the way out."""
+    import subprocess
+
+    err = subprocess.STDOUT if stderr_too else subprocess.PIPE
+    p = subprocess.Popen([sys.executable, "-m", "camtool", "profile", str(PARALLEL), "--csv", "-"],
+                         stdout=subprocess.PIPE, stderr=err)
+    p.stdout.close()  # before camtool has written anything, so nothing fits in the pipe's buffer
+    rc = p.wait(timeout=120)
+    assert rc == 141
+    if not stderr_too:
+        assert p.stderr.read() == b""

@@ -1,6 +1,7 @@
 """`camtool`: the command group, lazy command loading and the exit-code contract.
 
-Exit codes: 0 success; 1 internal error; 2 bad input (spec, usage); 3 a required check failed.
+Exit codes: 0 success; 1 internal error; 2 bad input (spec, usage); 3 a required check failed;
+130 Ctrl-C, 141 the output's reader went away, 143 SIGTERM.
 """
 
 from __future__ import annotations
@@ -18,6 +19,7 @@ from ..errors import EXIT_BAD_INPUT, EXIT_INTERNAL, CamtoolError
 
 EXIT_INTERRUPTED = 130  # Ctrl-C, as shells report SIGINT
 EXIT_TERMINATED = 143  # SIGTERM
+EXIT_BROKEN_PIPE = 141  # the reader of the output went away (`camtool ... | head`), as shells report SIGPIPE
 
 # name -> (module, function); modules are imported only when the command is listed or run
 COMMANDS = {
@@ -45,6 +47,8 @@ class CamtoolGroup(click.Group):
         except click.exceptions.Abort:
             click.echo("camtool: interrupted; nothing was written", err=True)
             rv = EXIT_INTERRUPTED
+        except BrokenPipeError:
+            rv = _pipe_closed()
         except click.ClickException as exc:
             click.echo(f"camtool: error: {one_line(exc.format_message())}", err=True)
             rv = exc.exit_code
@@ -78,6 +82,8 @@ class CamtoolGroup(click.Group):
         except Terminated:
             click.echo("camtool: terminated; nothing was written", err=True)
             ctx.exit(EXIT_TERMINATED)
+        except BrokenPipeError:
+            ctx.exit(_pipe_closed())
         except CamtoolError as exc:
             click.echo(f"camtool: error: {one_line(str(exc))}", err=True)
             ctx.exit(exc.exit_code)
@@ -96,6 +102,19 @@ class CamtoolGroup(click.Group):
         finally:
             if previous is not None:
                 signal.signal(signal.SIGTERM, previous)
+
+
+def _pipe_closed() -> int:
+    """Standard output or error was closed by its reader: nothing more can be said, so both go to
+    the null device (Python would otherwise complain when it flushes them at exit)."""
+    for stream in (sys.stdout, sys.stderr):
+        try:
+            null = os.open(os.devnull, os.O_WRONLY)
+            os.dup2(null, stream.fileno())
+            os.close(null)
+        except (OSError, ValueError):
+            pass  # not a real file descriptor (a test runner's buffer)
+    return EXIT_BROKEN_PIPE
 
 
 class Terminated(BaseException):

@@ -103,7 +103,8 @@ def emit_program(program: str, result: dict, outputs, contents: dict, as_json: b
     elif not outputs.uses_stdout and not to_file and not failures:
         click.echo(program, nl=False)
     else:
-        where = outputs.targets["-o"].given if "-o" in outputs else "standard output"
+        o = outputs.targets.get("-o") if "-o" in outputs else None
+        where = o.given if o is not None and o.path is not None else "standard output"
         summary(console(stderr=outputs.uses_stdout or not to_file),
                 f"wrote {where}" if not failures else f"not written: {where}")
     if failures:
@@ -118,8 +119,12 @@ def console(stderr: bool = False):
 
     from rich.console import Console
 
+    class _Console(Console):
+        def on_broken_pipe(self) -> None:
+            raise BrokenPipeError  # the CLI's exit code for it, not rich's SystemExit(1)
+
     # a pipe or CI log has no width: use a wide one rather than rich's 80 columns
-    return Console(highlight=False, width=shutil.get_terminal_size((150, 24)).columns, stderr=stderr)
+    return _Console(highlight=False, width=shutil.get_terminal_size((150, 24)).columns, stderr=stderr)
 
 
 def fmt(value: float, digits: int = 4) -> str:
