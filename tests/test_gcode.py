@@ -70,7 +70,7 @@ def test_example_1_reproduces_table_11_3(runner, cli):
 def test_json_keys(runner, cli):
     _, d = run_json(runner, cli, EX1)
     assert {"dialect", "tolerance_mm", "max_deviation_mm", "blocks", "arcs", "lines", "path_length_mm",
-            "machining_time_s", "output"} <= set(d)
+            "machining_time_s"} <= set(d) and "output" not in set(d)
     # time at the programmed feed: path length over feed (the plunges at half feed)
     assert d["machining_time_s"] == pytest.approx(d["path_length_mm"] / 200 * 60, rel=0.05)
 

@@ -1,1 +1,21 @@
-"""The library under the CLI: one function per job over a validated spec."""
+"""camtool as a library: one function per job, over a spec given as a YAML file's path, a
+mapping or a validated `camtool.spec.Spec`.
+
+    from camtool import api
+    r = api.size("specs/book-5.12-ex1.yaml")
+    r.passed, r.failures, r.sizing.torques.design, r.to_dict()   # to_dict() is `--json`
+
+    g = api.gcode("specs/book-11.2-example1.yaml")
+    g.program          # the NC text; nothing is written to a file
+
+Bad input raises `camtool.errors.BadInput` (the CLI's exit 2); a result whose `failures` are
+not empty fails a required check (exit 3). See docs/api.md.
+"""
+
+from .gcode import gcode
+from .jobs import life, profile, size
+from .results import GcodeResult, JobResult, LifeResult, ProfileResult, SizeResult
+from .source import SpecLike, open_spec
+
+__all__ = ["GcodeResult", "JobResult", "LifeResult", "ProfileResult", "SizeResult", "SpecLike", "gcode", "life",
+           "open_spec", "profile", "size"]

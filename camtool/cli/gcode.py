@@ -1,25 +1,22 @@
-"""`camtool gcode`: NC programs for plate cams, verified by reading them back."""
+"""`camtool gcode`: NC programs for plate cams and barrel cam grooves, verified by reading them
+back (the job is `camtool.api.gcode`)."""
 
 from __future__ import annotations
 
 import click
 
-from .options import count_blocks, emit_program, force_option, json_option, rs274_line, spec_argument
-
-
-#: The least increments --integer-units accepts [mm]: IS-C (0.0001) to a whole millimetre.
-INTEGER_UNIT_RANGE_MM = (1e-4, 1.0)
+from .options import emit_program, force_option, json_option, rs274_line, spec_argument
 
 
 def _unit(value):
-    """--integer-units: a finite least increment within INTEGER_UNIT_RANGE_MM, or None."""
-    import math
+    """--integer-units, checked by the library's rule (camtool.api.gcode.check_integer_unit)."""
+    from ..api.gcode import check_integer_unit
+    from ..errors import BadInput
 
-    lo, hi = INTEGER_UNIT_RANGE_MM
-    if value is not None and not (math.isfinite(value) and lo <= value <= hi):
-        raise click.BadParameter(f"the least increment must be a number from {lo:g} to {hi:g} mm, got {value:g}",
-                                 param_hint="'--integer-units'")
-    return value
+    try:
+        return check_integer_unit(value)
+    except BadInput as exc:
+        raise click.BadParameter(str(exc), param_hint="'--integer-units'") from None
 
 
 @click.command()
@@ -51,64 +48,42 @@ def gcode(spec, output, dialect, arc_format, integer_units, table_csv, as_json, 
       camtool gcode specs/book-11.2-example1.yaml -o cam.ngc
       camtool gcode specs/book-11.1-cylindrical-cam.yaml -o groove.bk --table nodes.csv
     """
-    from pathlib import Path
-
+    from ..api import gcode as gcode_job
     from ..atomic import Outputs
-    from ..dialects.base import get_dialect
     from ..errors import BadInput
-    from ..nc.plate import build_plate_job, spec_contour
-    from ..nc.verify_job import plate_failures, verify_plate
-    from ..spec import load_spec
-    from .options import about
 
     outputs = Outputs(force, **{"-o": output, "--table": table_csv})
     if as_json and outputs.uses_stdout:
         raise BadInput("--json writes to standard output; give -o and --table file names")
-    spec_obj = load_spec(spec)
-    with about(spec):
-        m = spec_obj.require("machining", command="gcode")
-    name = dialect or m.dialect
-    if m.cylinder is not None:
-        from .gcode_cylinder import run_cylinder
+    result = gcode_job(spec, dialect=dialect, arc_format=arc_format, integer_units=integer_units,
+                       node_table=bool(table_csv))
+    from ..nc.barrel import BarrelJob
 
-        return run_cylinder(spec, spec_obj, m, name, outputs, integer_units, as_json)
-    if table_csv:
-        raise BadInput("--table: node tables are for cylindrical cams (machining.cylinder); this spec mills a plate cam")
-    with about(spec):
-        problem = m.dialect_problem(name)
-        if problem:
-            raise BadInput(f"--dialect {name}: {problem}")
-        contour = spec_contour(spec_obj, m, Path(spec).parent)
-        writer = get_dialect(name, arc_format=arc_format, integer_unit=integer_units)
-        resolution = getattr(writer, "unit", None) or integer_units or 1e-4
-        job = build_plate_job(spec_obj.name, contour, m, arcs=name != "bk211", resolution=resolution)
-        try:
-            text = writer.render(job.program)
-        except ValueError as exc:
-            from ..errors import BadInput
+    summary = _barrel_summary if isinstance(result.job, BarrelJob) else _plate_summary
+    contents = {"--table": result.node_table_csv} if table_csv else {}
+    emit_program(result, outputs, contents, as_json, lambda out, headline: summary(result, out, headline))
 
-            raise BadInput(f"machining.dialect: {exc}") from None
-        report = verify_plate(text, job, integer_units, m.tolerance_mm, name, getattr(writer, "unit", 0.01))
-    blocks = count_blocks(text)
-    failures = plate_failures(report, m.tolerance_mm)
-    rs = report["rs274"]
-    result = {
-        "dialect": name,
-        "tolerance_mm": m.tolerance_mm,
-        **report,
-        "blocks": blocks,
-        "passes": len(job.depths),
-        "output": output,
-        "failures": failures,
-    }
 
-    def summary(out, headline):
-        walls = ", ".join(f"{w['wall']} {w['max_deviation_mm']:.5f}" for w in report["walls"])
-        out.print(f"{headline}: {m.cut} cut, {blocks} blocks, {report['arcs']} arcs and {report['lines']} lines per "
-                  f"pass, {len(job.depths)} depth passes; deviation {walls} mm (tolerance {m.tolerance_mm:g}); "
-                  f"path {report['path_length_mm']:.1f} mm, {report['machining_time_s']:.0f} s")
-        if report["registers"]:
-            out.print("offset registers: " + ", ".join(f"{k} = {v:.4f} mm" for k, v in report["registers"].items()))
-        out.print(rs274_line(rs))
+def _plate_summary(result, out, headline: str) -> None:
+    d = result.to_dict()
+    walls = ", ".join(f"{w['wall']} {w['max_deviation_mm']:.5f}" for w in d["walls"])
+    out.print(f"{headline}: {d['cut']} cut, {d['blocks']} blocks, {d['arcs']} arcs and {d['lines']} lines per "
+              f"pass, {d['passes']} depth passes; deviation {walls} mm (tolerance {d['tolerance_mm']:g}); "
+              f"path {d['path_length_mm']:.1f} mm, {d['machining_time_s']:.0f} s")
+    if d["registers"]:
+        out.print("offset registers: " + ", ".join(f"{k} = {v:.4f} mm" for k, v in d["registers"].items()))
+    out.print(rs274_line(d["rs274"]))
 
-    emit_program(text, result, outputs, {}, as_json, failures, summary)
+
+def _barrel_summary(result, out, headline: str) -> None:
+    d = result.to_dict()
+    c = d["closure"]
+    out.print(f"{headline}: {d['blocks']} blocks over {d['nodes']} nodes; cam curve "
+              f"{d['x_pulses_total']:+d} X and {d['table_pulses_total']:+d} table pulses; "
+              f"closure X {c['X']:+d}, table {c['Y']:+d}, Z {c['Z']:+d}; "
+              f"deviation {d['max_deviation_mm']:.4f} mm (bound {d['deviation_bound_mm']:.4f})")
+    out.print(rs274_line(d["rs274"]))
+    if d["cutter_radius_offset_mm"] > 0:
+        out.print(f"micro compensation {d['cutter_radius_offset_mm']:g} mm: groove {d['groove_width_min_mm']:.3f} ... "
+                  f"{d['groove_width_max_mm']:.3f} mm; offsets "
+                  + ", ".join(f"{p['flank']} {p['offset_mm']:.3f}" for p in d["passes"]))

@@ -4,13 +4,13 @@ from __future__ import annotations
 
 import click
 
-from .options import json_option, run_on_spec, spec_argument
+from .options import finish, json_option, spec_argument
 
 
-def _report(result, out) -> None:
+def _report(job, out) -> None:
     from rich.table import Table
 
-    d = result.as_dict()
+    result, d = job.analysis, job.to_dict()
     f = d["factors"]
     out.print(
         f"factors: a1 {f['a1']:.3f} (reliability), a2 {f['a2']:g} (material), a4 {f['a4']:.3g} (clearance), "
@@ -68,6 +68,6 @@ def life(spec, as_json):
       camtool life specs/rotary-table-life.yaml
       camtool life specs/rotary-table-life.yaml --json
     """
-    from ..life.analysis import life_analysis
+    from ..api import life as life_job
 
-    run_on_spec(spec, life_analysis, _report, as_json)
+    finish(life_job(spec), _report, as_json)

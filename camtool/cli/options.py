@@ -9,7 +9,6 @@ from __future__ import annotations
 import json
 import math
 import sys
-from contextlib import contextmanager
 
 import click
 
@@ -20,64 +19,27 @@ force_option = click.option("--force", is_flag=True, help="Overwrite existing ou
 spec_argument = click.argument("spec", type=click.Path(dir_okay=False, path_type=str))
 
 
-@contextmanager
-def about(path: str):
-    """Prefix the message of a BadInput raised inside with the spec's path."""
-    from ..errors import BadInput
-
-    try:
-        yield
-    except BadInput as exc:
-        if str(exc).startswith(str(path)):
-            raise
-        raise BadInput(f"{path}: {exc}") from None
-
-
-def run_on_spec(spec_path: str, compute, report, as_json: bool, failure: str | None = None) -> None:
-    """The common body of a command over one spec: read it, compute, print, and exit 3 when
-    the result is not `feasible`, naming its `failures` (or `failure`). `compute(spec, base_dir)`
-    returns an object with `as_dict()` and `feasible`; `report(result, console)` prints it for
-    people."""
-    from pathlib import Path
-
+def finish(result, report, as_json: bool, err: bool = False) -> None:
+    """The end of a command over one job's result: its JSON document or `report(result, console)`
+    for people (on stderr when an output took stdout), then exit 3 naming each failure."""
     from ..errors import EXIT_CHECK_FAILED
-    from ..spec import load_spec
 
-    spec = load_spec(spec_path)
-    with about(spec_path):
-        result = compute(spec, Path(spec_path).parent)
     if as_json:
-        emit_json(result.as_dict())
+        emit_json(result.to_dict())
     else:
-        report(result, console())
-    if not result.feasible:
+        report(result, console(stderr=err))
+    if result.failures:
         if not as_json:
-            for f in getattr(result, "failures", None) or ([failure] if failure else []):
+            for f in result.failures:
                 click.echo(f"camtool: {f}", err=True)
         raise click.exceptions.Exit(EXIT_CHECK_FAILED)
 
 
-def jsonable(obj):
-    """Convert numpy scalars and arrays to plain Python; +/-inf and nan become None."""
-    if isinstance(obj, dict):
-        return {str(k): jsonable(v) for k, v in obj.items()}
-    if isinstance(obj, (list, tuple)):
-        return [jsonable(v) for v in obj]
-    if hasattr(obj, "tolist"):  # numpy scalar or array
-        return jsonable(obj.tolist())
-    if isinstance(obj, float) and not math.isfinite(obj):
-        return None
-    return obj
-
-
 def emit_json(obj) -> None:
     """Print `obj` as JSON on stdout."""
+    from ..api.results import jsonable
+
     sys.stdout.write(json.dumps(jsonable(obj), indent=2, ensure_ascii=False, allow_nan=False) + "\n")
-
-
-def count_blocks(program: str) -> int:
-    """Blocks of an NC program: its lines less the tape marks and comment lines."""
-    return sum(1 for ln in program.splitlines() if ln and ln != "%" and not ln.startswith("("))
 
 
 def rs274_line(rs: dict) -> str:
@@ -87,19 +49,19 @@ def rs274_line(rs: dict) -> str:
     return "rs274: accepted" if rs["accepted"] else f"rs274: REJECTED: {rs['message']}"
 
 
-def emit_program(program: str, result: dict, outputs, contents: dict, as_json: bool, failures: list[str],
-                 summary) -> None:
+def emit_program(result, outputs, contents: dict, as_json: bool, summary) -> None:
     """The end of `camtool gcode`: write `contents` (the program under "-o", the node table...)
     unless a check failed; then the JSON (with the program when no file holds it), the program on
     stdout when it has no file, or `summary(console, headline)` for people; exit 3 on failures.
     A failed program is never printed as a program: it is in the JSON only."""
     from ..errors import EXIT_CHECK_FAILED
 
+    program, failures = result.program, result.failures
     to_file = "-o" in outputs and outputs.targets["-o"].path is not None
     if not failures:
         outputs.write({"-o": program, **contents} if "-o" in outputs else contents)
     if as_json:
-        emit_json(result if to_file else {**result, "program": program})
+        emit_json(result.to_dict() if to_file else {**result.to_dict(), "program": program})
     elif not outputs.uses_stdout and not to_file and not failures:
         click.echo(program, nl=False)
     else:

@@ -7,13 +7,13 @@ import click
 from .options import console, emit_json, fmt, force_option, json_option, spec_argument
 
 
-def _report(result, out) -> None:
+def _report(job, out) -> None:
     import math
 
     from rich.table import Table
 
-    d = result.as_dict()
-    g = result.geometry
+    d = job.to_dict()
+    g = job.design.geometry
     out.print(
         f"parallel cam: n = {g.stops}, Gm = {g.rollers_per_index}, θh = {math.degrees(g.index_angle_rad):g}°, "
         f"l/c = {d['l_over_c']:.4f}, law {g.law.label()}"
@@ -47,7 +47,7 @@ def _report(result, out) -> None:
         f.add_row(str(row["plate"]), str(row["roller"]), row["torque"], f"{row['T_from']:.3f}", f"{row['T_to']:.3f}",
                   f"{row['max_pressure_angle_deg']:.1f}°")
     out.print(f)
-    for p in d["problems"]:
+    for p in d["failures"]:
         out.print(f"[red]infeasible[/red]: {p}")
     if d["problems"]:
         nf = d["nearest_feasible"]
@@ -84,13 +84,9 @@ def profile(spec, dxf_path, csv_path, plot_path, allow_infeasible, as_json, forc
       camtool profile specs/parallel-4stop.yaml --dxf cam.dxf
       camtool profile specs/parallel-4stop.yaml --json --csv cam.csv --plot cam.png
     """
-    from pathlib import Path
-
+    from ..api import profile as profile_job
     from ..atomic import Outputs
     from ..errors import EXIT_CHECK_FAILED, BadInput
-    from ..geometry.design import design_parallel, profile_table
-    from ..spec import load_spec
-    from .options import about
 
     outputs = Outputs(force, **{"--dxf": dxf_path, "--csv": csv_path, "--plot": plot_path})
     if as_json and outputs.uses_stdout:
@@ -100,33 +96,15 @@ def profile(spec, dxf_path, csv_path, plot_path, allow_infeasible, as_json, forc
         from ..plots import figure_format
 
         figure_fmt = figure_format(plot_path)
-    spec_obj = load_spec(spec)
-    with about(spec):
-        result = design_parallel(spec_obj, Path(spec).parent)
-    failed = not result.feasible or (result.conjugacy is not None and not result.conjugacy.locked)
-    if not failed or allow_infeasible:
-        contents = {}
-        if dxf_path:
-            from ..drawing.dxf import parallel_dxf
-
-            contents["--dxf"] = parallel_dxf(
-                {k: result.drawn(v) for k, v in result.contours.items()},
-                {k: [result.drawn(line) for line in v] for k, v in result.pitch.items()},
-                {k: result.drawn(v) for k, v in result.rollers_at_start().items()},
-                result.geometry.roller_radius_m * 1000.0, result.geometry.center_distance_m * 1000.0,
-            )
-        if csv_path:
-            lines = ["plate,x_mm,y_mm"] + [f"{p},{x:.6f},{y:.6f}" for p, x, y in profile_table(result)]
-            contents["--csv"] = "\n".join(lines) + "\n"
-        if plot_path:
-            from ..plots.profile import plot_parallel
-
-            contents["--plot"] = plot_parallel(result, figure_fmt)
-        outputs.write(contents)
+    result = profile_job(spec)
+    if result.passed or allow_infeasible:
+        contents = {"--dxf": result.dxf if dxf_path else None, "--csv": result.csv if csv_path else None,
+                    "--plot": result.figure(figure_fmt) if plot_path else None}
+        outputs.write({k: v for k, v in contents.items() if v is not None})
     if as_json:
-        emit_json(result.as_dict())
+        emit_json(result.to_dict())
     else:
         _report(result, console(stderr=outputs.uses_stdout))
-    if failed and not allow_infeasible:
+    if not result.passed and not allow_infeasible:
         click.echo("camtool: the design is infeasible (see above); --allow-infeasible writes it anyway", err=True)
         raise click.exceptions.Exit(EXIT_CHECK_FAILED)

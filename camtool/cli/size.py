@@ -4,13 +4,13 @@ from __future__ import annotations
 
 import click
 
-from .options import json_option, run_on_spec, spec_argument
+from .options import finish, json_option, spec_argument
 
 
-def _print_report(result, out) -> None:
+def _print_report(job, out) -> None:
     from rich.table import Table
 
-    d = result.as_dict()
+    result, d = job.sizing, job.to_dict()
     c = result.cycle
     co = result.coefficients
     head = Table(title="Cycle and cam", show_header=False)
@@ -100,7 +100,6 @@ def size(spec, as_json):
       camtool size specs/book-5.12-ex1.yaml
       camtool size specs/book-5.12-ex2.yaml --json
     """
-    from ..sizing.selection import size_indexer
+    from ..api import size as size_job
 
-    failure = "the design fails: no catalogue size carries the load (see warnings)"
-    run_on_spec(spec, size_indexer, _print_report, as_json, failure)
+    finish(size_job(spec), _print_report, as_json)

@@ -102,6 +102,11 @@ def comment_text(text: str, limit: int = 60) -> str:
     return " ".join(kept.split()).upper()[:limit].strip()
 
 
+def count_blocks(program: str) -> int:
+    """Blocks of an NC program's text: its lines less the tape marks and comment lines."""
+    return sum(1 for ln in program.splitlines() if ln and ln != "%" and not ln.startswith("("))
+
+
 class Dialect:
     """Formats a Program. Subclasses implement `render`."""
 

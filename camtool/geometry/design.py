@@ -14,7 +14,7 @@ from .parallel import ParallelGeometry, contour_points, path_points, roller_cent
 
 
 @dataclass
-class ProfileResult:
+class ParallelDesign:
     geometry: ParallelGeometry
     mirror: bool  # cam_rotation ccw: the drawing is the mirror image of the internal (cw) one
     contours: dict  # plate -> (N, 2) points [m], internal frame
@@ -25,8 +25,18 @@ class ProfileResult:
     warnings: list[str] = field(default_factory=list)
 
     @property
+    def failures(self) -> list[str]:
+        """Why the design fails: the geometric checks (`checks.problems`), and the simulated
+        mechanism losing the output during a dwell (the conjugacy check)."""
+        out = list(self.report.problems)
+        if self.conjugacy is not None and not self.conjugacy.locked:
+            out.append("the simulated mechanism does not hold the output from both sides at every cam angle "
+                       "(a roller leaves its flank): the plates are not conjugate")
+        return out
+
+    @property
     def feasible(self) -> bool:
-        return not self.report.problems
+        return not self.failures
 
     def drawn(self, pts):
         """Points in mm as drawn (mirrored for a counter-clockwise cam)."""
@@ -68,6 +78,7 @@ class ProfileResult:
             "points": {str(k): len(v) for k, v in self.contours.items()},
             "feasible": self.feasible,
             "problems": rep.problems,
+            "failures": self.failures,
             "nearest_feasible": rep.nearest_feasible,
             "warnings": self.warnings + rep.warnings,
         }
@@ -95,7 +106,7 @@ def geometry_from_spec(cam) -> ParallelGeometry:
     )
 
 
-def design_parallel(spec, base_dir=None, verify: bool = True) -> ProfileResult:
+def design_parallel(spec, base_dir=None, verify: bool = True) -> ParallelDesign:
     """Synthesise, check and (by simulation) verify the plates of the spec's cam section."""
     cam = spec.require("cam", command="profile")
     g = geometry_from_spec(cam)
@@ -103,7 +114,7 @@ def design_parallel(spec, base_dir=None, verify: bool = True) -> ProfileResult:
         return _design(g, cam, verify, bar)
 
 
-def _design(g, cam, verify, bar) -> ProfileResult:
+def _design(g, cam, verify, bar) -> ParallelDesign:
     from ..verify.conjugacy import simulate
 
     plates = synthesise(g)
@@ -125,10 +136,10 @@ def _design(g, cam, verify, bar) -> ProfileResult:
             contours[1] * 1000.0, contours[2] * 1000.0, g.stops, g.rollers_per_index, g.center_distance_m * 1000.0,
             g.pitch_radius_m * 1000.0, g.roller_radius_m * 1000.0, g.law, g.index_angle_rad,
         )
-    return ProfileResult(g, cam.cam_rotation == "ccw", contours, pitch, report, conj, plates)
+    return ParallelDesign(g, cam.cam_rotation == "ccw", contours, pitch, report, conj, plates)
 
 
-def profile_table(result: ProfileResult):
+def profile_table(result: ParallelDesign):
     """Rows (plate, x_mm, y_mm) of the drawn contours, for CSV."""
     rows = []
     for plate, pts in result.contours.items():

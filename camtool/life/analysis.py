@@ -35,7 +35,7 @@ class ComponentLife:
 
 
 @dataclass
-class LifeResult:
+class LifeAnalysis:
     components: list[ComponentLife]
     factors: dict
     system_life_h: float
@@ -178,7 +178,7 @@ def _pressure_history(spec, sizing):
     return phi
 
 
-def life_analysis(spec, base_dir: Path | None = None) -> LifeResult:
+def life_analysis(spec, base_dir: Path | None = None) -> LifeAnalysis:
     """Lives of the spec's components, their system life, Hertz pressure and indexer life."""
     life = spec.require("life", command="life")
     warnings: list[str] = []
@@ -245,7 +245,7 @@ def life_analysis(spec, base_dir: Path | None = None) -> LifeResult:
     lives = [c.adjusted_life_h for c in comps]
     system = float(rating.system_life(lives))
     limiting = comps[int(np.argmin(lives))].name
-    result = LifeResult(
+    result = LifeAnalysis(
         comps, {"a1": a1, "a2": a2, "a4": a4, "f_t": f_t, "f_H": f_H, "viscosity_cSt": nu},
         system, limiting, spec.life_h, warnings=warnings,
     )

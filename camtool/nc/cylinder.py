@@ -25,6 +25,30 @@ COLUMNS = ("node", "phi_deg", "lift_mm", "dy_mm", "y_lin_mm", "y_corr_mm", "x_mm
            "x_pulses", "table_pulses", "dx_pulses", "dtable_pulses")
 
 
+def node_table_csv(rows) -> str:
+    """Table 11-1 as CSV: lift, dy, y_lin and y_corr as magnitudes, as the book prints them."""
+    import csv
+    import io
+
+    buf = io.StringIO()
+    w = csv.writer(buf, lineterminator="\n")
+    w.writerow(COLUMNS)
+    for r in rows:
+        out = []
+        for c in COLUMNS:
+            v = r[c]
+            if v is None:
+                out.append("")
+            elif c in ("lift_mm", "dy_mm", "y_lin_mm", "y_corr_mm"):
+                out.append(f"{abs(v):.4f}")
+            elif isinstance(v, float):
+                out.append(f"{v:.4f}")
+            else:
+                out.append(str(v))
+        w.writerow(out)
+    return buf.getvalue()
+
+
 def chord_step_deg(radius_mm: float, deviation_mm: float) -> float:
     """Angle step of a chord of an arc with sag `deviation_mm` (11.1.6 (2)): 2 arccos((R - d)/R)."""
     return math.degrees(2.0 * math.acos((radius_mm - deviation_mm) / radius_mm))

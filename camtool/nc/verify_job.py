@@ -174,6 +174,26 @@ def plate_failures(report: dict, tolerance: float) -> list[str]:
     return out
 
 
+def barrel_failures(report: dict) -> list[str]:
+    """What fails in a `verify_barrel` report: an axis that does not return to zero, a cut that
+    misses the node table or leaves the groove path beyond the chord tolerance and the rounding,
+    and a program rs274 rejects or reads differently."""
+    out = [f"axis {a} does not return to zero ({n:+d} counts)" for a, n in report["closure"].items() if n]
+    if not report["nodes_reached"]:
+        out.append("the program's cut does not pass through the node table")
+    bound = report["deviation_bound_mm"]
+    if checked(report["max_deviation_mm"], "the groove's deviation") > bound:
+        out.append(f"the cut deviates {report['max_deviation_mm']:.4f} mm from the groove path, more than the chord "
+                   f"tolerance and the rounding allow ({bound:.4f} mm); use a smaller step_deg or node_step: chord")
+    rs = report["rs274"]
+    if rs.get("accepted") is False:
+        out.append(f"rs274 rejects the program: {rs['message']}")
+    elif rs.get("accepted") and not (rs["nodes_reached"] and rs["returns_home"]):
+        out.append("rs274 reads the program differently: " + ("its cut misses nodes of the table"
+                   if not rs["nodes_reached"] else "the tool does not return to the origin"))
+    return out
+
+
 def rs274_skip_reason(dialect: str, integer_words: bool) -> str | None:
     """Why LinuxCNC's rs274 cannot read a program, or None when it can."""
     if dialect == "bk211":

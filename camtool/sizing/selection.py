@@ -60,7 +60,7 @@ class Selection:
 
 
 @dataclass
-class SizingResult:
+class Sizing:
     cycle: Cycle
     coefficients: Coefficients
     omega_max_rad_s: float
@@ -79,10 +79,25 @@ class SizingResult:
     catalogue: object = None  # the Catalog it was sized from (not serialised)
 
     @property
+    def failures(self) -> list[str]:
+        """The required checks that fail: a size that carries M_V at the index rate and whose
+        static limit carries M_P (Eq 5-13, 5-14)."""
+        s, t = self.selection, self.torques
+        if s is None:
+            return [f"no size of catalogue {self.catalog} carries M_V = {t.design:.1f} N*m at "
+                    f"{self.cycle.index_rate_per_min:.1f} index/min; lengthen the index time or split the load"]
+        out = []
+        if checked(s.margin, "the size's margin") < 1.0:
+            out.append(f"{s.size}: rated {s.rated_torque_Nm:.1f} N*m at {self.cycle.index_rate_per_min:.1f}/min is "
+                       f"below M_V = {t.design:.1f} N*m; choose a larger size or lengthen the index time")
+        if s.static_torque_Nm < checked(t.dwell, "M_P"):
+            out.append(f"{s.size}: static limit {s.static_torque_Nm:g} N*m is below M_P = {t.dwell:.1f} N*m; "
+                       "choose a larger size")
+        return out
+
+    @property
     def feasible(self) -> bool:
-        return self.selection is not None and checked(self.selection.margin, "the size's margin") >= 1.0 and (
-            self.selection.static_torque_Nm >= checked(self.torques.dwell, "M_P")
-        )
+        return not self.failures
 
     def as_dict(self) -> dict:
         import math
@@ -111,6 +126,7 @@ class SizingResult:
             "catalog": self.catalog,
             "selection": asdict(self.selection) if self.selection else None,
             "feasible": self.feasible,
+            "failures": self.failures,
             "book_comparison": self.book_comparison,
             "warnings": self.warnings,
         }
@@ -159,7 +175,7 @@ def _select(catalog: Catalog, M_V: float, M_P: float, rate: float) -> CatalogSiz
     return None
 
 
-def size_indexer(spec, base_dir: Path | None = None) -> SizingResult:
+def size_indexer(spec, base_dir: Path | None = None) -> Sizing:
     """Size the indexer of `spec` (sections indexer, timing, load, life_h; catalog optional)."""
     indexer, timing, load = spec.require("indexer", "timing", "load", command="size")
     if not load.bodies:
@@ -242,7 +258,7 @@ def size_indexer(spec, base_dir: Path | None = None) -> SizingResult:
             f"catalogue {catalog.series}: ratings are camtool estimates, not vendor data; confirm with the maker"
         )
     torques = Torques(M_J, M_F, M_L, M_D, M_P, M_V, M_1, M_e)
-    result = SizingResult(
+    result = Sizing(
         cycle, coeff, w_max, a_max, J_T, parts, Cd, torques, P, selection, catalog.series, warnings,
         law=law, output_inertia_kgm2=Ja_chosen, catalogue=catalog,
     )

@@ -1,0 +1,117 @@
+"""The `gcode` job: from the machining section to a verified NC program. A plate cam (11.2):
+its contour, the fitted job, the program in the dialect and its reading back; a barrel cam's
+groove (machining.cylinder, 11.1): the node table, the program and its closure."""
+
+from __future__ import annotations
+
+import math
+import os
+
+from ..errors import BadInput
+from .results import GcodeResult, jsonable
+from .source import SpecLike, about, open_spec
+
+#: The least increments `integer_units` accepts [mm]: IS-C (0.0001) to a whole millimetre.
+INTEGER_UNIT_RANGE_MM = (1e-4, 1.0)
+
+
+def check_integer_unit(value: float | None) -> float | None:
+    """`integer_units`: None (decimal words) or a finite least increment within
+    INTEGER_UNIT_RANGE_MM; BadInput otherwise."""
+    lo, hi = INTEGER_UNIT_RANGE_MM
+    if value is not None and not (math.isfinite(value) and lo <= value <= hi):
+        raise BadInput(f"the least increment must be a number from {lo:g} to {hi:g} mm, got {value:g}")
+    return value
+
+
+def gcode(spec: SpecLike, *, dialect: str | None = None, arc_format: str = "ij", integer_units: float | None = None,
+          node_table: bool = False, base_dir: str | os.PathLike[str] | None = None) -> GcodeResult:
+    """The NC program of the spec's machining section, read back and measured against the true
+    profile (and run through LinuxCNC's rs274 where it is installed).
+
+    `dialect` overrides machining.dialect (fanuc | bk211); `arc_format` is "ij" or "r";
+    `integer_units` gives integer least-increment words (mm); `node_table` also makes a barrel
+    cam's node table (Table 11-1) as CSV. Raises BadInput for bad input and CheckFailed when no
+    program can be made (a gouge, no room for a lead); a program made but out of tolerance
+    comes back with its `failures`."""
+    check_integer_unit(integer_units)
+    if arc_format not in ("ij", "r"):
+        raise BadInput(f"arc_format: 'ij' or 'r', not {arc_format!r}")
+    src = open_spec(spec, base_dir)
+    with about(src.label):
+        m = src.spec.require("machining", command="gcode")
+    name = dialect or m.dialect
+    # the options' own faults (not the spec's): named by the option
+    if m.cylinder is None and node_table:
+        raise BadInput("--table: node tables are for cylindrical cams (machining.cylinder); this spec mills a plate cam")
+    problem = m.dialect_problem(name) if m.cylinder is None else None
+    if problem:
+        who = "--dialect" if dialect and dialect != m.dialect else f"{src.label}: machining.dialect"
+        raise BadInput(f"{who} {name}: {problem}")
+    with about(src.label):
+        if m.cylinder is not None:
+            return _barrel(src.spec, m, name, integer_units, node_table)
+        return _plate(src, m, name, arc_format, integer_units)
+
+
+def _render(writer, program) -> str:
+    try:
+        return writer.render(program)
+    except ValueError as exc:
+        raise BadInput(f"machining.dialect: {exc}") from None
+
+
+def _plate(src, m, name: str, arc_format: str, integer_units: float | None) -> GcodeResult:
+    from ..dialects.base import count_blocks, get_dialect
+    from ..nc.plate import build_plate_job, spec_contour
+    from ..nc.verify_job import plate_failures, verify_plate
+
+    contour = spec_contour(src.spec, m, src.base_dir)
+    writer = get_dialect(name, arc_format=arc_format, integer_unit=integer_units)
+    resolution = getattr(writer, "unit", None) or integer_units or 1e-4
+    job = build_plate_job(src.spec.name, contour, m, arcs=name != "bk211", resolution=resolution)
+    text = _render(writer, job.program)
+    report = verify_plate(text, job, integer_units, m.tolerance_mm, name, getattr(writer, "unit", 0.01))
+    failures = plate_failures(report, m.tolerance_mm)
+    document = {"dialect": name, "tolerance_mm": m.tolerance_mm, **report, "blocks": count_blocks(text),
+                "passes": len(job.depths), "failures": failures}
+    return GcodeResult(failures=tuple(failures), document=jsonable(document), program=text, job=job)
+
+
+def _barrel(spec, m, name: str, integer_units: float | None, node_table: bool) -> GcodeResult:
+    from ..dialects.base import count_blocks, get_dialect
+    from ..nc.barrel import build_barrel_job
+    from ..nc.cylinder import node_table_csv
+    from ..nc.verify_job import barrel_failures, verify_barrel
+
+    cyl = m.cylinder
+    job = build_barrel_job(spec.name, m, cyl.motion.build())
+    if name == "bk211":
+        writer = get_dialect("bk211", unit=cyl.linear_unit_mm, rotary_unit=1.0 / cyl.rotary_pulses_per_deg)
+        units = (cyl.linear_unit_mm, 1.0 / cyl.rotary_pulses_per_deg, cyl.linear_unit_mm)
+    else:
+        writer = get_dialect("fanuc", integer_unit=integer_units, incremental=True, rotary="A")
+        units = (writer.unit,) * 3
+    text = _render(writer, job.program)
+    report = verify_barrel(text, job, name, units, m.cutter_diameter_mm, integer_words=bool(integer_units))
+    failures = barrel_failures(report)
+    document = {
+        "dialect": name,
+        "blocks": count_blocks(text),
+        "nodes": len(job.table.rows),
+        "x_pulses_total": report["x_pulses_total"],
+        "table_pulses_total": report["table_pulses_total"],
+        "closure": report["closure"],
+        "max_deviation_mm": report["max_deviation_mm"],
+        "deviation_bound_mm": report["deviation_bound_mm"],
+        "width_gain_min_mm": job.gain_min_mm,
+        "width_gain_max_mm": job.gain_max_mm,
+        "groove_width_min_mm": job.width_min_mm,
+        "groove_width_max_mm": job.width_max_mm,
+        "cutter_radius_offset_mm": m.cutter_radius_offset_mm,
+        "passes": job.passes,
+        "rs274": report["rs274"],
+        "failures": failures,
+    }
+    return GcodeResult(failures=tuple(failures), document=jsonable(document), program=text, job=job,
+                       node_table_csv=node_table_csv(job.table.rows) if node_table else None)

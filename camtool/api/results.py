@@ -1,0 +1,101 @@
+"""What the library's jobs return: a verdict (`failures`, empty when every required check
+passes), `warnings`, the document `to_dict()` (the command's `--json`), the numbers as the core
+computed them, and the artefacts (program text, drawing, tables) as attributes that nothing
+writes to a file."""
+
+from __future__ import annotations
+
+import copy
+import math
+from dataclasses import dataclass, field
+from functools import cached_property
+from typing import Any
+
+
+def jsonable(obj: Any) -> Any:
+    """`obj` as plain JSON data: numpy scalars and arrays as numbers and lists, tuples as lists,
+    keys as text; +/-inf and nan become None (JSON has no infinity)."""
+    if isinstance(obj, dict):
+        return {str(k): jsonable(v) for k, v in obj.items()}
+    if isinstance(obj, (list, tuple)):
+        return [jsonable(v) for v in obj]
+    if hasattr(obj, "tolist"):  # numpy scalar or array
+        return jsonable(obj.tolist())
+    if isinstance(obj, float) and not math.isfinite(obj):
+        return None
+    return obj
+
+
+@dataclass(frozen=True, kw_only=True)
+class JobResult:
+    failures: tuple[str, ...] = ()
+    warnings: tuple[str, ...] = ()
+    document: dict[str, Any] = field(default_factory=dict, repr=False)
+
+    @property
+    def passed(self) -> bool:
+        """Every required check passed (the command exits 0)."""
+        return not self.failures
+
+    def to_dict(self) -> dict[str, Any]:
+        """The command's `--json` document (a copy: the result stays as it was)."""
+        return copy.deepcopy(self.document)
+
+
+@dataclass(frozen=True, kw_only=True)
+class SizeResult(JobResult):
+    """`size`: torques, power and catalogue size (chapter 5)."""
+
+    sizing: Any  # sizing.selection.Sizing
+
+
+@dataclass(frozen=True, kw_only=True)
+class LifeResult(JobResult):
+    """`life`: component, system and indexer life (chapter 4)."""
+
+    analysis: Any  # life.analysis.LifeAnalysis
+
+
+@dataclass(frozen=True, kw_only=True)
+class ProfileResult(JobResult):
+    """`profile`: the checked and verified plates of a parallel indexer (3.3.1, chapter 8). The
+    drawing and the point table are made when first asked for."""
+
+    design: Any  # geometry.design.ParallelDesign
+
+    @cached_property
+    def dxf(self) -> bytes:
+        """The DXF drawing (R2010, mm) of both plates, their pitch curves and the rollers."""
+        from ..drawing.dxf import parallel_dxf
+
+        d = self.design
+        return parallel_dxf(
+            {k: d.drawn(v) for k, v in d.contours.items()},
+            {k: [d.drawn(line) for line in v] for k, v in d.pitch.items()},
+            {k: d.drawn(v) for k, v in d.rollers_at_start().items()},
+            d.geometry.roller_radius_m * 1000.0, d.geometry.center_distance_m * 1000.0,
+        )
+
+    @cached_property
+    def csv(self) -> str:
+        """The drawn contour points: plate, x_mm, y_mm."""
+        from ..geometry.design import profile_table
+
+        lines = ["plate,x_mm,y_mm"] + [f"{p},{x:.6f},{y:.6f}" for p, x, y in profile_table(self.design)]
+        return "\n".join(lines) + "\n"
+
+    def figure(self, fmt: str = "png") -> bytes:
+        """Plates and pressure angle as a figure (png, jpg, svg or pdf; needs matplotlib)."""
+        from ..plots.profile import plot_parallel
+
+        return plot_parallel(self.design, fmt)
+
+
+@dataclass(frozen=True, kw_only=True)
+class GcodeResult(JobResult):
+    """`gcode`: the NC program of a plate cam (11.2) or a barrel cam's groove (11.1), read back
+    and measured; a program with failures must not go to a machine."""
+
+    program: str
+    job: Any  # nc.plate.PlateJob or nc.barrel.BarrelJob
+    node_table_csv: str | None = None  # a barrel cam's node table (Table 11-1)

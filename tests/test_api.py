@@ -1,0 +1,105 @@
+"""The library API under the CLI: for every bundled spec and every job it has the sections for,
+the API's document is the command's --json and the command's exit code follows the result's
+failures; specs given as a path, a mapping or a Spec give the same result."""
+
+import json
+from pathlib import Path
+
+import pytest
+import yaml
+
+from camtool import api
+from camtool.errors import BadInput
+from camtool.spec import load_spec
+from conftest import SPECS
+
+JOBS = {"size": ("indexer", "timing", "load"), "life": ("life",), "profile": ("cam",), "gcode": ("machining",)}
+
+
+def _cases():
+    for path in sorted(SPECS.glob("*.yaml")):
+        data = yaml.safe_load(path.read_text())
+        for job, sections in JOBS.items():
+            if all(data.get(s) is not None for s in sections):
+                yield pytest.param(job, path, id=f"{job}-{path.stem}")
+
+
+CASES = list(_cases())
+
+
+def test_every_job_has_a_bundled_spec():
+    assert {c.values[0] for c in CASES} == set(JOBS)
+
+
+@pytest.mark.parametrize("job,path", CASES)
+def test_document_is_the_json_and_exit_follows_failures(runner, cli, tmp_path, job, path):
+    result = getattr(api, job)(str(path))
+    args = [job, str(path), "--json"] + (["-o", str(tmp_path / "p.nc")] if job == "gcode" else [])
+    r = runner.invoke(cli, args)
+    assert r.exit_code == (3 if result.failures else 0), r.output
+    assert json.loads(r.stdout) == json.loads(json.dumps(result.to_dict(), allow_nan=False))
+    assert list(result.failures) == result.to_dict()["failures"]
+    assert result.passed == (not result.failures)
+    if job == "gcode":
+        assert (tmp_path / "p.nc").read_text() == result.program or result.failures
+
+
+def test_a_mapping_and_a_spec_give_the_same_result():
+    path = SPECS / "book-5.12-ex1.yaml"
+    from_path = api.size(path).to_dict()
+    data = yaml.safe_load(path.read_text())
+    assert api.size(data, base_dir=SPECS).to_dict() == from_path
+    assert api.size(load_spec(path), base_dir=SPECS).to_dict() == from_path
+
+
+def test_results_are_frozen_and_documents_copies():
+    r = api.size(SPECS / "book-5.12-ex1.yaml")
+    with pytest.raises(AttributeError):
+        r.failures = ("x",)
+    d = r.to_dict()
+    d["torque_Nm"]["design"] = -1.0
+    assert r.to_dict()["torque_Nm"]["design"] == pytest.approx(r.sizing.torques.design)
+
+
+def test_bad_input_raises_with_the_field():
+    data = yaml.safe_load((SPECS / "book-5.12-ex1.yaml").read_text())
+    data["load"]["bodies"][0]["mass_kg"] = -3
+    with pytest.raises(BadInput, match=r"load\.bodies\[0\]\.mass_kg"):
+        api.size(data)
+    with pytest.raises(BadInput, match="a path, a mapping or a Spec"):
+        api.size(42)
+    with pytest.raises(BadInput, match="least increment"):
+        api.gcode(SPECS / "book-11.2-example1.yaml", integer_units=0.0)
+
+
+def test_artefacts_are_attributes_written_by_nothing(tmp_path, monkeypatch):
+    monkeypatch.chdir(tmp_path)
+    p = api.profile(SPECS / "parallel-4stop.yaml")
+    assert p.passed
+    import ezdxf
+
+    doc = ezdxf.read(__import__("io").StringIO(p.dxf.decode()))
+    assert len(doc.modelspace()) > 0
+    rows = p.csv.splitlines()
+    assert rows[0] == "plate,x_mm,y_mm" and len(rows) - 1 == sum(p.to_dict()["points"].values())
+    g = api.gcode(SPECS / "book-11.1-cylindrical-cam.yaml", node_table=True)
+    assert g.program.startswith("N001 ") and g.program.endswith("M02 CR\n") and g.passed  # BK211 tape
+    assert g.node_table_csv.splitlines()[0].startswith("node,phi_deg")
+    assert list(Path(tmp_path).iterdir()) == []
+
+
+def test_profile_verdict_includes_conjugacy(monkeypatch):
+    """A library caller and the CLI agree on the verdict: a mechanism that the simulation finds
+    not held from both sides fails, even where every geometric check passes."""
+    from camtool.geometry import design
+
+    real = design._design
+
+    def unlocked(*a, **k):
+        d = real(*a, **k)
+        d.conjugacy.locked = False
+        return d
+
+    monkeypatch.setattr(design, "_design", unlocked)
+    p = api.profile(SPECS / "parallel-4stop.yaml")
+    assert not p.passed and "not conjugate" in p.failures[-1] and not p.to_dict()["feasible"]
