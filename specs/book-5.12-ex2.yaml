@@ -1,4 +1,4 @@
-# Book 5.12, example 2 (seed lines 1864-1941): index table driven through gears, i = 1/6.
+# Book 5.12, example 2: index table driven through gears, i = 1/6.
 # Six stations on the table are one index of a 1-stop indexer (S = S1 i = 1). The dwell (5 s)
 # is far longer than the index (1 s): the motor stops in the dwell (book 5.2), hence start_stop.
 name: book 5.12 example 2, gear-driven index table
@@ -23,7 +23,7 @@ load:
 life_h: 16000
 catalog: cf3
 reference:
-  source: book 5.12 example 2 (seed lines 1864-1941)
+  source: book 5.12 example 2
   printed: {J_T: 3.77, M_J: 18.96, M_D: 19.93, M_e: 17.8, P_kW: 0.91}
   coefficients: {Cv: 1.27, Ca: 8.01, k: 0.86}
   size: 105P

@@ -1,4 +1,4 @@
-# Book 5.12, example 3 (seed lines 1943-2025): horizontal chain conveyor.
+# Book 5.12, example 3: horizontal chain conveyor.
 # S1 = z1 pc / c = 60 x 12.7 / 254 = 3 stops; conveyed masses move at the sprocket pitch radius.
 name: book 5.12 example 3, horizontal chain conveyor
 indexer:
@@ -18,7 +18,7 @@ load:
 life_h: 12000
 catalog: cf3
 reference:
-  source: book 5.12 example 3 (seed lines 1943-2025)
+  source: book 5.12 example 3
   printed: {J_T: 2.006, M_J: 35.458, M_D: 36.971, M_V: 41.78, M_e: 30.32, P_kW: 2.21}
   coefficients: {Cv: 1.4, Ca: 6.62, k: 0.79}
   size: 130P

@@ -1,4 +1,4 @@
-# Book 5.12, example 4 (seed lines 2027-2128): vertical chain conveyor driven through gears, i = 1/3.
+# Book 5.12, example 4: vertical chain conveyor driven through gears, i = 1/3.
 # S1 = z1 pc i / c = 1 stop; the dwell (4 s) is independent of the index (1 s): start_stop.
 name: book 5.12 example 4, gear-driven vertical conveyor
 indexer:
@@ -23,7 +23,7 @@ load:
 life_h: 16000
 catalog: cf3
 reference:
-  source: book 5.12 example 4 (seed lines 2027-2128)
+  source: book 5.12 example 4
   printed: {J_T: 1.922, M_J: 9.668, M_D: 22.961, M_V: 28.24, M_e: 28.631, P_kW: 1.47}
   coefficients: {Cv: 1.27, Ca: 8.01, k: 0.86}
   size: 130P

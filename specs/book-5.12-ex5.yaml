@@ -1,4 +1,4 @@
-# Book 5.12, example 5 (seed lines 2128-2196): tilter on a horizontal axis, 2 stops.
+# Book 5.12, example 5: tilter on a horizontal axis, 2 stops.
 name: book 5.12 example 5, horizontal-axis tilter
 indexer:
   kind: parallel
@@ -16,7 +16,7 @@ load:
 life_h: 8000
 catalog: cf3
 reference:
-  source: book 5.12 example 5 (seed lines 2128-2196)
+  source: book 5.12 example 5
   printed: {J_T: 8.54, M_J: 17.75, M_D: 39.35, M_V: 39.35, M_e: 44.286, P_kW: 1.36}
   coefficients: {Cv: 1.4, Ca: 6.62, k: 0.79}
   size: 130P

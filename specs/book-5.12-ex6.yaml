@@ -1,4 +1,4 @@
-# Book 5.12, example 6 (seed lines 2198-2276): vertical oscillator, stroke H = 45 deg over 60 deg of cam.
+# Book 5.12, example 6: vertical oscillator, stroke H = 45 deg over 60 deg of cam.
 # A linear stroke c = 250 mm on an arm R = c / (2 sin(H/2)) = 0.32664 m; cycle 0.4/0.8/0.4/0.8 s.
 name: book 5.12 example 6, vertical oscillator
 indexer:
@@ -19,7 +19,7 @@ load:
 life_h: 16000
 catalog: cf3
 reference:
-  source: book 5.12 example 6 (seed lines 2198-2276)
+  source: book 5.12 example 6
   printed: {J_T: 10.696, M_J: 29.038, M_D: 61.375, M_V: 75.49, M_e: 64.2, P_kW: 1.65}
   coefficients: {Cv: 1.76, Ca: 5.53, k: 0.75}
   size: 130P

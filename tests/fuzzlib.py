@@ -94,8 +94,10 @@ def mutate(data, rng: random.Random):
             if isinstance(node, (int, float)) and not isinstance(node, bool) and op < 0.35:
                 # a plausible design nearby, or a wild one: the numerics get exercised
                 factor = rng.choice([0.5, 0.8, 0.9, 1.1, 1.25, 2.0, 3.0] * 3 + [-1, 0, 10, 1000, 1e-6, 1e9])
-                _set(data, path, type(node)(node * factor) if isinstance(node, int) and factor == int(factor)
-                     else node * factor)
+                if isinstance(node, int) and factor == int(factor):
+                    _set(data, path, node * int(factor))
+                elif abs(node) < 1e300:  # a 400-digit integer has no float product
+                    _set(data, path, node * factor)
             elif op < 0.45:
                 _delete(data, path)
             elif op < 0.8:

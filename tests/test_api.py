@@ -91,15 +91,15 @@ def test_artefacts_are_attributes_written_by_nothing(tmp_path, monkeypatch):
 def test_profile_verdict_includes_conjugacy(monkeypatch):
     """A library caller and the CLI agree on the verdict: a mechanism that the simulation finds
     not held from both sides fails, even where every geometric check passes."""
-    from camtool.geometry import design
+    from camtool.verify import conjugacy
 
-    real = design._design
+    real = conjugacy.simulate_design
 
-    def unlocked(*a, **k):
-        d = real(*a, **k)
-        d.conjugacy.locked = False
-        return d
+    def unlocked(d):
+        report = real(d)
+        report.locked = False
+        return report
 
-    monkeypatch.setattr(design, "_design", unlocked)
+    monkeypatch.setattr(conjugacy, "simulate_design", unlocked)
     p = api.profile(SPECS / "parallel-4stop.yaml")
     assert not p.passed and "not conjugate" in p.failures[-1] and not p.to_dict()["feasible"]

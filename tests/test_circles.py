@@ -1,4 +1,4 @@
-"""Tangents and fillets against the worked coordinates of book 11.2 example 1 (golden-values.md)."""
+"""Tangents and fillets against the worked coordinates of book 11.2 example 1."""
 
 import math
 

@@ -1,4 +1,4 @@
-"""Cylindrical-cam node table of book 11.1 (Table 11-1, golden-values.md): arc correction,
+"""Cylindrical-cam node table of book 11.1 (Table 11-1): arc correction,
 pulses, exact closure, chord steps and width gains."""
 
 import pytest

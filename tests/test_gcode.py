@@ -8,7 +8,8 @@ import shutil
 import numpy as np
 import pytest
 
-from camtool.dialects.base import ArcMove, Program, get_dialect
+from camtool.dialects.base import get_dialect
+from camtool.nc.blocks import ArcMove, Program
 from camtool.fitting.biarc import fit_biarcs
 from camtool.fitting.path import sample_path
 from camtool.fitting.path import distance_to_polyline
@@ -52,7 +53,7 @@ def test_example_1_reproduces_table_11_3(runner, cli):
     # two of the book's points are off (docs/errata.md): the R93-R69 tangent point, printed
     # (-7.539, -68.589), lies 2.1 um off its circles; the R90-R95 tangent point, printed
     # (102.740, 89.511), lies on both circles but 6.6 um along them from the tangency
-    # (the book's hand arithmetic is good to 0.002 mm elsewhere, golden-values.md)
+    # (the book's hand arithmetic is good to 0.002 mm elsewhere in 11.2 example 1)
     limits = {(-7.539, -68.589): 0.0025, (102.740, 89.511): 0.0070}
     for got, want in zip(ends, book):
         assert math.dist(got, want) <= limits.get(want, 0.002), (got, want)
@@ -203,7 +204,7 @@ def test_r_words_parse_back():
         a = math.radians(sweep) * (1 if ccw else -1)
         end = (10 * math.cos(a), 10 * math.sin(a))
         prog = Program(1, "t")
-        from camtool.dialects.base import Feed
+        from camtool.nc.blocks import Feed
 
         prog.blocks = [Feed(10, 0), ArcMove(end[0], end[1], -10, 0, not ccw, 10.0, sweep)]
         moves = parse(fan.render(prog)).moves
@@ -397,7 +398,7 @@ def test_lines_with_compensation_refused(runner, cli, tmp_path):
 
 
 def test_plate_failures_name_the_reading():
-    from camtool.nc.verify_job import plate_failures
+    from camtool.verify.job import plate_failures
 
     wall = {"wall": "inner wall", "max_deviation_mm": 0.02}
     rs = {"accepted": True, "walls": [{"wall": "inner wall", "tool_centre_deviation_mm": 0.003}], "gouge_mm": 0.05}
@@ -448,7 +449,8 @@ def test_integer_units_validated(runner, cli, unit):
 
 
 def test_words_longer_than_the_control_holds_are_refused():
-    from camtool.dialects.base import Feed, Program, get_dialect
+    from camtool.dialects.base import get_dialect
+    from camtool.nc.blocks import Feed, Program
 
     prog = Program(1, "t", blocks=[Feed(123456.0, 0.0)])
     with pytest.raises(ValueError, match="more than 8 digits"):

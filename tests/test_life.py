@@ -341,13 +341,15 @@ def test_each_component_reports_its_own_load(runner, cli, tmp_path):
     d = json.loads(runner.invoke(cli, ["life", str(spec), "--json"]).stdout)
     roller, ball, given = d["components"][:3]
     s = load_spec(spec)
+    from camtool.geometry.design import pressure_history
     from camtool.life.analysis import _history
     from camtool.sizing.selection import size_indexer
 
-    history = _history(s, size_indexer(s), 1.2)
+    phi = lambda: pressure_history(s.cam)  # noqa: E731
+    history = _history(s, size_indexer(s), 1.2, phi)
     assert roller["equivalent_load_N"] == pytest.approx(equivalent_load(history, 10 / 3), rel=1e-12)
     assert ball["equivalent_load_N"] == pytest.approx(equivalent_load(history, 3.0), rel=1e-12)
     assert roller["equivalent_load_N"] != pytest.approx(ball["equivalent_load_N"], rel=1e-6)
     assert roller["equivalent_load_book"]["eq_4_13_N"] != pytest.approx(ball["equivalent_load_book"]["eq_4_13_N"], rel=1e-6)
     assert given["equivalent_load_N"] == 4000 and given["equivalent_load_book"] is None
-    assert life_analysis(s).components[0].equivalent_load_N == pytest.approx(roller["equivalent_load_N"])
+    assert life_analysis(s, None, phi).components[0].equivalent_load_N == pytest.approx(roller["equivalent_load_N"])

@@ -3,7 +3,7 @@
 import numpy as np
 import pytest
 
-from camtool.life.factors import life_factor
+from camtool.sizing.life_factor import life_factor
 from conftest import printed
 
 TABLE_5_1 = [(8000, "1.00"), (12000, "1.13"), (16000, "1.23"), (20000, "1.32"), (30000, "1.49"),

@@ -14,7 +14,7 @@ from conftest import printed
 
 INF = "inf"
 
-# Table 3-1 (seed lines 393-412): law, params, Cv, Am+, Am-, max(v*a), Jm+, Jm-; as printed.
+# Table 3-1: law, params, Cv, Am+, Am-, max(v*a), Jm+, Jm-; as printed.
 TABLE_3_1 = [
     ("constant_velocity", {}, "1.00", INF, INF, INF, INF, INF),
     ("constant_acceleration", {}, "2.00", "4.00", "-4.00", "8.00", INF, INF),
@@ -87,7 +87,7 @@ def test_trapecloid_takes_no_parameter():
         get_law("trapecloid", m=1.0)
 
 
-# Table 3-2 (seed lines 613-626): T25, v25, T50, v50, T75, v75
+# Table 3-2: T25, v25, T50, v50, T75, v75
 TABLE_3_2 = [
     ("cycloid", {}, ("0.36763", "1.6736", "0.50000", "2.0000", "0.63237", "1.6736")),
     ("modified_trapezoid", {}, ("0.36384", "1.5565", "0.50000", "2.0000", "0.63616", "1.5565")),
@@ -106,7 +106,7 @@ def test_table_3_2(name, params, row):
 
 @pytest.mark.parametrize("F", [0.0, 1 / 3, 0.5, 0.7])
 def test_msc_family(F):
-    """units-and-errata.md section 4: Cv = 1.7596/(1+0.7596F), Am = 5.528/((1-F)(1+0.7596F))."""
+    """The catalogue's msc formulas (docs/motion-laws.md): Cv = 1.7596/(1+0.7596F), Am = 5.528/((1-F)(1+0.7596F))."""
     c = characteristics(get_law("msc", F=F))
     assert c.Cv == pytest.approx(1.7596 / (1 + 0.7596 * F), rel=5e-5)
     assert c.Ca == pytest.approx(5.528 / ((1 - F) * (1 + 0.7596 * F)), rel=5e-5)
@@ -114,7 +114,7 @@ def test_msc_family(F):
 
 @pytest.mark.parametrize("F,printed_ratio", [(0.0, "0.9873"), (1 / 3, "0.7878"), (0.5, "0.7155")])
 def test_msc_power_ratio(F, printed_ratio):
-    """max(v*a)/Am of the msc family (units-and-errata.md section 4), used for k in sizing."""
+    """max(v*a)/Am of the msc family (docs/motion-laws.md), used for k in sizing."""
     c = characteristics(get_law("msc", F=F))
     assert printed(c.AVmax / c.Ca, printed_ratio)
 
@@ -206,7 +206,7 @@ def test_boundary_conditions(law):
     k = law(np.array([0.0, 1.0]))
     assert k.S[0] == pytest.approx(0.0, abs=1e-12)
     assert k.S[1] == pytest.approx(1.0, abs=1e-12)
-    if law.dwell_to_dwell:
+    if law.definition.continuity >= 2:  # v and a vanish at both ends
         first, last = law.curve.limits(0)[0], law.curve.limits(len(law.curve.segments) - 1)[1]
         for end in (first, last):
             assert end.v == pytest.approx(0.0, abs=1e-9)

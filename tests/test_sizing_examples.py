@@ -1,4 +1,4 @@
-"""Book 5.12 examples 1-6 in SI (units-and-errata.md section 6), selection and book comparison."""
+"""Book 5.12 examples 1-6 in SI (docs/sizing.md), selection and book comparison."""
 
 import json
 
@@ -8,7 +8,7 @@ from camtool.sizing.selection import size_indexer
 from camtool.spec import load_spec
 from conftest import SPECS, printed
 
-# units-and-errata.md section 6: J_T, alpha_max, M_J, M_F, M_L, M_D, M_P, Cd, M_V, k, M_1, M_e, P [W]
+# 5.12 examples in SI (docs/sizing.md): J_T, alpha_max, M_J, M_F, M_L, M_D, M_P, Cd, M_V, k, M_1, M_e, P [W]
 # (M_1 and M_e with the Ja of the book's size).
 SI = {
     1: (1.92875, 157.118, 303.04, 0.165, 0, 303.21, 14.0, 1.2311, 373.29, 0.6303, 2.117, 192.5, 1200),
@@ -109,7 +109,7 @@ def test_book_inertia_as_printed(n):
 
 
 def test_book_inertia_torque_is_daNm():
-    """units-and-errata.md section 1: the book's M_J values are the SI M_J / 10."""
+    """docs/errata.md: the book's M_J values are the SI M_J / 10."""
     for n in (1, 3, 4, 5, 6):  # example 2's book J_T uses the ring variant
         _, r = sized(n)
         q = r.book_comparison["quantities"]["M_J"]

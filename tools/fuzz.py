@@ -45,7 +45,11 @@ def worker(seeds, results, timeout_s: int, memory_gb: float) -> None:
         seed = seeds.get()
         if seed is None:
             break
-        case = fuzzlib.make_case(seed)
+        try:
+            case = fuzzlib.make_case(seed)
+        except Exception as exc:  # the generator's own bug: say so, not a crash of camtool
+            results.put((seed, "generator", [f"make_case: {exc.__class__.__name__}: {exc}"], "generator", 0.0))
+            continue
         t0 = time.monotonic()
         signal.alarm(timeout_s)
         try:
@@ -103,7 +107,7 @@ def main() -> int:
                 spawn()
             continue
         done += 1
-        key = "hang" if code is None else (code if code in (0, 2, 3) else "other")
+        key = "hang" if code is None else (code if code in (0, 2, 3, "generator") else "other")
         hist[key] += 1
         if problems:
             sigs.setdefault(f"{'/'.join(problems)}: {sig}", []).append(seed)
@@ -113,7 +117,8 @@ def main() -> int:
             print(f"seed {seed}: camtool {' '.join(case.argv('s.yaml', 'out'))} -> {code} {problems} {sig}")
     elapsed = time.monotonic() - t0
     print(f"{done} cases in {elapsed:.0f} s on {a.workers} workers (timeout {a.timeout} s, {a.memory_gb:g} GB)")
-    print("exit histogram: " + " · ".join(f"{k}: {hist[k]}" for k in (0, 2, 3, "other", "hang", "crash")))
+    print("exit histogram: " + " · ".join(f"{k}: {hist[k]}" for k in (0, 2, 3, "other", "hang", "crash")
+                                         + (("generator",) if hist["generator"] else ())))
     slow.sort(reverse=True)
     print("slowest: " + ", ".join(f"seed {s} {dt:.1f} s" for dt, s in slow[:5]))
     print(f"{len(sigs)} distinct failure signatures")

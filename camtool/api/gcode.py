@@ -64,7 +64,7 @@ def _render(writer, program) -> str:
 def _plate(src, m, name: str, arc_format: str, integer_units: float | None) -> GcodeResult:
     from ..dialects.base import count_blocks, get_dialect
     from ..nc.plate import build_plate_job, spec_contour
-    from ..nc.verify_job import plate_failures, verify_plate
+    from ..verify.job import plate_failures, verify_plate
 
     contour = spec_contour(src.spec, m, src.base_dir)
     writer = get_dialect(name, arc_format=arc_format, integer_unit=integer_units)
@@ -82,7 +82,7 @@ def _barrel(spec, m, name: str, integer_units: float | None, node_table: bool) -
     from ..dialects.base import count_blocks, get_dialect
     from ..nc.barrel import build_barrel_job
     from ..nc.cylinder import node_table_csv
-    from ..nc.verify_job import barrel_failures, verify_barrel
+    from ..verify.job import barrel_failures, verify_barrel
 
     cyl = m.cylinder
     job = build_barrel_job(spec.name, m, cyl.motion.build())

@@ -29,18 +29,31 @@ def size(spec: SpecLike, base_dir: str | os.PathLike[str] | None = None) -> Size
 def life(spec: SpecLike, base_dir: str | os.PathLike[str] | None = None) -> LifeResult:
     """Follower, bearing, system and indexer life (section life, and the sizing sections for a
     follower's load history; chapter 4)."""
-    from ..life.analysis import life_analysis
-
-    analysis = _computed(spec, base_dir, life_analysis)
+    analysis = _computed(spec, base_dir, life_of_spec)
     return LifeResult(failures=tuple(analysis.failures), warnings=tuple(analysis.warnings),
                       document=jsonable(analysis.as_dict()), analysis=analysis)
 
 
+def life_of_spec(spec, base_dir):
+    """`life_analysis` with the pressure history of the spec's own cam (geometry), when a
+    follower's load history needs it."""
+    from ..geometry.design import pressure_history
+    from ..life.analysis import life_analysis
+
+    return life_analysis(spec, base_dir, lambda: pressure_history(spec.cam))
+
+
 def profile(spec: SpecLike, base_dir: str | os.PathLike[str] | None = None) -> ProfileResult:
     """Synthesise, check and verify by simulation the plates of the cam section (3.3.1)."""
+    import dataclasses
+
+    from .. import progress
     from ..geometry.design import design_parallel
+    from ..verify.conjugacy import simulate_design
 
     design = _computed(spec, base_dir, design_parallel)
+    with progress.task("simulating the mechanism"):
+        design = dataclasses.replace(design, conjugacy=simulate_design(design))
     d = design.as_dict()
     return ProfileResult(failures=tuple(design.failures), warnings=tuple(d["warnings"]), document=jsonable(d),
                          design=design)

@@ -30,9 +30,9 @@ def preflight(spec, base_dir: Path | None = None) -> list[str]:
 
         run(lambda: size_indexer(spec, base_dir))
     if spec.life is not None:
-        from ..life.analysis import life_analysis
+        from .jobs import life_of_spec
 
-        run(lambda: life_analysis(spec, base_dir))
+        run(lambda: life_of_spec(spec, base_dir))
     if spec.cam is not None:
         from ..geometry.design import geometry_from_spec
 

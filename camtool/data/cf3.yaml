@@ -4,7 +4,7 @@
 # catalogue, or give that catalogue to camtool instead (`catalog: path/to/vendor.yaml`, same format).
 #
 # Provenance
-# - Sizes and output-shaft inertia Ja: book Table 5-3 (seed line 1685), all three rows.
+# - Sizes and output-shaft inertia Ja: book Table 5-3, all three rows.
 # - Centre distance: the size number in mm (65P = 65 mm), the series of book 3.5.
 # - Rated output torque M_u at 50 index/min and B10 = 8000 h (book 3.5): estimated by
 #   geometric similarity. Scaling every part of a cam and its rollers with the centre distance

@@ -1,4 +1,4 @@
-"""BK211 programs, reconstructed from the book's listing (Table 11-2, seed lines 4150-4200).
+"""BK211 programs, reconstructed from the book's listing (Table 11-2).
 
 No public documentation of the BK211 control was found; this writer follows what the listing
 shows and nothing more:
@@ -21,7 +21,8 @@ The listing moves only in straight increments, so this writer refuses arcs: use 
 from __future__ import annotations
 
 from ..errors import CheckFailed
-from .base import ArcMove, Comment, CompOff, CompOn, Coolant, Dialect, Program, Rapid, Spindle, StretchedFeed, register
+from ..nc.blocks import ArcMove, Comment, CompOff, CompOn, Coolant, Program, Rapid, Spindle, StretchedFeed
+from .base import Dialect, register
 
 MAX_BLOCKS = 999
 

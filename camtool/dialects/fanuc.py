@@ -16,9 +16,8 @@ the work offset's.
 
 from __future__ import annotations
 
-from .base import (
-    ArcMove, CallSub, Coolant, Comment, CompOff, CompOn, Dialect, Feed, Program, Rapid, Spindle, comment_text, register,
-)
+from ..nc.blocks import ArcMove, CallSub, Comment, CompOff, CompOn, Coolant, Feed, Program, Rapid, Spindle
+from .base import Dialect, comment_text, register
 
 HALF_CIRCLE_GUARD_DEG = 1.0
 #: Digits of least increments a FANUC dimension word holds (X, Y, Z, A, I, J, R): 8, so

@@ -16,6 +16,7 @@ import math
 import numpy as np
 
 from .. import progress
+from ..search import last_true
 from .path import Arc, Line
 
 _J = np.array([[0.0, -1.0], [1.0, 0.0]])
@@ -115,29 +116,17 @@ def _deviation(curve: _Curve, elements, lo: int, hi: int, step: float) -> float:
     return float(max(d1.max(), d2.max()))
 
 
-def _longest(build, i: int, b: int):
-    """The farthest j in (i, b] for which build(j) returns elements within the tolerance:
-    doubling the span, then bisecting back. (elements, j), or (None, i) if not even i + 1 fits."""
-    good, good_j, span, bad = None, i, 1, None
-    while True:
-        j = min(i + span, b)
-        els = build(j)
-        if els is None:
-            bad = j
-            break
-        good, good_j = els, j
-        if j == b:
-            return good, good_j
-        span *= 2
-    lo, hi = good_j, bad
-    while hi - lo > 1:
-        mid = (lo + hi) // 2
-        els = build(mid)
-        if els is not None:
-            lo, good = mid, els
-        else:
-            hi = mid
-    return good, lo
+def longest(build, i: int, b: int):
+    """The farthest j in (i, b] for which build(j) returns elements within the tolerance (None
+    when it does not): (elements, j), or (None, i) if not even i + 1 fits (`search.last_true`)."""
+    made: dict[int, list | None] = {}
+
+    def ok(j: int) -> bool:
+        made[j] = build(j)
+        return made[j] is not None
+
+    j = last_true(ok, i, b)
+    return made.get(j), j
 
 
 def _corner_tangents(curve, stops):
@@ -192,7 +181,7 @@ def fit_biarcs(points, tangents, tolerance: float, max_radius: float = 1e4, brea
                 els = biarc(curve.p[i], t_start(i), curve.p[j], t_end(j), max_radius)
                 return els if _deviation(curve, els, i, j, tolerance) <= tolerance else None
 
-            good, j = _longest(build, i, b)
+            good, j = longest(build, i, b)
             if good is None:  # not even the next sample: take it anyway (the samples are dense)
                 good, j = biarc(curve.p[i], t_start(i), curve.p[i + 1], t_end(i + 1), max_radius), i + 1
             out.extend(good)

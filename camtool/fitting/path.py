@@ -105,15 +105,6 @@ def end_tangent(e) -> np.ndarray:
     return -start_tangent(reversed_element(e))
 
 
-def turn_angles_deg(points) -> np.ndarray:
-    """Turning angle [deg] of a closed polyline at each vertex."""
-    P = np.asarray(points, float)
-    d_in = P - np.roll(P, 1, axis=0)
-    d_out = np.roll(P, -1, axis=0) - P
-    cross = d_in[:, 0] * d_out[:, 1] - d_in[:, 1] * d_out[:, 0]
-    return np.degrees(np.abs(np.arctan2(cross, np.sum(d_in * d_out, axis=1))))
-
-
 def path_length(elements) -> float:
     return float(sum(e.length for e in elements))
 

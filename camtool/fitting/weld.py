@@ -12,7 +12,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from .biarc import _longest
+from .biarc import longest
 from .path import Arc, Line
 
 
@@ -43,7 +43,7 @@ def weld_joints(points, tol: float) -> np.ndarray:
     P = np.asarray(points, float)
     joints, i, n = [0], 0, len(P)
     while i < n - 1:
-        _, j = _longest(lambda j, i=i: [True] if _fits(P, i, j, tol) else None, i, n - 1)
+        _, j = longest(lambda j, i=i: [True] if _fits(P, i, j, tol) else None, i, n - 1)
         i = max(j, i + 1)
         joints.append(i)
     return np.array(joints)

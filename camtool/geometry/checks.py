@@ -14,7 +14,8 @@ import numpy as np
 
 from .. import progress
 from ..errors import checked
-from ..motion.characteristics import characteristics
+from ..search import last_true
+from ..motion.characteristics import time_at_displacement
 from .contact import contacts, dwell_pressure_angle, governing_pressure_angle
 from .parallel import ParallelGeometry, Plate, path_points, synthesise
 
@@ -49,12 +50,6 @@ def recommended_l_over_c(stops: int, rollers_per_index: int, law_name: str) -> t
     return table.get(stops, {}).get(law_name)
 
 
-def _S_time(law, s: float) -> float:
-    from scipy.optimize import brentq
-
-    return brentq(lambda t: float(law(np.array([t])).S[0]) - s, 0.0, 1.0, xtol=1e-14)
-
-
 def theta_h_min_outer(law, stops: int, rollers_per_index: int, l_over_c: float) -> float:
     """Outer-diameter condition (Eq 3-5) [rad]: the paths of the leaving and the arriving roller
     of a plate must cross,
@@ -72,7 +67,7 @@ def theta_h_min_outer(law, stops: int, rollers_per_index: int, l_over_c: float) 
     partner = Gm + 1 + Gm % 2
     S1 = (partner - 2) / Gm
     b = tau_h / Gm * (partner - 1.5)
-    T1 = _S_time(law, S1) if S1 < 1.0 else 1.0
+    T1 = time_at_displacement(law, S1) if S1 < 1.0 else 1.0
     return 2.0 / T1 * math.atan(l_over_c * math.sin(b) / (1.0 - l_over_c * math.cos(b)))
 
 
@@ -83,7 +78,7 @@ def theta_h_min_undercut(law, stops: int, rollers_per_index: int, l_over_c: floa
     r = c - l) is there: at S = 1/(2 Gm), the book's v25 for Gm = 2.
     """
     tau_h = 2.0 * math.pi / stops
-    T = _S_time(law, 1.0 / (2 * rollers_per_index))
+    T = time_at_displacement(law, 1.0 / (2 * rollers_per_index))
     v = float(law(np.array([T])).v[0])
     return l_over_c / (1.0 - l_over_c) * tau_h * v
 
@@ -295,20 +290,12 @@ def check(g: ParallelGeometry, plates: tuple[Plate, Plate], contours, search: bo
 
 
 def _first_feasible(feasible, guess: int, count: int) -> int | None:
-    """The smallest i in 1..count with feasible(i), where i = 0 (the design itself) fails:
-    march up from the guess while it fails, then bisect between the last failure and the first
-    success. Each call of `feasible` synthesises a design, so the guess matters."""
-    lo, hi = 0, min(max(guess, 1), count)
-    step = hi
-    while not feasible(hi):
-        if hi >= count:
-            return None
-        lo, hi = hi, min(count, hi + step)
-        step *= 2
-    while hi - lo > 1:
-        mid = (lo + hi) // 2
-        lo, hi = (lo, mid) if feasible(mid) else (mid, hi)
-    return hi
+    """The smallest i in 1..count with feasible(i), where i = 0 (the design itself) fails, or
+    None: the last infeasible step, searched from 0 in steps of the guess and doubling, then by
+    bisection (`search.last_true`). Each call of `feasible` synthesises a design, so the guess
+    matters."""
+    last_bad = last_true(lambda i: not feasible(i), 0, count, first_step=guess)
+    return last_bad + 1 if last_bad < count else None
 
 
 #: Resolution of the nearest feasible design, that of a spec: index angle 0.1 deg, pitch radius 0.1 mm.
@@ -366,9 +353,3 @@ def _nearest(g: ParallelGeometry, bar) -> dict:
         "roller_pitch_radius_mm": pitch,
         "l_over_c": round(pitch / c_mm, 6) if pitch is not None else None,
     }
-
-
-def law_values(law) -> dict:
-    """Cv, Ca and the Table 3-2 velocities of the law, for the report."""
-    ch = characteristics(law)
-    return {"Cv": ch.Cv, "Ca": ch.Ca, "v25": ch.v25, "T50": ch.T50}

@@ -106,37 +106,46 @@ def geometry_from_spec(cam) -> ParallelGeometry:
     )
 
 
-def design_parallel(spec, base_dir=None, verify: bool = True) -> ParallelDesign:
-    """Synthesise, check and (by simulation) verify the plates of the spec's cam section."""
+def design_parallel(spec, base_dir=None) -> ParallelDesign:
+    """Synthesise and check the plates of the spec's cam section; the simulation that verifies
+    them (verify.conjugacy.simulate_design) is the caller's next step."""
     cam = spec.require("cam", command="profile")
     g = geometry_from_spec(cam)
-    with progress.task("synthesising the plates", total=3 if verify else 2) as bar:
-        return _design(g, cam, verify, bar)
+    with progress.task("synthesising the plates", total=2) as bar:
+        plates = synthesise(g)
+        bar.advance(description="checking the design")
+        tol = cam.chord_tolerance_mm / 1000.0 if cam.chord_tolerance_mm else 0.001e-3
+        contours, pitch = {}, {}
+        for plate in plates:
+            contours[plate.number] = contour_points(g, plate, tol, cam.points)[0] if plate.pieces else np.zeros((1, 2))
+            lines = []
+            for piece in plate.pieces:
+                t = np.linspace(piece.t0, piece.t1, 200)
+                lines.append(path_points(g, piece.path, t)[0])
+            pitch[plate.number] = lines
+        report = checks.check(g, plates, list(contours.values()))
+        bar.advance()
+    return ParallelDesign(g, cam.cam_rotation == "ccw", contours, pitch, report, None, plates)
 
 
-def _design(g, cam, verify, bar) -> ParallelDesign:
-    from ..verify.conjugacy import simulate
+def pressure_history(cam):
+    """The follower's pressure angle phi(T, torque, indexing) [rad] of a parallel cam section
+    over the cycle: during the index that of the governing flank of the torque's sense (3.3.1
+    (3)), in the dwell Eq 3-7; None when the plates do not close (no cam to run)."""
+    from .contact import contacts, dwell_pressure_angle, governing_pressure_angle
 
+    g = geometry_from_spec(cam)
     plates = synthesise(g)
-    bar.advance(description="checking the design")
-    tol = cam.chord_tolerance_mm / 1000.0 if cam.chord_tolerance_mm else 0.001e-3
-    contours, pitch = {}, {}
-    for plate in plates:
-        contours[plate.number] = contour_points(g, plate, tol, cam.points)[0] if plate.pieces else np.zeros((1, 2))
-        lines = []
-        for piece in plate.pieces:
-            t = np.linspace(piece.t0, piece.t1, 200)
-            lines.append(path_points(g, piece.path, t)[0])
-        pitch[plate.number] = lines
-    report = checks.check(g, plates, list(contours.values()))
-    bar.advance(description="simulating the mechanism")
-    conj = None
-    if verify and plates[0].closed and plates[1].closed:
-        conj = simulate(
-            contours[1] * 1000.0, contours[2] * 1000.0, g.stops, g.rollers_per_index, g.center_distance_m * 1000.0,
-            g.pitch_radius_m * 1000.0, g.roller_radius_m * 1000.0, g.law, g.index_angle_rad,
-        )
-    return ParallelDesign(g, cam.cam_rotation == "ccw", contours, pitch, report, conj, plates)
+    if not all(p.closed for p in plates):
+        return None
+    Tg, pos, neg = governing_pressure_angle(contacts(g, plates))
+    dwell = dwell_pressure_angle(cam.stops, cam.rollers_per_index, g.center_distance_m, g.pitch_radius_m)
+
+    def phi(T, torque, indexing):
+        during = np.where(torque >= 0, np.interp(T, Tg, pos), np.interp(T, Tg, neg))
+        return np.where(indexing, during, dwell)
+
+    return phi
 
 
 def profile_table(result: ParallelDesign):

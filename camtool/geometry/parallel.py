@@ -27,6 +27,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from ..errors import BadInput
+from .plane import is_ccw, three_point_curvature
 
 J = np.array([[0.0, -1.0], [1.0, 0.0]])  # rotation by +90 deg
 
@@ -317,8 +318,7 @@ def envelope(g: ParallelGeometry, plate: int) -> Plate:
     if ring is None:
         result.open_body = True
         return result
-    x, y = ring[:, 0], ring[:, 1]
-    if np.sum(x * np.roll(y, -1) - np.roll(x, -1) * y) < 0:  # counter-clockwise about the centre
+    if not is_ccw(ring):  # counter-clockwise about the centre
         ring = ring[::-1]
 
     # each ring vertex lies at r from the centre path that makes it and farther from the others:
@@ -396,10 +396,7 @@ def sample_piece(g: ParallelGeometry, piece: Piece, chord_tolerance_m: float, mi
     seg = np.linalg.norm(np.diff(P, axis=0), axis=1)
     length = float(seg.sum())
     # curvature of the contact curve from three-point circles
-    a, b, c2 = P[:-2], P[1:-1], P[2:]
-    cross = np.abs((b[:, 0] - a[:, 0]) * (c2[:, 1] - a[:, 1]) - (b[:, 1] - a[:, 1]) * (c2[:, 0] - a[:, 0]))
-    denom = np.linalg.norm(b - a, axis=1) * np.linalg.norm(c2 - b, axis=1) * np.linalg.norm(c2 - a, axis=1)
-    kappa = np.max(2.0 * cross / np.maximum(denom, 1e-300)) if len(a) else 0.0
+    kappa = float(np.max(np.abs(three_point_curvature(P[:-2], P[1:-1], P[2:])))) if len(P) > 2 else 0.0
     step = math.sqrt(8.0 * chord_tolerance_m / kappa) if kappa > 0 else length
     step = min(step, _MAX_STEP_M)
     n = max(min_points, int(math.ceil(length / step)) + 1)

@@ -129,8 +129,9 @@ def _clearance(life, warnings) -> float:
     return fx.A4_REDUCER
 
 
-def _history(spec, sizing, a4) -> LoadHistory:
-    """The follower load over one cycle from the sizing result (needs life.follower)."""
+def _history(spec, sizing, a4, pressure_history) -> LoadHistory:
+    """The follower load over one cycle from the sizing result (needs life.follower), with the
+    pressure angle given, or over the cycle from `pressure_history()` (the synthesised cam)."""
     life = spec.life
     if life.follower is None:
         raise BadInput("life.follower: needed to derive follower loads; give pressure_angle_deg and pitch_radius_mm, "
@@ -141,7 +142,12 @@ def _history(spec, sizing, a4) -> LoadHistory:
     if life.follower.pressure_angle_deg is not None:
         phi = math.radians(life.follower.pressure_angle_deg)
     else:
-        phi = _pressure_history(spec, sizing)
+        if spec.cam is None or spec.cam.kind != "parallel" or pressure_history is None:
+            raise BadInput("life.follower.pressure_angle_deg: required without a parallel cam section")
+        phi = pressure_history()
+        if phi is None:
+            raise BadInput("cam: the cam is infeasible (camtool profile says why); give "
+                           "life.follower.pressure_angle_deg")
     cyc, t = sizing.cycle, sizing.torques
     # an oscillator strokes out and back in one turn: two equal halves (example 6's t2 = t4)
     halves = 2.0 if spec.indexer.kind == "oscillator" else 1.0
@@ -154,32 +160,11 @@ def _history(spec, sizing, a4) -> LoadHistory:
     )
 
 
-def _pressure_history(spec, sizing):
-    """phi(T, torque, indexing) from the synthesised cam of the spec's cam section: during the
-    index the governing flank of the torque's sense (book 3.3.1 (3)), in the dwell Eq 3-7."""
-    from ..geometry.contact import contacts, dwell_pressure_angle, governing_pressure_angle
-    from ..geometry.design import geometry_from_spec
-    from ..geometry.parallel import synthesise
-
-    cam = spec.cam
-    if cam is None or cam.kind != "parallel":
-        raise BadInput("life.follower.pressure_angle_deg: required without a parallel cam section")
-    g = geometry_from_spec(cam)
-    plates = synthesise(g)
-    if not (plates[0].closed and plates[1].closed):
-        raise BadInput("cam: the cam is infeasible (camtool profile says why); give life.follower.pressure_angle_deg")
-    Tg, pos, neg = governing_pressure_angle(contacts(g, plates))
-    dwell = dwell_pressure_angle(cam.stops, cam.rollers_per_index, g.center_distance_m, g.pitch_radius_m)
-
-    def phi(T, torque, indexing):
-        during = np.where(torque >= 0, np.interp(T, Tg, pos), np.interp(T, Tg, neg))
-        return np.where(indexing, during, dwell)
-
-    return phi
-
-
-def life_analysis(spec, base_dir: Path | None = None) -> LifeAnalysis:
-    """Lives of the spec's components, their system life, Hertz pressure and indexer life."""
+def life_analysis(spec, base_dir: Path | None = None, pressure_history=None) -> LifeAnalysis:
+    """Lives of the spec's components, their system life, Hertz pressure and indexer life.
+    `pressure_history()`, when given, returns the follower's pressure angle phi(T, torque,
+    indexing) over the cycle from the spec's cam (geometry.design.pressure_history), or None for
+    a cam that cannot be made; it is called only when a load history needs it."""
     life = spec.require("life", command="life")
     warnings: list[str] = []
     a1 = float(fx.reliability_factor(life.reliability_pct, life.reliability_standard))
@@ -209,7 +194,7 @@ def life_analysis(spec, base_dir: Path | None = None) -> LifeAnalysis:
                 "life.components: equivalent_load_N omitted, but the spec has no indexer, timing and load "
                 "sections to derive it from; give equivalent_load_N"
             )
-        history = _history(spec, sizing, a4)
+        history = _history(spec, sizing, a4, pressure_history)
 
     comps = []
     for c in life.components:

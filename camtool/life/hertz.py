@@ -14,14 +14,6 @@ from __future__ import annotations
 
 import numpy as np
 
-#: Elastic modulus and Poisson ratio of steel as the book gives them (E = 212 kN/mm^2, m = 10/3).
-STEEL_E_PA = 212e9
-STEEL_POISSON = 0.3
-#: Reference contact stress of the static rating of roller bearings (ISO 76): 4000 MPa.
-#: camtool's default allowable peak pressure for hardened (HRC 58-64) cam and roller steel.
-ALLOWABLE_MPA = 4000.0
-
-
 def contact_modulus(E1_Pa, nu1, E2_Pa=None, nu2=None):
     """E* [Pa] of two bodies (the second defaults to the first)."""
     E2_Pa = E1_Pa if E2_Pa is None else E2_Pa

@@ -8,7 +8,7 @@ Eq 4-19's 5.77 A_m GD^2 N^2 / (S theta^2) is the same torque in kgf*m with GD^2 
 
 from __future__ import annotations
 
-from .factors import RATED_LIFE_H, ROLLER_EXPONENT
+from ..sizing.life_factor import RATED_LIFE_H, ROLLER_EXPONENT
 
 
 def load_torque(T_i, T_oi, T_f, T_w, a4=1.0):

@@ -7,7 +7,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from .factors import BALL_EXPONENT, ROLLER_EXPONENT
+from ..sizing.life_factor import BALL_EXPONENT, ROLLER_EXPONENT
 
 #: Speed at which 10^6 revolutions last 500 h (Eq 4-3..4-5).
 REFERENCE_SPEED_RPM = 100.0 / 3.0

@@ -87,7 +87,6 @@ def _boundary_jumps(law: MotionLaw) -> list[tuple[float, float, float]]:
 
 def characteristics(law: MotionLaw) -> Characteristics:
     """Compute Cv, Am+/-, max/min(v*a), Jm+/- and the Table 3-2 values of `law`."""
-    from scipy.optimize import brentq
 
     curve = law.curve
     ext = {"v": [], "a+": [], "a-": [], "va+": [], "va-": [], "j+": [], "j-": []}
@@ -127,7 +126,7 @@ def characteristics(law: MotionLaw) -> Characteristics:
             Jm_neg = -np.inf
 
     def at_S(s: float) -> tuple[float, float]:
-        T = brentq(lambda t: float(curve(np.array([t])).S[0]) - s, 0.0, 1.0, xtol=1e-15)
+        T = time_at_displacement(curve, s)
         return T, float(curve(np.array([T])).v[0])
 
     (T25, v25), (T50, v50), (T75, v75) = (at_S(s) for s in (0.25, 0.5, 0.75))
@@ -135,3 +134,11 @@ def characteristics(law: MotionLaw) -> Characteristics:
         law.name, dict(law.params), Cv, Am_pos, Am_neg, AVmax, AVmin, Jm_pos, Jm_neg,
         T25, v25, T50, v50, T75, v75,
     )
+
+
+def time_at_displacement(law, s: float) -> float:
+    """T in [0, 1] where the law (or its curve: anything called on a T array that returns
+    Kinematics) reaches the displacement S = s, the inverse S^-1 (Table 3-2's T25, T50, T75)."""
+    from scipy.optimize import brentq
+
+    return float(brentq(lambda t: float(law(np.array([t])).S[0]) - s, 0.0, 1.0, xtol=1e-15))

@@ -99,11 +99,6 @@ class MotionLaw:
     def name(self) -> str:
         return self.definition.name
 
-    @property
-    def dwell_to_dwell(self) -> bool:
-        """True when v and a vanish at both ends (the follower starts and stops smoothly)."""
-        return self.definition.continuity >= 2
-
     def label(self) -> str:
         if not self.params:
             return self.name
@@ -142,7 +137,7 @@ def cycloid() -> PiecewiseCurve:
 
 
 def composite_sine() -> PiecewiseCurve:
-    """a = (15 pi/8) sin 2 pi T + (3 pi/8) sin 6 pi T (golden-values.md), amplitudes 5 : 1."""
+    """a = (15 pi/8) sin 2 pi T + (3 pi/8) sin 6 pi T, amplitudes 5 : 1."""
     return _curve([Segment(0.0, 1.0, sines=(Sine(5.0, 2 * np.pi), Sine(1.0, 6 * np.pi)))])
 
 
@@ -182,7 +177,7 @@ def modified_sine(Ta: float) -> PiecewiseCurve:
 
 def msc(F: float) -> PiecewiseCurve:
     """Modified sine with a constant-velocity fraction F (CAMCO's "msc", 3.1 and
-    units-and-errata.md section 4): the modified sine compressed into (1 - F), i.e. the
+    docs/motion-laws.md): the modified sine compressed into (1 - F), i.e. the
     modified constant velocity with Ta = (1 - F)/8 and Tb = (1 - F)/2. F = 0 is the
     modified sine."""
     return modified_constant_velocity((1.0 - F) / 8, (1.0 - F) / 2)
@@ -278,7 +273,7 @@ for _d in (
         aliases=("modified_cycloid",),
     ),
     LawDefinition(
-        "msc", "modified sine with constant velocity (msc, CAMCO)", "3.1 note; units-and-errata.md section 4", 2,
+        "msc", "modified sine with constant velocity (msc, CAMCO)", "3.1 note; docs/motion-laws.md", 2,
         (Param("F", 0.0, 0.0, 1.0, low_inclusive=True, doc="constant-velocity fraction of the index"),),
         msc,
     ),

@@ -23,7 +23,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
-from ..dialects.base import Comment, CompOff, Coolant, Feed, Program, Rapid, Spindle, StretchedFeed
+from .blocks import Comment, CompOff, Coolant, Feed, Program, Rapid, Spindle, StretchedFeed
 from ..errors import BadInput, CheckFailed, checked
 from .cylinder import NodeTable, groove_table
 

@@ -13,15 +13,16 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from ..dialects.base import ArcMove, CallSub, Comment, CompOff, CompOn, Coolant, Feed, Program, Rapid, Spindle
+from .blocks import ArcMove, CallSub, Comment, CompOff, CompOn, Coolant, Feed, Program, Rapid, Spindle
 from .. import progress
+from ..search import last_true
 from ..errors import BadInput, CheckFailed, checked
 from ..fitting.arcspline import fit_arc_spline
 from ..fitting.biarc import fit_biarcs, tangents_of
 from ..fitting.path import (
     Arc, Line, compensated_path, distance_to_polyline, end_tangent, halves, reversed_element, start_tangent,
-    turn_angles_deg,
 )
+from ..geometry.plane import closed_curvature, is_ccw, spikes, turn_angles_deg
 
 CLEARANCE_Z_MM = 5.0
 #: Longest contour, in tolerances, that a job fits: the fit and its verification grow with the
@@ -56,14 +57,12 @@ class Contour:
         n0 = len(P)
         if np.allclose(P[0], P[-1]):
             P = P[:-1]
-        area = 0.5 * np.sum(P[:, 0] * np.roll(P[:, 1], -1) - np.roll(P[:, 0], -1) * P[:, 1])
-        flip = area < 0
+        flip = not is_ccw(P)
         if flip:
             P = P[::-1]
         if corners is None:
             turn = turn_angles_deg(P)
-            spike = turn > 3.0 * np.maximum(np.roll(turn, 1), np.roll(turn, -1))
-            corners = list(np.nonzero((turn > corner_deg) | (spike & (turn > 0.5)))[0])
+            corners = list(np.nonzero((turn > corner_deg) | spikes(turn))[0])
         elif flip:
             m = len(P)
             corners = sorted((m - 1 - int(c)) % m for c in corners if c < n0)
@@ -86,9 +85,7 @@ def contour_from_elements(start, elements) -> Contour:
         p = q
     if math.dist(p, tuple(start)) > 1e-6:
         raise BadInput("machining.contour.elements: the contour does not close on its start point")
-    pts = np.concatenate([e.sample(max(8, int(e.length / 0.01))) [:-1] for e in exact])
-    area = 0.5 * np.sum(pts[:, 0] * np.roll(pts[:, 1], -1) - np.roll(pts[:, 0], -1) * pts[:, 1])
-    if area < 0:
+    if not is_ccw(np.concatenate([e.sample(max(8, int(e.length / 0.01)))[:-1] for e in exact])):
         exact = [reversed_element(e) for e in reversed(exact)]
     exact = _seam_on_smooth(exact)
     pts = np.concatenate([e.sample(max(8, int(e.length / 0.01)))[:-1] for e in exact])
@@ -119,7 +116,7 @@ def spec_contour(spec, m, base_dir=None) -> "Contour":
         from ..geometry.design import design_parallel
         from ..geometry.parallel import contour_points
 
-        result = design_parallel(spec, base_dir, verify=False)
+        result = design_parallel(spec, base_dir)
         if not result.feasible:
             raise BadInput(f"machining.contour.source: the cam is infeasible ({result.report.problems[0]})")
         # the true profile, far denser than the NC tolerance (chords of 0.1 % of it, 1e-5 mm at the finest)
@@ -146,11 +143,7 @@ def piece_corners(pts, piece, min_turn_deg: float = 0.5):
 def curvature(c: Contour) -> np.ndarray:
     """Signed curvature [1/mm] at each point of a contour (positive where it turns left, towards
     the body of a ccw contour), from the circle through each point and its neighbours."""
-    P = c.points
-    a, b, d = np.roll(P, 1, axis=0), P, np.roll(P, -1, axis=0)
-    cross = (b[:, 0] - a[:, 0]) * (d[:, 1] - a[:, 1]) - (b[:, 1] - a[:, 1]) * (d[:, 0] - a[:, 0])
-    den = np.linalg.norm(b - a, axis=1) * np.linalg.norm(d - b, axis=1) * np.linalg.norm(d - a, axis=1)
-    return 2 * cross / np.maximum(den, 1e-300)
+    return closed_curvature(c.points)
 
 
 def concave_radii(c: Contour, tool: str = "out") -> tuple[float, int]:
@@ -308,15 +301,7 @@ def _fit_lines(pts, tolerance):
     """Greedy chords within the tolerance (the sag of every sample)."""
     out, i, n = [], 0, len(pts)
     while i < n - 1:
-        j = i + 1
-        step = 1
-        while j + step < n and _chord_ok(pts, i, j + step, tolerance):
-            j += step
-            step *= 2
-        while step > 1:
-            step //= 2
-            if j + step < n and _chord_ok(pts, i, j + step, tolerance):
-                j += step
+        j = last_true(lambda j, i=i: _chord_ok(pts, i, j, tolerance), i + 1, n - 1)
         out.append(Line(tuple(pts[i]), tuple(pts[j])))
         i = j
     return out

@@ -3,7 +3,7 @@
 `book_method` applies the formulas as printed (Eq 5-8, 5-16, 5-17, 5-18, example 6) with
 the book's constants and the catalogue coefficients rounded as a catalogue prints them.
 This reproduces the numbers the book prints, unit mix-ups included, and so explains each
-difference from camtool (units-and-errata.md sections 1-4, docs/sizing.md).
+difference from camtool (docs/errata.md, docs/sizing.md).
 """
 
 from __future__ import annotations

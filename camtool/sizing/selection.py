@@ -10,7 +10,7 @@ from dataclasses import asdict, dataclass, field
 from pathlib import Path
 
 from ..errors import BadInput, checked
-from ..life.factors import life_factor
+from .life_factor import life_factor
 from ..motion.characteristics import characteristics
 from . import torques as tq
 from .book import comparison
@@ -24,7 +24,7 @@ FIXTURE_RATIO_LIMIT = 4.0
 
 @dataclass(frozen=True)
 class Coefficients:
-    """Cv, Ca and k of the cam (Table 3-1, units-and-errata.md section 4)."""
+    """Cv, Ca and k of the cam (Table 3-1; docs/errata.md)."""
 
     law: str
     Cv: float

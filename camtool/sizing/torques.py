@@ -1,6 +1,6 @@
 """Torques and power of an indexer drive, in SI (book 5.3-5.11, Eq 5-6..5-18).
 
-The book prints several of these with unit mix-ups (docs/sizing.md, units-and-errata.md);
+The book prints several of these with unit mix-ups (docs/sizing.md, docs/errata.md);
 the functions here are the physical relations, and each docstring says where the book differs.
 Inputs accept scalars or numpy arrays.
 """
@@ -43,7 +43,7 @@ def input_torque_coefficient(power_ratio, output_angle_rad, cam_angle_rad):
 
     The cam torque of an inertia load is M_J (a/Am) (tau_h/theta_c) v; its peak is M_J k.
     theta_c is the cam angle of one index (beta for 1-4 stops, beta/2 for 6 and 8 stops),
-    which reproduces the catalogue's k of every example (units-and-errata.md section 4).
+    which reproduces the catalogue's k of every example (docs/sizing.md).
     """
     return power_ratio * output_angle_rad / cam_angle_rad
 

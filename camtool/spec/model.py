@@ -267,12 +267,6 @@ Body = Annotated[
     Field(discriminator="shape"),
 ]
 
-BODY_SHAPES = (
-    "disc", "hollow_disc", "ring", "cylinder_transverse", "hollow_cylinder_transverse", "plate",
-    "hollow_plate", "point", "thin_ring", "inertia",
-)
-
-
 class Friction(Section):
     """Friction on the output during the index: M_F = G_F r_F mu i (Eq 5-9)."""
 
@@ -570,9 +564,12 @@ class Contact(Section):
     )
     length_mm: span(0, 1000) | None = Field(None, description="contact length; default cam.roller_width_mm")
     load_N: Load_N | None = Field(None, description="default: the peak roller load of the cycle")
-    E_GPa: span(0, 1000) = 212.0
-    poisson: Annotated[float, Field(ge=0, lt=0.5)] = 0.3
-    allowable_MPa: span(0, 1e5) = 4000.0
+    E_GPa: span(0, 1000) = Field(212.0, description="elastic modulus of cam and roller; the book's steel, 212 kN/mm^2")
+    poisson: Annotated[float, Field(ge=0, lt=0.5)] = Field(0.3, description="Poisson ratio of cam and roller steel")
+    allowable_MPa: span(0, 1e5) = Field(
+        4000.0, description="allowable peak Hertz pressure; 4000 MPa is the reference stress of ISO 76 for "
+        "hardened (HRC 58-64) roller steel"
+    )
 
     @field_validator("cam_radius_mm")
     @classmethod

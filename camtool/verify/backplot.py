@@ -60,12 +60,16 @@ def _programs(text: str) -> tuple[list[str], dict[int, list[str]]]:
     return main, subs
 
 
-def parse(text: str, integer_unit: float | None = None) -> Backplot:
-    """Moves of a program (positions in mm), following M98 P.. (L..) into its subprograms and back
-    at M99. Each move carries the compensation side and the offset register (D) in force."""
+def parse(text: str, integer_unit: float | None = None, rotary: str | None = None) -> Backplot:
+    """Moves of an ISO (FANUC) program (positions in mm), absolute (G90) or incremental (G91),
+    following M98 P.. (L..) into its subprograms and back at M99. Each move carries the
+    compensation side and the offset register (D) in force. `rotary` = "A" reads a rotary table's
+    A words (degrees) as the second coordinate, in place of Y."""
     scale = integer_unit if integer_unit else 1.0
     main, subs = _programs(text)
-    st = {"pos": [0.0, 0.0, 0.0], "motion": None, "comp": "off", "feed": None, "register": None}
+    second = rotary or "Y"
+    st = {"pos": [0.0, 0.0, 0.0], "motion": None, "comp": "off", "feed": None, "register": None,
+          "incremental": False}
     out = Backplot()
 
     def run(lines, depth):
@@ -81,10 +85,13 @@ def parse(text: str, integer_unit: float | None = None) -> Backplot:
                     mcodes.append(int(float(num)))
                 elif num not in ("", "+", "-"):
                     v = float(num)
-                    vals[letter] = v * scale if (integer_unit and "." not in num and letter in "XYZIJR") else v
+                    scaled = integer_unit and "." not in num and letter in ("X", "Y", "Z", "I", "J", "R", second)
+                    vals[letter] = v * scale if scaled else v
             for g in gcodes:
                 if g in (0, 1, 2, 3):
                     st["motion"] = g
+                elif g in (90, 91):
+                    st["incremental"] = g == 91
                 elif g == 40:
                     st["comp"] = "off"
                 elif g in (41, 42):
@@ -107,10 +114,14 @@ def parse(text: str, integer_unit: float | None = None) -> Backplot:
                 return True
             if mcodes and set(mcodes) & {2, 30}:
                 return False
-            if not any(k in vals for k in "XYZ") or st["motion"] is None:
+            axes = ("X", second, "Z")
+            if not any(k in vals for k in axes) or st["motion"] is None:
                 continue
             pos = st["pos"]
-            end = [vals.get("X", pos[0]), vals.get("Y", pos[1]), vals.get("Z", pos[2])]
+            if st["incremental"]:
+                end = [p + vals.get(k, 0.0) for p, k in zip(pos, axes)]
+            else:
+                end = [vals.get(k, p) for p, k in zip(pos, axes)]
             motion, comp, feed = st["motion"], st["comp"], st["feed"]
             if motion in (0, 1):
                 out.moves.append(Move("rapid" if motion == 0 else "line", tuple(pos), tuple(end), comp=comp,

@@ -19,6 +19,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from ..geometry.plane import spikes, turn_angles_deg
+
 
 @dataclass
 class ConjugacyReport:
@@ -39,11 +41,7 @@ class _Contour:
         self.n = len(self.p)
         # corners: vertices where the contour turns much more than at both neighbours (the
         # tips where two rollers' paths meet); no circle is fitted across them
-        d_in = self.p - np.roll(self.p, 1, axis=0)
-        d_out = np.roll(self.p, -1, axis=0) - self.p
-        turn = np.abs(np.arctan2(d_in[:, 0] * d_out[:, 1] - d_in[:, 1] * d_out[:, 0],
-                                 np.sum(d_in * d_out, axis=1)))
-        self.corner = (turn > 3.0 * np.maximum(np.roll(turn, 1), np.roll(turn, -1))) & (turn > math.radians(0.5))
+        self.corner = spikes(turn_angles_deg(self.p))
 
     def _segment_distance(self, q, j):
         """Distance from q to the contour between points j and j+1, the contour taken as the
@@ -179,4 +177,16 @@ def simulate(contour1, contour2, stops, rollers_per_index, center_distance, pitc
         float(misses.min()) if misses.size else None,
         locked,
         float(np.degrees(alpha[worst])),
+    )
+
+
+def simulate_design(design) -> ConjugacyReport | None:
+    """`simulate` over a designed pair of plates (geometry.design.ParallelDesign) from their
+    contours; None when a plate is not closed, so that there is no mechanism to run."""
+    if not all(p.closed for p in design.plates):
+        return None
+    g, mm = design.geometry, 1000.0
+    return simulate(
+        design.contours[1] * mm, design.contours[2] * mm, g.stops, g.rollers_per_index, g.center_distance_m * mm,
+        g.pitch_radius_m * mm, g.roller_radius_m * mm, g.law, g.index_angle_rad,
     )

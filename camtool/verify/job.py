@@ -10,7 +10,7 @@ import numpy as np
 from .. import progress
 from ..errors import checked
 from ..fitting.path import Arc, Line, compensated_path, distance_to_polyline, offset_path, path_length, sample_path
-from ..verify.backplot import deviation, elements, parse, parse_bk211, rs274_positions, run_rs274
+from .backplot import deviation, elements, parse, parse_bk211, rs274_positions, run_rs274
 
 
 #: A programmed point is the job's point when it lies within this many least increments
@@ -233,42 +233,19 @@ def _rs274_report(text, job, z, tolerance, unit, step) -> dict:
     return entry
 
 
-def program_increments(text: str, dialect: str, units) -> list[dict]:
-    """The axis words of every block of an incremental program, in counts: {"X": n, "Y": n, "Z": n}
-    (a FANUC program's A is its rotary axis, counted as Y). `units` = the steps of X [mm], the
-    table [deg] and Z [mm]. Read from the text alone, not from the job."""
-    import re
-
-    out = []
-    for raw in text.splitlines():
-        line = raw.strip().upper()
-        if not line or line in ("%",) or line.startswith("("):
-            continue
-        if dialect == "bk211":
-            words = re.findall(r"([XYZ])([-+]\d+)", line)
-            counts = {a: int(v) for a, v in words}
-        else:
-            # a FANUC word with a decimal point is in mm or degrees, one without is in least increments
-            words = re.findall(r"([XAZ])(-?\d+\.?\d*)", line.split("(")[0])
-            step = {"X": units[0], "A": units[1], "Z": units[2]}
-            counts = {("Y" if a == "A" else a): (round(float(v) / step[a]) if "." in v else int(v)) for a, v in words}
-        if counts:
-            out.append(counts)
-    return out
-
-
 def verify_barrel(text, job, dialect: str, units, tool_diameter_mm: float, integer_words: bool = False) -> dict:
     """Closure of every axis, the nodes the cut passes through, the deviation from the groove
     path, and (FANUC with decimal words) rs274's reading."""
-    blocks = program_increments(text, dialect, units)
-    sums = {a: sum(b.get(a, 0) for b in blocks) for a in "XYZ"}
-    # walk the program; the blocks at the cutting depth must pass through every node in turn
-    pos, visited = {"X": 0, "Y": 0, "Z": 0}, []
-    for b in blocks:
-        for a in "XYZ":
-            pos[a] += b.get(a, 0)
-        if pos["Z"] < 0:
-            visited.append((pos["X"], pos["Y"]))
+    # the program's own reading, in counts of each axis's step (X, the table, Z)
+    if dialect == "bk211":
+        counts = [tuple(round(v) for v in m.end) for m in parse_bk211(text, unit=1.0).moves]
+    else:
+        moves = parse(text, units[0] if integer_words else None, rotary="A").moves
+        counts = [tuple(round(v / u) for v, u in zip(m.end, units)) for m in moves]
+    end = counts[-1] if counts else (0, 0, 0)
+    sums = dict(zip("XYZ", end))
+    # the positions at the cutting depth must pass through every node in turn
+    visited = [(x, y) for k, (x, y, z) in enumerate(counts) if z < 0 and (k == 0 or counts[k - 1] != (x, y, z))]
     rows = job.table.rows
     want = [(round(r["x_mm"] / units[0]), round(r["table_deg"] / units[1])) for r in rows]
     want = [p for i, p in enumerate(want) if i == 0 or p != want[i - 1]]  # a zero-length step writes no block
@@ -302,7 +279,7 @@ def _deviation_bound(cyl, units) -> float:
     increments (X, and the table's developed at the cam diameter), for the rounding."""
     import math
 
-    from .cylinder import mm_per_deg
+    from ..nc.cylinder import mm_per_deg
 
     return cyl.chord_tolerance_mm + 0.5 * math.hypot(units[0], mm_per_deg(cyl.cam_diameter_mm) * units[1])
 
@@ -313,7 +290,7 @@ def _groove_deviation(cut, job, units) -> float:
     import numpy as np
 
     from ..fitting.path import Line, sample_path
-    from .cylinder import groove_table, mm_per_deg
+    from ..nc.cylinder import groove_table, mm_per_deg
 
     cyl = job.cylinder
     per_deg = mm_per_deg(cyl.cam_diameter_mm)

@@ -1,0 +1,44 @@
+"""The package order of docs/architecture.md, held by import-linter's contracts in
+pyproject.toml: a lower layer never imports a higher one."""
+
+import shutil
+import subprocess
+
+import pytest
+
+from conftest import ROOT
+
+
+def test_layers_hold():
+    exe = shutil.which("lint-imports")
+    if exe is None:
+        pytest.skip("import-linter is not installed (it is in the test extra: pip install -e '.[test]')")
+    r = subprocess.run([exe, "--no-cache"], cwd=ROOT, capture_output=True, text=True, timeout=120)
+    assert r.returncode == 0, r.stdout[-3000:] + r.stderr[-2000:]
+    assert "BROKEN" not in r.stdout and r.stdout.count("KEPT") == 2
+
+
+def test_a_layer_violation_is_caught(tmp_path):
+    """The contract is live: a geometry module that imports the NC layer breaks it."""
+    exe = shutil.which("lint-imports")
+    if exe is None:
+        pytest.skip("import-linter is not installed (it is in the test extra: pip install -e '.[test]')")
+    copy = tmp_path / "repo"
+    shutil.copytree(ROOT / "camtool", copy / "camtool")
+    shutil.copy(ROOT / "pyproject.toml", copy / "pyproject.toml")
+    (copy / "camtool" / "geometry" / "bad.py").write_text("from ..nc import plate  # noqa: F401\n")
+    r = subprocess.run([exe, "--no-cache"], cwd=copy, capture_output=True, text=True, timeout=120,
+                       env={"PYTHONPATH": str(copy), "PATH": "/usr/bin:/bin"})
+    assert r.returncode != 0 and "camtool.geometry.bad -> camtool.nc.plate" in r.stdout, r.stdout[-2000:] + r.stderr
+
+
+def test_docs_and_code_cite_nothing_outside_the_repository():
+    """The book is cited by section, equation and table; a user of the package has none of the
+    guides it was developed from, so no file names them (this test excepted)."""
+    outside = ("../shared", "seed line", "units-and-errata", "golden-values", "book-map")
+    files = [ROOT / "README.md", *(ROOT / "docs").glob("*.md"), *(ROOT / "specs").glob("*.yaml"),
+             *(ROOT / "camtool").rglob("*.py"), *(ROOT / "camtool").rglob("*.yaml"), *(ROOT / "tests").glob("*.py"),
+             *(ROOT / "bench").glob("*.py"), *(ROOT / "tools").glob("*")]
+    found = [f"{f.relative_to(ROOT)}: {word}" for f in files if f.name != "test_architecture.py"
+             for word in outside if word in f.read_text(encoding="utf-8")]
+    assert found == []
