@@ -21,7 +21,8 @@ def _cases():
         data = yaml.safe_load(path.read_text())
         for job, sections in JOBS.items():
             if all(data.get(s) is not None for s in sections):
-                yield pytest.param(job, path, id=f"{job}-{path.stem}")
+                slow = job in ("gcode", "profile")  # fitting, rs274 and the conjugacy simulation
+                yield pytest.param(job, path, id=f"{job}-{path.stem}", marks=[pytest.mark.slow] if slow else [])
 
 
 CASES = list(_cases())

@@ -76,6 +76,7 @@ def test_chain_jacobian_matches_finite_differences(free_start):
         assert Th[:, j] == pytest.approx((a[2] - b[2]) / (2 * h), abs=1e-7)
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("tol", [0.01, 0.002])
 def test_closed_arc_spline_is_g1_within_tolerance_and_beats_welding(tol):
     P = disc_cam_tool_centre(40001)
@@ -120,6 +121,7 @@ def test_welder_on_a_circle_and_a_wave():
     assert 3 < len(els) < 60
 
 
+@pytest.mark.slow
 def test_parallel_cam_plate_needs_no_more_blocks_than_welding():
     """The issue's criterion on a real plate-cam contour: plate 1 of specs/parallel-4stop.yaml,
     tool-centre path of a 16 mm cutter, at 0.01 mm, against the welder on a 0.05 mm polyline."""

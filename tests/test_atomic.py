@@ -209,6 +209,7 @@ def test_gcode_output_and_table_on_one_file(runner, cli, tmp_path):
     assert list(tmp_path.iterdir()) == []
 
 
+@pytest.mark.slow
 def test_gcode_to_stdout_with_dash(runner, cli, tmp_path):
     r = runner.invoke(cli, ["gcode", str(SPECS / "book-11.2-example1.yaml"), "-o", "-"])
     assert r.exit_code == 0 and r.stdout.startswith("%\nO1001")
@@ -233,6 +234,7 @@ def test_ctrl_c_exits_130_and_sigterm_143(runner, cli, monkeypatch):
     assert r.exit_code == 143 and "terminated" in r.output
 
 
+@pytest.mark.slow
 def test_sigterm_to_a_running_command_leaves_no_temporary_file(tmp_path):
     """A real SIGTERM to a real run, while it computes: no output and no temporary file."""
     import signal
@@ -250,6 +252,7 @@ def test_sigterm_to_a_running_command_leaves_no_temporary_file(tmp_path):
     assert names in ([], ["c.csv", "c.dxf"], ["c.dxf", "c.csv"])  # all or nothing
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("stderr_too", [False, True])
 def test_a_reader_that_goes_away_is_not_an_error(stderr_too):
     """`camtool ... | head -1`: the reader closes the pipe early. camtool stops quietly with 141

@@ -59,6 +59,7 @@ def test_check_ok(runner, cli):
     assert r.output.startswith("ok  ")
 
 
+@pytest.mark.slow
 def test_check_json_and_folder(runner, cli):
     r = runner.invoke(cli, ["check", str(SPECS), "--json"])
     assert r.exit_code == 0
@@ -99,6 +100,7 @@ def test_check_json_lists_problems(runner, cli, tmp_path):
     assert doc["specs"][0]["problems"][0]["line"] == 2
 
 
+@pytest.mark.slow
 def test_malformed_yaml_and_missing_file(tmp_path):
     spec = tmp_path / "broken.yaml"
     spec.write_text("name: x\nload: {bodies: [\n")
@@ -137,6 +139,7 @@ def test_schema_is_json_schema(runner, cli):
     assert doc["additionalProperties"] is False
 
 
+@pytest.mark.slow
 def test_schema_validates_bundled_specs(runner, cli):
     jsonschema = pytest.importorskip("jsonschema")
     import yaml

@@ -51,6 +51,7 @@ def test_laws_bad_input(runner, cli, args, fragment):
     assert fragment in r.output
 
 
+@pytest.mark.slow
 def test_plot_written_and_not_overwritten(runner, cli, tmp_path):
     pytest.importorskip("matplotlib")
     out = tmp_path / "ms.png"

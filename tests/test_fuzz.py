@@ -37,6 +37,7 @@ def time_limit(seconds: int):
 
 @settings(max_examples=60, deadline=None, derandomize=True,
           suppress_health_check=[HealthCheck.too_slow, HealthCheck.function_scoped_fixture])
+@pytest.mark.slow
 @given(st.integers(min_value=0, max_value=2**31 - 1))
 def test_mutated_specs_keep_the_contract(tmp_path, seed):
     case = fuzzlib.make_case(seed)
@@ -45,6 +46,7 @@ def test_mutated_specs_keep_the_contract(tmp_path, seed):
     assert outcome.problems(case) == [], (seed, case.argv("s.yaml", "out"), outcome.signature())
 
 
+@pytest.mark.slow
 def test_the_cases_reach_every_command_and_both_outcomes(tmp_path):
     """The mutations are not all rejected at once: across a few dozen seeds every command runs,
     and some cases pass validation (exit 0 or 3) while others are bad input (exit 2)."""
@@ -64,6 +66,7 @@ def test_the_cases_reach_every_command_and_both_outcomes(tmp_path):
 FOUND = [309, 959, 1086, 2186, 2869, 9647, 11073]
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("seed", FOUND)
 def test_seeds_that_once_failed(tmp_path, seed):
     case = fuzzlib.make_case(seed)

@@ -36,6 +36,7 @@ def _subprogram_ends(program: str, number: int):
             for ln in body.splitlines() if ln.startswith(("G01", "G02", "G03"))]
 
 
+@pytest.mark.slow
 def test_example_1_reproduces_table_11_3(runner, cli):
     """Table 11-3 mills one clockwise path, the groove's centre line, twice: with G42 (the cutter
     inside the path, the inner wall, N008-N016) and then with G41 (outside, the outer wall,
@@ -68,6 +69,7 @@ def test_example_1_reproduces_table_11_3(runner, cli):
         assert w["wall_distance_mm"][0] >= 9.0 - 1e-4 and w["wall_distance_mm"][1] <= 9.0 + 1e-4
 
 
+@pytest.mark.slow
 def test_json_keys(runner, cli):
     _, d = run_json(runner, cli, EX1)
     assert {"dialect", "tolerance_mm", "max_deviation_mm", "blocks", "arcs", "lines", "path_length_mm",
@@ -76,6 +78,7 @@ def test_json_keys(runner, cli):
     assert d["machining_time_s"] == pytest.approx(d["path_length_mm"] / 200 * 60, rel=0.05)
 
 
+@pytest.mark.slow
 def test_program_frame(runner, cli, tmp_path):
     out = tmp_path / "p.ngc"
     r = runner.invoke(cli, ["gcode", str(EX1), "-o", str(out)])
@@ -96,6 +99,7 @@ def test_program_frame(runner, cli, tmp_path):
     assert r.exit_code == 2 and "--force" in r.output
 
 
+@pytest.mark.slow
 @needs_rs274
 @pytest.mark.parametrize("extra", [[], ["--arc-format", "r"]])
 def test_rs274_accepts_example_1(runner, cli, extra):
@@ -133,6 +137,7 @@ machining:
 @pytest.mark.parametrize("plate,comp,tol,fit", [(1, "g41", 0.01, "biarc"), (2, "g42", 0.01, "biarc"),
                                                 (1, "none", 0.01, "biarc"), (1, "g41", 0.001, "biarc"),
                                                 (2, "none", 0.01, "arc_spline"), (1, "g41", 0.001, "arc_spline")])
+@pytest.mark.slow
 def test_parallel_cam_programs(runner, cli, tmp_path, plate, comp, tol, fit):
     spec = tmp_path / "s.yaml"
     spec.write_text(CAM_SPEC.format(plate=plate, comp=comp, tol=tol).replace("dialect: fanuc", f"dialect: fanuc\n  fit: {fit}"))
@@ -165,6 +170,7 @@ def test_gouge_refused(runner, cli, tmp_path):
     assert "gouge" in r.output and "use a cutter of diameter <" in r.output
 
 
+@pytest.mark.slow
 def test_points_source_and_integer_round_trip(runner, cli, tmp_path):
     t = np.linspace(0, 2 * np.pi, 721)[:-1]
     pts = np.stack([60 * np.cos(t), 35 * np.sin(t)], -1).round(6).tolist()
@@ -211,6 +217,7 @@ def test_r_words_parse_back():
         assert moves[-1].center == pytest.approx((0, 0), abs=1e-3), (sweep, ccw)
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("fitter", ["biarc", "arc_spline"])
 @pytest.mark.parametrize("tol", [1e-3, 1e-2])
 @pytest.mark.parametrize("shape", ["circle", "ellipse", "cam"])
@@ -272,6 +279,7 @@ def test_bad_input(runner, cli, tmp_path, old, new, message):
     assert message in r.output
 
 
+@pytest.mark.slow
 def test_backlash_takeup(runner, cli, tmp_path):
     """11.1.7 items 1-2: each axis approaches the start, and finally the origin, from its feed
     direction after an overshoot of backlash_takeup_mm."""
@@ -328,6 +336,7 @@ def _bk_spec(tmp_path, extra=""):
     return spec
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("takeup", ["", "\n  backlash_takeup_mm: {x: 2.0, y: 2.0}"])
 def test_bk211_program(runner, cli, tmp_path, takeup):
     """Table 11-2's format: N + 3 digits, signed increments in 0.01 mm, F codes, G18 around Z
@@ -366,6 +375,7 @@ def test_bk211_block_limit(runner, cli, tmp_path):
     assert r.exit_code == 3 and "three digits" in r.output and "coarser machining.tolerance_mm" in r.output
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("tol", [0.08, 0.1, 0.2, 0.5])
 @pytest.mark.parametrize("cut", ["outside", "groove"])
 def test_coarse_tolerances_verify(runner, cli, tmp_path, tol, cut):
@@ -409,6 +419,7 @@ def test_plate_failures_name_the_reading():
         "rs274 rejects the program: bad"]
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("name", ['"cam)\\nG00 Z-50 X0 Y0\\n(x"', '"cam (rev 2)"', '"Nocken ÄÖÜ 凸轮 %; [x] \\t tab"'])
 def test_free_text_never_reaches_the_program_live(runner, cli, tmp_path, name):
     """The spec's name goes into a comment: parentheses, line breaks, control characters, '%' and
@@ -428,6 +439,7 @@ def test_free_text_never_reaches_the_program_live(runner, cli, tmp_path, name):
         assert d["rs274"]["accepted"], d["rs274"]
 
 
+@pytest.mark.slow
 def test_feed_and_speed_words(runner, cli, tmp_path):
     """F and S are written as plain numbers whatever their size (no exponent), within the spec's bounds."""
     spec = tmp_path / "s.yaml"

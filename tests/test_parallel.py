@@ -114,6 +114,7 @@ def test_self_intersection_check_works():
     st.floats(0.55, 0.95),
     st.floats(0.15, 0.45),
 )
+@pytest.mark.slow
 def test_random_designs_are_conjugate(n, theta_deg, law_name, lc_share, r_share):
     law = get_law(law_name)
     lc_max = checks.largest_feasible_l_over_c(law, n, 2, math.radians(theta_deg))
@@ -164,6 +165,7 @@ JSON_KEYS = {"max_pressure_angle_deg", "dwell_pressure_angle_deg", "min_curvatur
              "min_clearance_mm", "warnings"}
 
 
+@pytest.mark.slow
 def test_cli_outputs(runner, cli, tmp_path):
     dxf, csv, png = tmp_path / "c.dxf", tmp_path / "c.csv", tmp_path / "c.png"
     r = runner.invoke(cli, ["profile", str(SPEC), "--json", "--dxf", str(dxf), "--csv", str(csv), "--plot", str(png)])
@@ -193,6 +195,7 @@ def test_cli_outputs(runner, cli, tmp_path):
     assert png.read_bytes()[:4] == b"\x89PNG"
 
 
+@pytest.mark.slow
 def test_cli_infeasible_exit_3_and_no_files(runner, cli, tmp_path):
     spec = tmp_path / "s.yaml"
     spec.write_text(SPEC.read_text().replace("index_angle_deg: 180 ", "index_angle_deg: 100 "))
@@ -325,6 +328,7 @@ def test_open_body_message_is_true():
     assert f"{limit:.1f}" in msg
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("angle,pitch", [(200, 60), (100, 45)])
 def test_nearest_feasible_is_accepted(runner, cli, tmp_path, angle, pitch):
     """Each suggestion of an infeasible design, written back into the spec, passes `camtool profile`."""

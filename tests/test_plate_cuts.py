@@ -70,6 +70,7 @@ def tool_points(program: str, comp: str, registers: dict) -> np.ndarray:
 CASES = [(cut, comp) for cut in ("outside", "inside", "groove") for comp in ("g41", "g42", "none")]
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("cut,comp", CASES, ids=[f"{a}-{b}" for a, b in CASES])
 def test_cutter_on_the_named_side(runner, cli, tmp_path, cut, comp):
     if comp != "none" and shutil.which("rs274") is None:
@@ -114,6 +115,7 @@ def test_cutter_on_the_named_side(runner, cli, tmp_path, cut, comp):
     assert d["gouge_mm"] <= TOL
 
 
+@pytest.mark.slow
 def test_groove_one_subprogram_two_registers(runner, cli, tmp_path):
     """11.2.3 (4) item 1: one program for both walls of a groove, called with two offset
     registers (M98/M99); the registers hold half the groove less the cutter radius."""
@@ -154,6 +156,7 @@ def test_pocket_too_small_is_a_gouge(runner, cli, tmp_path):
     assert math.isclose(float(re.search(r"diameter < ([\d.]+)", r.output).group(1)), 2 * B * B / A, rel_tol=2e-3)
 
 
+@pytest.mark.slow
 def test_contour_that_crosses_itself_is_bad_input(runner, cli, tmp_path):
     """A figure-eight point list is named as bad input, with the fix, not a geometry library's
     error. The book's groove with its R93 arc left out has a corner in its centre line: the offset
