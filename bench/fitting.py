@@ -45,10 +45,10 @@ def parallel_cam_contour(cutter_radius=8.0):
     from camtool.nc.plate import spec_contour
     from camtool.nc.plate import offset_contour
     from camtool.spec.load import load_spec
-    from camtool.spec.model import Machining
+    from camtool.spec.model import PlateMachining
 
     path = Path(__file__).resolve().parent.parent / "specs" / "parallel-4stop.yaml"
-    m = Machining(cutter_diameter_mm=2 * cutter_radius, contour={"source": "cam1"})
+    m = PlateMachining(cutter_diameter_mm=2 * cutter_radius, contour={"source": "cam1"})
     c = offset_contour(spec_contour(load_spec(path), m, path.parent), cutter_radius)
     Q = np.vstack([c.points, c.points[:1]])
     return Q, np.vstack([c.tangents, c.tangents[:1]])

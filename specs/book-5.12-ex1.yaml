@@ -5,7 +5,7 @@ name: book 5.12 example 1, rotary index table   # required, free text
 indexer:                       # what the indexer must do (book 5.1)
   kind: parallel               # parallel | barrel | roller_gear | oscillator
   stops: 6                     # S, stations per output turn; an oscillator gives stroke_deg and rise_angle_deg
-  index_angle_deg: 150         # beta = 360 t1 / (t1 + t2), cam angle of one index, < 360
+  input_angle_deg: 150         # beta = 360 t1 / (t1 + t2), the input angle of one index, < 360
   # motion: optional, any law of `camtool laws` with its parameters, e.g. {law: msc, F: 0.3333};
   # here it comes from the catalogue: CF3 ...P-6-150 is msc F = 1/3 (Cv 1.40, Ca 6.62)
   # size: optional, fix a catalogue size instead of selecting one
@@ -26,7 +26,7 @@ load:                          # what the output drives (book 5.1-5.8, Table 5-2
   external_dwell: {force_N: 70, radius_m: 0.2}   # tangential force during the dwell
 
 life_h: 16000                  # required life (Table 5-1)
-catalog: cf3                   # built-in catalogue (estimated ratings), or a path to a vendor catalogue YAML
+catalogue: cf3                   # built-in catalogue (estimated ratings), or a path to a vendor catalogue YAML
 
 reference:                     # optional: where the spec comes from and what the source prints
   source: book 5.12 example 1

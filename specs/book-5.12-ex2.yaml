@@ -5,7 +5,7 @@ name: book 5.12 example 2, gear-driven index table
 indexer:
   kind: parallel
   stops: 1
-  index_angle_deg: 300
+  input_angle_deg: 300
 timing:
   input: start_stop
   index_time_s: 1
@@ -21,7 +21,7 @@ load:
   friction: {normal_force_N: 432, radius_m: 0.45, mu: 0.03}
   external_dwell: {force_N: 100, radius_m: 0.65}
 life_h: 16000
-catalog: cf3
+catalogue: cf3
 reference:
   source: book 5.12 example 2
   printed: {J_T: 3.77, M_J: 18.96, M_D: 19.93, M_e: 17.8, P_kW: 0.91}

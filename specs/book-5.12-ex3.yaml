@@ -4,7 +4,7 @@ name: book 5.12 example 3, horizontal chain conveyor
 indexer:
   kind: parallel
   stops: 3
-  index_angle_deg: 120
+  input_angle_deg: 120
 timing:
   index_time_s: 0.28
   dwell_time_s: 0.56
@@ -16,7 +16,7 @@ load:
     - {name: idler sprockets, shape: disc, mass_kg: 6, diameter_m: 0.242, count: 2}       # J4 (printed "D2 = 0.242 mm")
   friction: {normal_force_N: 125, radius_m: 0.121, mu: 0.1}
 life_h: 12000
-catalog: cf3
+catalogue: cf3
 reference:
   source: book 5.12 example 3
   printed: {J_T: 2.006, M_J: 35.458, M_D: 36.971, M_V: 41.78, M_e: 30.32, P_kW: 2.21}

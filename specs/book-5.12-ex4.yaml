@@ -4,7 +4,7 @@ name: book 5.12 example 4, gear-driven vertical conveyor
 indexer:
   kind: parallel
   stops: 1
-  index_angle_deg: 300
+  input_angle_deg: 300
 timing:
   input: start_stop
   index_time_s: 1
@@ -21,7 +21,7 @@ load:
   external_index: {force_N: 157, radius_m: 0.254}
   external_dwell: {force_N: 157, radius_m: 0.254}
 life_h: 16000
-catalog: cf3
+catalogue: cf3
 reference:
   source: book 5.12 example 4
   printed: {J_T: 1.922, M_J: 9.668, M_D: 22.961, M_V: 28.24, M_e: 28.631, P_kW: 1.47}

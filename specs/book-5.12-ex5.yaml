@@ -3,7 +3,7 @@ name: book 5.12 example 5, horizontal-axis tilter
 indexer:
   kind: parallel
   stops: 2
-  index_angle_deg: 180
+  input_angle_deg: 180
 timing:
   index_time_s: 1
   dwell_time_s: 1
@@ -14,7 +14,7 @@ load:
     - {name: shaft, shape: disc, mass_kg: 40, diameter_m: 0.15}                     # J3 = m D^2/8
   external_index: {force_N: 78.5, radius_m: 0.275}
 life_h: 8000
-catalog: cf3
+catalogue: cf3
 reference:
   source: book 5.12 example 5
   printed: {J_T: 8.54, M_J: 17.75, M_D: 39.35, M_V: 39.35, M_e: 44.286, P_kW: 1.36}

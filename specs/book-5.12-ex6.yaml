@@ -17,7 +17,7 @@ load:
   external_index: {force_N: 99, radius_m: 0.32664}
   external_dwell: {force_N: 99, radius_m: 0.32664}
 life_h: 16000
-catalog: cf3
+catalogue: cf3
 reference:
   source: book 5.12 example 6
   printed: {J_T: 10.696, M_J: 29.038, M_D: 61.375, M_V: 75.49, M_e: 64.2, P_kW: 1.65}

@@ -5,7 +5,7 @@ name: rotary table, follower and bearing life
 indexer:
   kind: parallel
   stops: 6
-  index_angle_deg: 150
+  input_angle_deg: 150
 timing:
   index_time_s: 0.21
   dwell_time_s: 0.294
@@ -17,7 +17,7 @@ load:
   friction: {normal_force_N: 55, radius_m: 0.1, mu: 0.03}
   external_dwell: {force_N: 70, radius_m: 0.2}
 life_h: 16000
-catalog: cf3
+catalogue: cf3
 life:
   reliability_pct: 95
   material: air_melted

@@ -32,7 +32,7 @@ BASES = {
     "parallel-4stop.yaml": ["profile", "check"],
     "parallel-4stop-plate1.yaml": ["gcode", "profile"],
     "book-11.2-example1.yaml": ["gcode", "check"],
-    "book-11.1-cylindrical-cam.yaml": ["gcode", "check"],
+    "book-11.1-barrel-cam.yaml": ["gcode", "check"],
 }
 
 WEIRD_VALUES = [

@@ -83,7 +83,7 @@ def test_artefacts_are_attributes_written_by_nothing(tmp_path, monkeypatch):
     assert len(doc.modelspace()) > 0
     rows = p.csv.splitlines()
     assert rows[0] == "plate,x_mm,y_mm" and len(rows) - 1 == sum(p.to_dict()["points"].values())
-    g = api.gcode(SPECS / "book-11.1-cylindrical-cam.yaml", node_table=True)
+    g = api.gcode(SPECS / "book-11.1-barrel-cam.yaml", node_table=True)
     assert g.program.startswith("N001 ") and g.program.endswith("M02 CR\n") and g.passed  # BK211 tape
     assert g.node_table_csv.splitlines()[0].startswith("node,phi_deg")
     assert list(Path(tmp_path).iterdir()) == []

@@ -128,11 +128,11 @@ def test_parallel_cam_plate_needs_no_more_blocks_than_welding():
     from camtool.nc.plate import spec_contour
     from camtool.nc.plate import offset_contour
     from camtool.spec.load import load_spec
-    from camtool.spec.model import Machining
+    from camtool.spec.model import PlateMachining
     from conftest import SPECS
 
     spec = SPECS / "parallel-4stop.yaml"
-    c = offset_contour(spec_contour(load_spec(spec), Machining(cutter_diameter_mm=16, contour={"source": "cam1"}), SPECS), 8.0)
+    c = offset_contour(spec_contour(load_spec(spec), PlateMachining(cutter_diameter_mm=16, contour={"source": "cam1"}), SPECS), 8.0)
     Q = np.vstack([c.points, c.points[:1]])
     T = np.vstack([c.tangents, c.tangents[:1]])
     els = fit_arc_spline(Q, T, 0.01, breaks=c.corners, closed=True)

@@ -203,7 +203,7 @@ def test_profile_without_matplotlib_writes_nothing(runner, cli, tmp_path, monkey
 
 
 def test_gcode_output_and_table_on_one_file(runner, cli, tmp_path):
-    spec = SPECS / "book-11.1-cylindrical-cam.yaml"
+    spec = SPECS / "book-11.1-barrel-cam.yaml"
     r = runner.invoke(cli, ["gcode", str(spec), "-o", str(tmp_path / "g.bk"), "--table", str(tmp_path / "g.bk")])
     assert r.exit_code == 2 and "already writes to" in r.output
     assert list(tmp_path.iterdir()) == []

@@ -10,17 +10,17 @@ import shutil
 import pytest
 
 from camtool.motion import get_law
-from camtool.nc.cylinder import COLUMNS, groove_table, guide_nodes
+from camtool.nc.barrel_nodes import COLUMNS, groove_table, guide_nodes
 from camtool.spec.load import load_spec
 from conftest import SPECS, printed
 
-BOOK = SPECS / "book-11.1-cylindrical-cam.yaml"
+BOOK = SPECS / "book-11.1-barrel-cam.yaml"
 needs_rs274 = pytest.mark.skipif(shutil.which("rs274") is None, reason="rs274 (linuxcnc-uspace) not installed")
 
 
 @pytest.fixture(scope="module")
 def rows():
-    cyl = load_spec(BOOK).machining.cylinder
+    cyl = load_spec(BOOK).machining.barrel
     return {r["node"]: r for r in groove_table(cyl, get_law("simple_harmonic")).rows}
 
 
@@ -71,7 +71,7 @@ def test_guide_arcs_by_chord_approximation():
     """2 deg steps on R96 and 3 deg on R44 (the whole degrees of 2.34 and 3.46), the remainder a
     step of its own on R96 (1.2 deg) and joined to the last step on R44 (3.18 deg, still within
     0.02 mm); the junction B1 is where the book evaluates the arc width gain, at 137.809 deg."""
-    ga = load_spec(BOOK).machining.cylinder.guide_arcs
+    ga = load_spec(BOOK).machining.barrel.guide_arcs
     nodes, (t1, t2) = guide_nodes(ga, 150.0, 0.02)
     names = [n.name for n in nodes]
     assert names.count("C") == 1 and sum(n.startswith("A") for n in names) == 20 and sum(n.startswith("B") for n in names) == 14
@@ -162,9 +162,9 @@ def test_chord_steps_hold_the_chord_tolerance():
     curve, sampled ten times finer than the nodes."""
     import numpy as np
 
-    from camtool.nc.cylinder import _developed_curve, cam_angles_deg
+    from camtool.nc.barrel_nodes import _developed_curve, cam_angles_deg
 
-    cyl = load_spec(BOOK).machining.cylinder.model_copy(update={"node_step": "chord"})
+    cyl = load_spec(BOOK).machining.barrel.model_copy(update={"node_step": "chord"})
     law = get_law("simple_harmonic")
     phi = cam_angles_deg(cyl, law)
     assert 20 < len(phi) < 81 and phi[0] == 0 and phi[-1] == pytest.approx(80.0)
@@ -208,9 +208,9 @@ def test_bad_cylinder_input(runner, cli, tmp_path, old, new, message):
     assert len(r.output.strip().splitlines()) == 1
 
 
-def test_table_option_is_for_cylinders(runner, cli, tmp_path):
+def test_table_option_is_for_barrel_cams(runner, cli, tmp_path):
     r = runner.invoke(cli, ["gcode", str(SPECS / "book-11.2-example1.yaml"), "--table", str(tmp_path / "t.csv")])
-    assert r.exit_code == 2 and "cylindrical cams" in r.output
+    assert r.exit_code == 2 and "barrel cams" in r.output
 
 
 def test_cut_is_backplotted_against_the_groove_path(runner, cli, tmp_path):

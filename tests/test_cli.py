@@ -91,7 +91,7 @@ def test_bad_spec_exit_2_without_traceback(tmp_path, case):
 
 def test_check_json_lists_problems(runner, cli, tmp_path):
     spec = tmp_path / "bad.yaml"
-    spec.write_text("name: x\nlife_h: -1\nindexer: {stops: 0, index_angle_deg: 90}\n")
+    spec.write_text("name: x\nlife_h: -1\nindexer: {stops: 0, input_angle_deg: 90}\n")
     r = runner.invoke(cli, ["check", "--json", str(spec)])
     assert r.exit_code == 2
     doc = json.loads(r.stdout)
@@ -135,7 +135,7 @@ def test_schema_is_json_schema(runner, cli):
     assert r.exit_code == 0
     doc = json.loads(r.output)
     assert doc["title"] == "Spec"
-    assert set(doc["properties"]) == {"name", "indexer", "timing", "load", "life_h", "catalog", "cam", "machining", "life", "reference"}
+    assert set(doc["properties"]) == {"name", "indexer", "timing", "load", "life_h", "catalogue", "cam", "machining", "life", "reference"}
     assert doc["additionalProperties"] is False
 
 
@@ -154,26 +154,26 @@ def test_schema_validates_bundled_specs(runner, cli):
 # `camtool check` checks what the commands check (issue 12 section 6) ---------------------------
 
 EX1_TEXT = (SPECS / "book-5.12-ex1.yaml").read_text()
-CYL_TEXT = (SPECS / "book-11.1-cylindrical-cam.yaml").read_text()
+CYL_TEXT = (SPECS / "book-11.1-barrel-cam.yaml").read_text()
 PLATE_TEXT = (SPECS / "book-11.2-example1.yaml").read_text()
 
 
 @pytest.mark.parametrize(
     "text,message",
     [
-        (EX1_TEXT.replace("catalog: cf3 ", "catalog: cf9 "), "catalog: 'cf9' is neither a built-in"),
-        (EX1_TEXT.replace("catalog: cf3 ", "catalog: vendor.yaml "), "no such catalogue file"),
+        (EX1_TEXT.replace("catalogue: cf3 ", "catalogue: cf9 "), "catalogue: 'cf9' is neither a built-in"),
+        (EX1_TEXT.replace("catalogue: cf3 ", "catalogue: vendor.yaml "), "no such catalogue file"),
         (EX1_TEXT.replace("dwell_time_s: 0.29 ", "dwell_time_s: 100 "), "timing"),
-        (EX1_TEXT.replace("index_angle_deg: 150 ", "index_angle_deg: 170 "), "index_angle_deg: 170 not offered"),
+        (EX1_TEXT.replace("input_angle_deg: 150 ", "input_angle_deg: 170 "), "input_angle_deg: 170 not offered"),
         (EX1_TEXT.replace("mass_kg: 31,", "mass_kg: .inf,"), "must be a finite number"),
         (PLATE_TEXT.replace("dialect: fanuc", "dialect: bk211"), "BK211 programs move in straight increments"),
-        (PLATE_TEXT.replace("machining:\n", "machining:\n  cylinder: " + "{lift_mm: 55, lift_angle_deg: 80, rollers: 18, "
+        (PLATE_TEXT.replace("machining:\n", "machining:\n  barrel: " + "{lift_mm: 55, lift_angle_deg: 80, rollers: 18, "
                             "roller_pitch_radius_mm: 158.366, cam_diameter_mm: 150, groove_width_mm: 22, "
                             "groove_depth_mm: 16}\n"), "not both"),
         (PLATE_TEXT.replace("depth_passes_mm: [8, 5, 1]", "depth_passes_mm: [8, 5]"), "passes add up to 13"),
         (PLATE_TEXT.replace("groove_width_mm: 24", "groove_width_mm: 16"), "wider than the groove"),
     ],
-    ids=["cf9", "no-file", "dwell-off", "angle-not-offered", "inf", "bk211-biarc", "contour-and-cylinder",
+    ids=["cf9", "no-file", "dwell-off", "angle-not-offered", "inf", "bk211-biarc", "contour-and-barrel",
          "passes", "groove-narrower-than-cutter"],
 )
 def test_check_reports_what_the_commands_refuse(runner, cli, tmp_path, text, message):

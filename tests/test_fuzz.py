@@ -62,8 +62,9 @@ def test_the_cases_reach_every_command_and_both_outcomes(tmp_path):
 
 #: Seeds that once broke the contract, kept as regression cases: a law parameter named "name"
 #: (959), a groove wall that crosses itself and a geometry library's exception (309, 2186), an
-#: index angle of 3 deg with no flank in contact (9647, 11073).
-FOUND = [309, 959, 1086, 2186, 2869, 9647, 11073]
+#: index angle of 3 deg with no flank in contact (9647, 11073), an infeasible design's infinite
+#: radius printed through its JSON null (300243, 303754).
+FOUND = [309, 959, 1086, 2186, 2869, 9647, 11073, 300243, 303754]
 
 
 @pytest.mark.slow

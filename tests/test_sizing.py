@@ -7,7 +7,7 @@ import re
 import pytest
 
 from camtool.errors import BadInput
-from camtool.sizing.catalog import load_catalog
+from camtool.sizing.catalogue import load_catalogue
 from camtool.sizing.selection import size_indexer
 from camtool.sizing.timing import indexer_cycle, oscillator_cycle
 from camtool.spec import load_spec
@@ -73,7 +73,7 @@ def test_oscillator_cycle():
 
 def test_cf3_follows_its_documented_model():
     """camtool/data/cf3.yaml: M_u(50) = K (c/100 mm)^3, K = 300 N*m, to 3 digits; M_s = 2 M_u(50)."""
-    cat = load_catalog("cf3")
+    cat = load_catalogue("cf3")
     for s in cat.sizes:
         model = 300.0 * (s.center_distance_mm / 100.0) ** 3
         assert s.rated_torque_Nm == pytest.approx(float(f"{model:.3g}"), rel=1e-9), s.size
@@ -81,14 +81,14 @@ def test_cf3_follows_its_documented_model():
 
 
 def test_cf3_inertia_is_table_5_3():
-    cat = load_catalog("cf3")
+    cat = load_catalogue("cf3")
     s = cat.size("130P")
     assert s.output_inertia_kgm2 == {"indexer": 0.0134711, "indexer_2_4_8": 0.0144756, "oscillator": 0.0103496}
     assert cat.size("315p").output_inertia_kgm2["oscillator"] == 1.2272114
 
 
 def test_rating_rule():
-    cat = load_catalog("cf3")
+    cat = load_catalogue("cf3")
     s = cat.size("130P")
     assert cat.rated_torque(s, 50) == pytest.approx(659)
     assert cat.rated_torque(s, 100) == pytest.approx(659 * 0.5**0.3)
@@ -113,31 +113,31 @@ sizes:
   - {size: S2, center_distance_mm: 150, static_torque_Nm: 2000,
      rating_table: {rates_per_min: [10, 200], torque_Nm: [1500, 900]}, output_inertia_kgm2: {std: 0.05}}
 configurations:
-  - {kind: parallel, stops: [6], index_angles_deg: [150], motion: {law: modified_sine}, inertia: std, k: 0.7}
+  - {kind: parallel, stops: [6], input_angles_deg: [150], motion: {law: modified_sine}, inertia: std, k: 0.7}
 """
     )
-    spec = edited(tmp_path, "catalog: cf3", "catalog: vendor.yaml")
+    spec = edited(tmp_path, "catalogue: cf3", "catalogue: vendor.yaml")
     r = size_indexer(load_spec(spec), base_dir=tmp_path)
-    assert r.catalog == "ACME"
+    assert r.catalogue_series == "ACME"
     assert r.selection.size == "S2"  # S1 is not rated above 100/min
     assert r.coefficients.k == 0.7 and r.coefficients.source == "catalogue"
     assert not any("estimates" in w for w in r.warnings)
-    cat = load_catalog(str(tmp_path / "vendor.yaml"))
+    cat = load_catalogue(str(tmp_path / "vendor.yaml"))
     # log-log interpolation: halfway in log rate is the geometric mean in torque
     assert cat.rated_torque(cat.size("S1"), math.sqrt(10 * 100)) == pytest.approx(math.sqrt(300 * 150))
 
 
 def test_bad_catalogue_file(tmp_path):
     (tmp_path / "bad.yaml").write_text("series: X\nsizes: []\nconfigurations: []\n")
-    with pytest.raises(BadInput, match=r"catalog: .*bad.yaml:\d+: sizes: "):
-        load_catalog(str(tmp_path / "bad.yaml"))
+    with pytest.raises(BadInput, match=r"catalogue: .*bad.yaml:\d+: sizes: "):
+        load_catalogue(str(tmp_path / "bad.yaml"))
 
 
 # selection and the CLI ----------------------------------------------------------------------
 
 
 def test_motion_from_spec_overrides_catalogue(tmp_path):
-    spec = edited(tmp_path, "  index_angle_deg: 150         # beta", "  index_angle_deg: 150\n  motion: {law: cycloid}\n  #")
+    spec = edited(tmp_path, "  input_angle_deg: 150         # beta", "  input_angle_deg: 150\n  motion: {law: cycloid}\n  #")
     r = size_indexer(load_spec(spec))
     assert r.coefficients.law == "cycloid"
     assert r.coefficients.Ca == pytest.approx(2 * math.pi, rel=1e-9)
@@ -154,11 +154,11 @@ def test_fixture_ratio_warning(tmp_path):
     "old,new,message",
     [
         ("stops: 6 ", "stops: 5 ", "indexer.stops: 5 not offered by catalogue CF3"),
-        ("index_angle_deg: 150", "index_angle_deg: 360", "indexer.index_angle_deg: must be < 360"),
-        ("index_angle_deg: 150", "index_angle_deg: 155", "indexer.index_angle_deg: 155 not offered"),
+        ("input_angle_deg: 150", "input_angle_deg: 360", "indexer.input_angle_deg: must be < 360"),
+        ("input_angle_deg: 150", "input_angle_deg: 155", "indexer.input_angle_deg: 155 not offered"),
         ("dwell_time_s: 0.29 ", "dwell_time_s: 0.35 ", "timing.dwell_time_s: 0.35 contradicts"),
         ("mass_kg: 31, diameter_m: 0.5", "mass_kg: 31", "load.bodies[0].diameter_m: required"),
-        ("catalog: cf3", "catalog: nothere.yaml", "catalog: 'nothere.yaml': no such catalogue file"),
+        ("catalogue: cf3", "catalogue: nothere.yaml", "catalogue: 'nothere.yaml': no such catalogue file"),
         ("  kind: parallel ", "  size: 999P\n  kind: parallel ", "indexer.size: '999P' is not in catalogue"),
         ("  kind: parallel", "  kind: barrel", "indexer.kind: catalogue CF3 has no barrel indexers"),
     ],
@@ -174,7 +174,7 @@ def test_bad_input_exit_2(runner, cli, tmp_path, old, new, message):
 
 def test_missing_section(runner, cli, tmp_path):
     spec = tmp_path / "s.yaml"
-    spec.write_text("name: x\nindexer: {stops: 6, index_angle_deg: 150}\n")
+    spec.write_text("name: x\nindexer: {stops: 6, input_angle_deg: 150}\n")
     r = runner.invoke(cli, ["size", str(spec)])
     assert r.exit_code == 2 and "timing: missing section; `camtool size` needs it" in r.output
 
@@ -228,7 +228,7 @@ sizes:
   - {size: S2, center_distance_mm: 150, static_torque_Nm: 2000,
      rating_table: {rates_per_min: [10, 200], torque_Nm: [1500, 900]}, output_inertia_kgm2: {std: 0.05}}
 configurations:
-  - {kind: parallel, stops: [6], index_angles_deg: [150], motion: {law: modified_sine}, inertia: std}
+  - {kind: parallel, stops: [6], input_angles_deg: [150], motion: {law: modified_sine}, inertia: std}
 """
 
 
@@ -238,17 +238,17 @@ def test_designation_templates_are_not_evaluated(tmp_path, template):
     by substitution; anything else is refused as bad input, never formatted."""
     (tmp_path / "v.yaml").write_text(VENDOR % template)
     with pytest.raises(BadInput, match="designation.indexer: unknown placeholder"):
-        load_catalog(str(tmp_path / "v.yaml"))
+        load_catalogue(str(tmp_path / "v.yaml"))
 
 
 def test_designation_filled(tmp_path):
     (tmp_path / "v.yaml").write_text(VENDOR % "{series}-{size}/{stops}x{angle} {size}")
-    spec = edited(tmp_path, "catalog: cf3", "catalog: v.yaml")
+    spec = edited(tmp_path, "catalogue: cf3", "catalogue: v.yaml")
     assert size_indexer(load_spec(spec), base_dir=tmp_path).selection.designation == "ACME-S2/6x150 S2"
 
 
 @pytest.mark.parametrize(
-    "catalog,message",
+    "catalogue,message",
     [
         ("/bin/ls", "nor a catalogue file (.yaml)"),
         ("../../../../etc/passwd", "nor a catalogue file (.yaml)"),
@@ -260,13 +260,13 @@ def test_designation_filled(tmp_path):
         ("passwd.yaml", "must be a mapping"),
     ],
 )
-def test_catalogue_is_confined_data(runner, cli, tmp_path, catalog, message):
+def test_catalogue_is_confined_data(runner, cli, tmp_path, catalogue, message):
     """Only a YAML catalogue, relative to the spec, of bounded size; errors quote at most a short
     piece of the offending line."""
     (tmp_path / "binary.yaml").write_bytes(b"series: \x00\x01\x02")
     (tmp_path / "latin1.yaml").write_bytes("series: Mütze\n".encode("latin-1"))
     (tmp_path / "passwd.yaml").write_text("root:x:0:0:root:/root:/bin/bash " * 20 + "\n" + "daemon:x:1:1\n" * 50)
-    spec = edited(tmp_path, "catalog: cf3", f"catalog: {catalog}")
+    spec = edited(tmp_path, "catalogue: cf3", f"catalogue: {catalogue}")
     for args in (["size", str(spec)], ["check", str(spec)]):
         r = runner.invoke(cli, args)
         assert r.exit_code == 2, r.output

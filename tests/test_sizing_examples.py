@@ -124,7 +124,7 @@ def test_half_turn_reason_only_for_6_and_8_stops():
 
 
 JSON_KEYS = {
-    "index_angle_deg", "index_rate_per_min", "input_speed_rpm", "Cv", "Ca", "k", "omega_max_rad_s",
+    "input_angle_deg", "index_rate_per_min", "input_speed_rpm", "Cv", "Ca", "k", "omega_max_rad_s",
     "alpha_max_rad_s2", "inertia_kgm2", "life_factor", "torque_Nm", "power_W", "selection", "book_comparison",
     "warnings",
 }

@@ -12,7 +12,7 @@ name: demo
 indexer:
   kind: parallel
   stops: 6
-  index_angle_deg: 150
+  input_angle_deg: 150
   motion: {law: msc, F: 0.3333}
 timing: {index_time_s: 0.21, dwell_time_s: 0.29}
 load:
@@ -71,8 +71,8 @@ def test_every_error_is_reported():
 
 
 def test_index_angle_must_be_below_360():
-    (msg,) = problems(GOOD.replace("index_angle_deg: 150", "index_angle_deg: 360"))
-    assert "indexer.index_angle_deg: must be < 360" in msg
+    (msg,) = problems(GOOD.replace("input_angle_deg: 150", "input_angle_deg: 360"))
+    assert "indexer.input_angle_deg: must be < 360" in msg
 
 
 def test_unknown_body_shape():
@@ -154,8 +154,8 @@ NON_FINITE = [".nan", ".inf", "-.inf", '"nan"', '"inf"', '"-Infinity"', "1e400"]
     [
         ("book-5.12-ex1.yaml", "force_N: 70", "size", "load.external_dwell.force_N"),
         ("rotary-table-life.yaml", "cam_radius_mm: 40", "life", "life.contact.cam_radius_mm"),
-        ("book-11.1-cylindrical-cam.yaml", "groove_tolerance_mm: [0.020, 0.053]", "gcode",
-         "machining.cylinder.groove_tolerance_mm[0]"),
+        ("book-11.1-barrel-cam.yaml", "groove_tolerance_mm: [0.020, 0.053]", "gcode",
+         "machining.barrel.groove_tolerance_mm[0]"),
         ("parallel-4stop.yaml", "center_distance_mm: 100", "profile", "cam.center_distance_mm"),
     ],
 )
@@ -184,3 +184,47 @@ def test_checked_refuses_non_finite():
             checked(bad, "x")
     with pytest.raises(NonFiniteInCheck):
         checked(float("nan"), "x", allow_inf=True)
+
+
+@pytest.mark.parametrize(
+    "old,new,where",
+    [
+        ("catalogue: cf3", "catalog: cf3", "catalog: renamed catalogue"),
+        ("  input_angle_deg: 150", "  index_angle_deg: 150", "indexer.index_angle_deg: renamed input_angle_deg"),
+    ],
+)
+def test_old_keys_name_the_new_one(runner, cli, tmp_path, old, new, where):
+    """A key of an earlier spec is bad input that names its new key, at its line."""
+    text = (SPECS / "book-5.12-ex1.yaml").read_text()
+    assert old in text
+    spec = tmp_path / "s.yaml"
+    spec.write_text(text.replace(old, new))
+    r = runner.invoke(cli, ["size", str(spec)])
+    line = 1 + text.split(old)[0].count("\n")
+    assert r.exit_code == 2 and f"s.yaml:{line}: {where}" in r.output, r.output
+
+
+def test_old_barrel_key_names_the_new_one(runner, cli, tmp_path):
+    text = (SPECS / "book-11.1-barrel-cam.yaml").read_text().replace("  barrel:\n", "  cylinder:\n")
+    spec = tmp_path / "s.yaml"
+    spec.write_text(text)
+    r = runner.invoke(cli, ["gcode", str(spec)])
+    assert r.exit_code == 2 and "machining.cylinder: renamed barrel" in r.output, r.output
+
+
+def test_cam_and_machining_branch_by_kind():
+    """cam is a union on kind (parallel; barrel and roller_gear are slots); machining is a plate job
+    or a barrel cam's groove, each with only its own fields."""
+    from camtool.spec.model import BarrelCam, BarrelMachining, ParallelCam, PlateMachining
+
+    assert isinstance(load_spec(SPECS / "parallel-4stop.yaml").cam, ParallelCam)
+    assert isinstance(load_spec(SPECS / "book-11.2-example1.yaml").machining, PlateMachining)
+    assert isinstance(load_spec(SPECS / "book-11.1-barrel-cam.yaml").machining, BarrelMachining)
+    s = validate({"name": "b", "cam": {"kind": "barrel", "stops": 8, "index_angle_deg": 120}})
+    assert isinstance(s.cam, BarrelCam) and not hasattr(s.cam, "roller_pitch_radius_mm")
+    with pytest.raises(BadInput, match=r"cam\.center_distance_mm: unknown key"):
+        validate({"name": "b", "cam": {"kind": "barrel", "stops": 8, "index_angle_deg": 120, "center_distance_mm": 1}})
+    with pytest.raises(BadInput, match=r"machining\.fit: unknown key"):
+        data = load_spec(SPECS / "book-11.1-barrel-cam.yaml").model_dump(exclude_none=True)
+        data["machining"]["fit"] = "biarc"
+        validate(data)

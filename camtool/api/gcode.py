@@ -1,6 +1,6 @@
 """The `gcode` job: from the machining section to a verified NC program. A plate cam (11.2):
 its contour, the fitted job, the program in the dialect and its reading back; a barrel cam's
-groove (machining.cylinder, 11.1): the node table, the program and its closure."""
+groove (machining.barrel, 11.1): the node table, the program and its closure."""
 
 from __future__ import annotations
 
@@ -8,6 +8,7 @@ import math
 import os
 
 from ..errors import BadInput
+from ..spec.model import BarrelMachining
 from .results import GcodeResult, jsonable
 from .source import SpecLike, about, open_spec
 
@@ -41,15 +42,16 @@ def gcode(spec: SpecLike, *, dialect: str | None = None, arc_format: str = "ij",
     with about(src.label):
         m = src.spec.require("machining", command="gcode")
     name = dialect or m.dialect
+    barrel = isinstance(m, BarrelMachining)
     # the options' own faults (not the spec's): named by the option
-    if m.cylinder is None and node_table:
-        raise BadInput("--table: node tables are for cylindrical cams (machining.cylinder); this spec mills a plate cam")
-    problem = m.dialect_problem(name) if m.cylinder is None else None
+    if not barrel and node_table:
+        raise BadInput("--table: node tables are for barrel cams (machining.barrel); this spec mills a plate cam")
+    problem = m.dialect_problem(name)
     if problem:
         who = "--dialect" if dialect and dialect != m.dialect else f"{src.label}: machining.dialect"
         raise BadInput(f"{who} {name}: {problem}")
     with about(src.label):
-        if m.cylinder is not None:
+        if barrel:
             return _barrel(src.spec, m, name, integer_units, node_table)
         return _plate(src, m, name, arc_format, integer_units)
 
@@ -81,10 +83,10 @@ def _plate(src, m, name: str, arc_format: str, integer_units: float | None) -> G
 def _barrel(spec, m, name: str, integer_units: float | None, node_table: bool) -> GcodeResult:
     from ..dialects.base import count_blocks, get_dialect
     from ..nc.barrel import build_barrel_job
-    from ..nc.cylinder import node_table_csv
+    from ..nc.barrel_nodes import node_table_csv
     from ..verify.job import barrel_failures, verify_barrel
 
-    cyl = m.cylinder
+    cyl = m.barrel
     job = build_barrel_job(spec.name, m, cyl.motion.build())
     if name == "bk211":
         writer = get_dialect("bk211", unit=cyl.linear_unit_mm, rotary_unit=1.0 / cyl.rotary_pulses_per_deg)

@@ -18,7 +18,7 @@ def _computed(spec: SpecLike, base_dir, compute):
 
 
 def size(spec: SpecLike, base_dir: str | os.PathLike[str] | None = None) -> SizeResult:
-    """Size the indexer (sections indexer, timing, load, life_h, catalog; chapter 5)."""
+    """Size the indexer (sections indexer, timing, load, life_h, catalogue; chapter 5)."""
     from ..sizing.selection import size_indexer
 
     sizing = _computed(spec, base_dir, size_indexer)

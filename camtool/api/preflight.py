@@ -43,11 +43,13 @@ def preflight(spec, base_dir: Path | None = None) -> list[str]:
 
 
 def _machining(spec, base_dir) -> None:
+    from ..spec.model import BarrelMachining
+
     m = spec.machining
-    if m.cylinder is not None:
+    if isinstance(m, BarrelMachining):
         from ..nc.barrel import build_barrel_job
 
-        build_barrel_job(spec.name, m, m.cylinder.motion.build())
+        build_barrel_job(spec.name, m, m.barrel.motion.build())
         return
     from ..dialects.base import get_dialect
     from ..nc.plate import plan_plate_job, spec_contour

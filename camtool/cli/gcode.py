@@ -5,7 +5,7 @@ from __future__ import annotations
 
 import click
 
-from .options import emit_program, force_option, json_option, rs274_line, spec_argument
+from .options import emit_program, fixed, force_option, json_option, rs274_line, spec_argument
 
 
 def _unit(value):
@@ -27,14 +27,14 @@ def _unit(value):
 @click.option("--integer-units", type=float, default=None, metavar="UNIT", callback=lambda ctx, p, v: _unit(v),
               help="Integer least-increment words, e.g. 0.001 (FANUC 3MA style): 0.0001 to 1 mm.")
 @click.option("--table", "table_csv", type=click.Path(dir_okay=False), default=None, metavar="FILE.csv",
-              help="Cylindrical cams: write the node table (Table 11-1) here.")
+              help="Barrel cams: write the node table (Table 11-1) here.")
 @json_option
 @force_option
 def gcode(spec, output, dialect, arc_format, integer_units, table_csv, as_json, force):
-    """Write the NC program that mills a plate cam (book 11.2) or a cylindrical cam's groove (11.1), and verify it.
+    """Write the NC program that mills a plate cam (book 11.2) or a barrel cam's groove (11.1), and verify it.
 
-    With a machining.cylinder section it mills a cylindrical cam's groove on X and a rotary
-    table instead (book 11.1): see docs/cylinder.md.
+    With a machining.barrel section it mills a barrel cam's groove on X and a rotary
+    table instead (book 11.1): see docs/barrel.md.
 
     The contour comes from the machining section: the parallel-cam synthesis (source: cam1 or
     cam2), a point list, or lines and arcs. It is fitted within machining.tolerance_mm (machining.fit:
@@ -46,7 +46,7 @@ def gcode(spec, output, dialect, arc_format, integer_units, table_csv, as_json, 
     \b
     Example:
       camtool gcode specs/book-11.2-example1.yaml -o cam.ngc
-      camtool gcode specs/book-11.1-cylindrical-cam.yaml -o groove.bk --table nodes.csv
+      camtool gcode specs/book-11.1-barrel-cam.yaml -o groove.bk --table nodes.csv
     """
     from ..api import gcode as gcode_job
     from ..atomic import Outputs
@@ -66,10 +66,10 @@ def gcode(spec, output, dialect, arc_format, integer_units, table_csv, as_json, 
 
 def _plate_summary(result, out, headline: str) -> None:
     d = result.to_dict()
-    walls = ", ".join(f"{w['wall']} {w['max_deviation_mm']:.5f}" for w in d["walls"])
+    walls = ", ".join(f"{w['wall']} {fixed(w['max_deviation_mm'], 5)}" for w in d["walls"])
     out.print(f"{headline}: {d['cut']} cut, {d['blocks']} blocks, {d['arcs']} arcs and {d['lines']} lines per "
               f"pass, {d['passes']} depth passes; deviation {walls} mm (tolerance {d['tolerance_mm']:g}); "
-              f"path {d['path_length_mm']:.1f} mm, {d['machining_time_s']:.0f} s")
+              f"path {fixed(d['path_length_mm'], 1)} mm, {fixed(d['machining_time_s'], 0)} s")
     if d["registers"]:
         out.print("offset registers: " + ", ".join(f"{k} = {v:.4f} mm" for k, v in d["registers"].items()))
     out.print(rs274_line(d["rs274"]))
@@ -81,7 +81,7 @@ def _barrel_summary(result, out, headline: str) -> None:
     out.print(f"{headline}: {d['blocks']} blocks over {d['nodes']} nodes; cam curve "
               f"{d['x_pulses_total']:+d} X and {d['table_pulses_total']:+d} table pulses; "
               f"closure X {c['X']:+d}, table {c['Y']:+d}, Z {c['Z']:+d}; "
-              f"deviation {d['max_deviation_mm']:.4f} mm (bound {d['deviation_bound_mm']:.4f})")
+              f"deviation {fixed(d['max_deviation_mm'], 4)} mm (bound {fixed(d['deviation_bound_mm'], 4)})")
     out.print(rs274_line(d["rs274"]))
     if d["cutter_radius_offset_mm"] > 0:
         out.print(f"micro compensation {d['cutter_radius_offset_mm']:g} mm: groove {d['groove_width_min_mm']:.3f} ... "

@@ -10,7 +10,8 @@ from .options import finish, json_option, spec_argument
 def _report(job, out) -> None:
     from rich.table import Table
 
-    result, d = job.analysis, job.to_dict()
+    result = job.analysis
+    d = result.as_dict()  # the numbers as computed (inf stays inf)
     f = d["factors"]
     out.print(
         f"factors: a1 {f['a1']:.3f} (reliability), a2 {f['a2']:g} (material), a4 {f['a4']:.3g} (clearance), "

@@ -96,3 +96,9 @@ def fmt(value: float, digits: int = 4) -> str:
     if isinstance(value, float) and math.isinf(value):
         return "∞" if value > 0 else "-∞"
     return f"{value:.{digits}g}"
+
+
+def fixed(value, decimals: int) -> str:
+    """A JSON number with `decimals` places, or "-" where the document has none (JSON's null: a
+    value that was not finite, such as the deviation of a wall the program never reached)."""
+    return "-" if value is None else f"{value:.{decimals}f}"

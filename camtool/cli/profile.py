@@ -12,7 +12,7 @@ def _report(job, out) -> None:
 
     from rich.table import Table
 
-    d = job.to_dict()
+    d = job.design.as_dict()  # the numbers as computed (an unbounded radius is inf, not JSON's null)
     g = job.design.geometry
     out.print(
         f"parallel cam: n = {g.stops}, Gm = {g.rollers_per_index}, θh = {math.degrees(g.index_angle_rad):g}°, "

@@ -10,14 +10,15 @@ from .options import finish, json_option, spec_argument
 def _print_report(job, out) -> None:
     from rich.table import Table
 
-    result, d = job.sizing, job.to_dict()
+    result = job.sizing
+    d = result.as_dict()  # the numbers as computed (inf stays inf)
     c = result.cycle
     co = result.coefficients
     head = Table(title="Cycle and cam", show_header=False)
     head.add_column(justify="left")
     head.add_column(justify="right")
     rows = [
-        ("index angle β", f"{d['index_angle_deg']:.1f}°  (cam {d['cam_angle_per_index_deg']:.1f}° per index)"),
+        ("input angle of one index β", f"{d['input_angle_deg']:.1f}°  (cam {d['cam_angle_per_index_deg']:.1f}° per index)"),
         ("output angle per index τh", f"{d['output_angle_per_index_deg']:.2f}°"),
         ("index time t1", f"{c.index_time_s:.4g} s"),
         ("index rate n_u / input speed n_e", f"{c.index_rate_per_min:.2f} /min / {c.input_speed_rpm:.2f} r/min"),
@@ -86,12 +87,12 @@ def _print_report(job, out) -> None:
 def size(spec, as_json):
     """Size an indexer: torques, input torque, power and catalogue size (book chapter 5).
 
-    Reads the sections indexer, timing, load, life_h and catalog of SPEC. Everything is
+    Reads the sections indexer, timing, load, life_h and catalogue of SPEC. Everything is
     computed in SI; the book's own arithmetic (with its daN·m / N·m mix-up and the 974
     divisor) is shown beside it in a book comparison.
 
     The built-in catalogue `cf3` has ESTIMATED ratings, not vendor data (see its file,
-    camtool/data/cf3.yaml); give a vendor catalogue file with `catalog: path.yaml`.
+    camtool/data/cf3.yaml); give a vendor catalogue file with `catalogue: path.yaml`.
 
     Exits 3 when no catalogue size carries the load, or a size fixed with indexer.size does not.
 

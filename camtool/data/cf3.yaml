@@ -1,7 +1,7 @@
 # camtool built-in catalogue "cf3": CF3-series parallel indexers (P) and oscillators (H).
 #
 # THESE RATINGS ARE ESTIMATES, NOT VENDOR DATA. Check any selection against the maker's
-# catalogue, or give that catalogue to camtool instead (`catalog: path/to/vendor.yaml`, same format).
+# catalogue, or give that catalogue to camtool instead (`catalogue: path/to/vendor.yaml`, same format).
 #
 # Provenance
 # - Sizes and output-shaft inertia Ja: book Table 5-3, all three rows.
@@ -52,18 +52,18 @@ sizes:
      output_inertia_kgm2: {indexer: 1.0243406, indexer_2_4_8: 1.0777462, oscillator: 1.2272114}}
 configurations:
   # Table 5-3 row 1: indexers; row 2: indexers with 2, 4 or 8 stops.
-  - {kind: parallel, stops: [1, 3, 6], index_angles_deg: [90],
+  - {kind: parallel, stops: [1, 3, 6], input_angles_deg: [90],
      motion: {law: modified_sine}, inertia: indexer}
-  - {kind: parallel, stops: [1, 3, 6], index_angles_deg: [120, 150, 180, 210, 240],
+  - {kind: parallel, stops: [1, 3, 6], input_angles_deg: [120, 150, 180, 210, 240],
      motion: {law: msc, F: 1/3}, inertia: indexer}
-  - {kind: parallel, stops: [1, 3, 6], index_angles_deg: [270, 300, 330],
+  - {kind: parallel, stops: [1, 3, 6], input_angles_deg: [270, 300, 330],
      motion: {law: msc, F: 1/2}, inertia: indexer}
-  - {kind: parallel, stops: [2, 4, 8], index_angles_deg: [90],
+  - {kind: parallel, stops: [2, 4, 8], input_angles_deg: [90],
      motion: {law: modified_sine}, inertia: indexer_2_4_8}
-  - {kind: parallel, stops: [2, 4, 8], index_angles_deg: [120, 150, 180, 210, 240],
+  - {kind: parallel, stops: [2, 4, 8], input_angles_deg: [120, 150, 180, 210, 240],
      motion: {law: msc, F: 1/3}, inertia: indexer_2_4_8}
-  - {kind: parallel, stops: [2, 4, 8], index_angles_deg: [270, 300, 330],
+  - {kind: parallel, stops: [2, 4, 8], input_angles_deg: [270, 300, 330],
      motion: {law: msc, F: 1/2}, inertia: indexer_2_4_8}
   # Table 5-3 row 3: oscillators, strokes 15, 20, 30, 45 deg.
-  - {kind: oscillator, strokes_deg: [15, 20, 30, 45], index_angles_deg: [60, 90, 120, 150, 180],
+  - {kind: oscillator, strokes_deg: [15, 20, 30, 45], input_angles_deg: [60, 90, 120, 150, 180],
      motion: {law: modified_sine}, inertia: oscillator}

@@ -85,21 +85,9 @@ class ParallelDesign:
 
 
 def geometry_from_spec(cam) -> ParallelGeometry:
+    """The parallel geometry of a cam section (its fit is checked by the spec model)."""
     if cam.kind != "parallel":
         raise BadInput(f"cam.kind: {cam.kind} cams are not synthesised yet; camtool profile handles parallel cams")
-    if cam.stops * cam.rollers_per_index % 2:
-        raise BadInput(
-            "cam.rollers_per_index: the rollers alternate between two planes, so stops x rollers_per_index "
-            f"must be even (got {cam.stops} x {cam.rollers_per_index})"
-        )
-    per_turn = 2 if cam.rollers_per_index == 1 else 1
-    if cam.index_angle_deg >= 360.0 / per_turn:
-        raise BadInput(
-            f"cam.index_angle_deg: a half-turn cam (rollers_per_index 1) indexes twice per turn, so the index "
-            f"angle must be below 180 deg (got {cam.index_angle_deg:g})"
-        )
-    if cam.roller_radius_mm >= cam.roller_pitch_radius_mm * math.sin(math.pi / (cam.stops * cam.rollers_per_index)):
-        raise BadInput("cam.roller_radius_mm: neighbouring rollers of the turret overlap; use smaller rollers")
     return ParallelGeometry(
         cam.stops, cam.rollers_per_index, math.radians(cam.index_angle_deg), cam.center_distance_mm / 1000.0,
         cam.roller_pitch_radius_mm / 1000.0, cam.roller_radius_mm / 1000.0, cam.motion.build(),

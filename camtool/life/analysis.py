@@ -136,7 +136,7 @@ def _history(spec, sizing, a4, pressure_history) -> LoadHistory:
     if life.follower is None:
         raise BadInput("life.follower: needed to derive follower loads; give pressure_angle_deg and pitch_radius_mm, "
                        "or add a cam section")
-    l_mm = life.follower.pitch_radius_mm or (spec.cam.roller_pitch_radius_mm if spec.cam else None)
+    l_mm = life.follower.pitch_radius_mm or getattr(spec.cam, "roller_pitch_radius_mm", None)
     if l_mm is None:
         raise BadInput("life.follower.pitch_radius_mm: required without a cam section (roller pitch radius l)")
     if life.follower.pressure_angle_deg is not None:
@@ -254,7 +254,7 @@ def _backlash(spec, sizing) -> dict:
     B_i = fx.input_backlash_deg(stages, sel.center_distance_mm)
     ix = spec.indexer
     stops = ix.stops if ix.kind != "oscillator" else 1
-    angle = ix.index_angle_deg if ix.kind != "oscillator" else ix.rise_angle_deg
+    angle = ix.input_angle_deg if ix.kind != "oscillator" else ix.rise_angle_deg
     B_a = fx.output_backlash_deg(B_i, sizing.coefficients.Cv, stops, angle)
     eps = fx.inertia_load_ratio(t.inertia, t.internal_inertia, t.friction, sel.static_torque_Nm)
     return {"input_backlash_deg": B_i, "output_backlash_deg": B_a, "inertia_load_ratio_pct": 100.0 * eps}
@@ -263,8 +263,9 @@ def _backlash(spec, sizing) -> dict:
 def _hertz(spec, history) -> dict:
     c = spec.life.contact
     cam = spec.cam
-    r_mm = c.roller_radius_mm or (cam.roller_radius_mm if cam else None)
-    L_mm = c.length_mm or (cam.roller_width_mm if cam else None)
+    # a parallel cam section has the rollers; the other kinds do not (yet)
+    r_mm = c.roller_radius_mm or getattr(cam, "roller_radius_mm", None)
+    L_mm = c.length_mm or getattr(cam, "roller_width_mm", None)
     if r_mm is None or L_mm is None:
         raise BadInput("life.contact: give roller_radius_mm and length_mm (or a cam section with them)")
     Q = c.load_N if c.load_N is not None else history.peak_index_load_N
@@ -280,20 +281,20 @@ def _hertz(spec, history) -> dict:
 
 def _indexer_life(spec, sizing, adjust, a4, rating_factor) -> dict:
     """Eq 4-16 for the sized indexer, and the smallest size for the spec's life_h."""
-    catalog = sizing.catalogue
+    catalogue = sizing.catalogue
     t, cyc = sizing.torques, sizing.cycle
     T_load = indexer.load_torque(t.inertia, t.internal_inertia, t.friction, t.external, a4)
     rate = cyc.index_rate_per_min
-    size = catalog.size(sizing.selection.size)
-    T_op = catalog.rated_torque(size, rate) * rating_factor
-    L_h = float(indexer.indexer_life_h(T_op, T_load, adjust, catalog.rating.rated_life_h))
+    size = catalogue.size(sizing.selection.size)
+    T_op = catalogue.rated_torque(size, rate) * rating_factor
+    L_h = float(indexer.indexer_life_h(T_op, T_load, adjust, catalogue.rating.rated_life_h))
     out = {"size": size.size, "rated_torque_Nm": T_op, "load_torque_Nm": T_load, "life_h": L_h,
            "required_life_h": spec.life_h, "size_for_required_life": None, "required_rated_torque_Nm": None}
     if spec.life_h is not None:
-        need = float(indexer.required_rated_torque(T_load, spec.life_h, adjust, catalog.rating.rated_life_h))
+        need = float(indexer.required_rated_torque(T_load, spec.life_h, adjust, catalogue.rating.rated_life_h))
         out["required_rated_torque_Nm"] = need
-        for s in sorted(catalog.sizes, key=lambda s: s.center_distance_mm):
-            if catalog.rated_torque(s, rate) * rating_factor >= need:
+        for s in sorted(catalogue.sizes, key=lambda s: s.center_distance_mm):
+            if catalogue.rated_torque(s, rate) * rating_factor >= need:
                 out["size_for_required_life"] = s.size
                 break
     return out

@@ -1,5 +1,5 @@
-"""The milling program of a cylindrical (barrel) cam groove on X plus an NC rotary table (book
-11.1.7, Table 11-2): backlash take-up, the groove path of `cylinder.groove_table`, and BK211's
+"""The milling program of a barrel (cylindrical) cam groove on X plus an NC rotary table (book
+11.1.7, Table 11-2): backlash take-up, the groove path of `barrel_nodes.groove_table`, and BK211's
 "micro compensation".
 
 Positions are absolute here (X in mm, the table in degrees on the program's Y, Z in mm); the
@@ -25,14 +25,14 @@ from dataclasses import dataclass
 
 from .blocks import Comment, CompOff, Coolant, Feed, Program, Rapid, Spindle, StretchedFeed
 from ..errors import BadInput, CheckFailed, checked
-from .cylinder import NodeTable, groove_table
+from .barrel_nodes import NodeTable, groove_table
 
 
 @dataclass
 class BarrelJob:
     program: Program
     table: NodeTable
-    cylinder: object  # the spec's machining.cylinder
+    barrel: object  # the spec's machining.barrel (BarrelGroove)
     law: object  # its MotionLaw
     passes: list[dict]
     gain_min_mm: float
@@ -42,12 +42,12 @@ class BarrelJob:
 
 
 def build_barrel_job(name: str, m, law) -> BarrelJob:
-    """The program for the groove of `m.cylinder` with the machining section `m`."""
-    cyl = m.cylinder
+    """The program for the groove of `m.barrel` with the machining section `m`."""
+    cyl = m.barrel
     try:
         table = groove_table(cyl, law)
     except ValueError as exc:  # guide arcs that cannot join the groove
-        raise BadInput(f"machining.cylinder.guide_arcs: {exc}") from None
+        raise BadInput(f"machining.barrel.guide_arcs: {exc}") from None
     rows = table.rows
     R_f = m.cutter_diameter_mm / 2.0
     delta = m.cutter_radius_offset_mm
@@ -70,7 +70,7 @@ def build_barrel_job(name: str, m, law) -> BarrelJob:
     depth = cyl.groove_depth_mm
     Q = a1["x_mm"] + cyl.approach_mm
     P = Q + tx
-    blocks = [Comment(f"{name}: cylindrical cam groove, {len(rows)} nodes")]
+    blocks = [Comment(f"{name}: barrel cam groove, {len(rows)} nodes")]
     if delta > 0:
         blocks.append(Comment(f"run twice: offset {R_f + delta:.3f} for flank M, {R_f - delta:.3f} for flank N"))
     blocks += [Spindle(m.spindle_rpm), Coolant(True)]

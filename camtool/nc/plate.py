@@ -110,8 +110,6 @@ def spec_contour(spec, m, base_dir=None) -> "Contour":
     (source: cam1 | cam2), a list curve (points, densified to its parabolic interpolant) or lines
     and arcs; BadInput (exit 2) when it cannot be made."""
     c = m.contour
-    if c is None:
-        raise BadInput("machining.contour: missing; give source: cam1 | cam2, points, or start + elements")
     if c.source:
         from ..geometry.design import design_parallel
         from ..geometry.parallel import contour_points

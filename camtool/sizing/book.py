@@ -66,7 +66,7 @@ def book_method(spec, result, Ja: float | None) -> dict:
         S = indexer.stops
         M_J = J_T * Ca * 0.628 / (S * t1**2)  # Eq 5-8
         M_1 = (Ja or 0.0) * Ca * 0.628 / (S * t1**2)  # Eq 5-16
-        lever = 360.0 / (S * indexer.index_angle_deg)  # Eq 5-17
+        lever = 360.0 / (S * indexer.input_angle_deg)  # Eq 5-17
     M_F, M_L, M_P = tqs.friction, abs(tqs.external), tqs.dwell
     M_D = M_J + M_F + M_L
     M_V = max(M_D, M_P) * Cd

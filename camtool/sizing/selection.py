@@ -1,6 +1,6 @@
 """Indexer selection (book 5.1-5.11): from a spec to torques, power and a catalogue size.
 
-`size_indexer` chains the plain functions of `inertia`, `timing`, `torques` and `catalog`;
+`size_indexer` chains the plain functions of `inertia`, `timing`, `torques` and `catalogue`;
 `book.book_method` repeats the book's arithmetic for the comparison.
 """
 
@@ -14,7 +14,7 @@ from .life_factor import life_factor
 from ..motion.characteristics import characteristics
 from . import torques as tq
 from .book import comparison
-from .catalog import Catalog, CatalogSize, Configuration, load_catalog
+from .catalogue import Catalogue, CatalogueSize, Configuration, load_catalogue
 from .inertia import body_inertia
 from .timing import Cycle, indexer_cycle, oscillator_cycle
 
@@ -71,12 +71,12 @@ class Sizing:
     torques: Torques
     power_W: float
     selection: Selection | None
-    catalog: str
+    catalogue_series: str  # the catalogue's name
     warnings: list[str] = field(default_factory=list)
     book_comparison: dict | None = None
     law: object = None  # the MotionLaw used (not serialised)
     output_inertia_kgm2: float = 0.0  # Ja of the chosen size (Table 5-3), 0 without a size
-    catalogue: object = None  # the Catalog it was sized from (not serialised)
+    catalogue: object = None  # the Catalogue it was sized from (not serialised)
 
     @property
     def failures(self) -> list[str]:
@@ -84,7 +84,7 @@ class Sizing:
         static limit carries M_P (Eq 5-13, 5-14)."""
         s, t = self.selection, self.torques
         if s is None:
-            return [f"no size of catalogue {self.catalog} carries M_V = {t.design:.1f} N*m at "
+            return [f"no size of catalogue {self.catalogue_series} carries M_V = {t.design:.1f} N*m at "
                     f"{self.cycle.index_rate_per_min:.1f} index/min; lengthen the index time or split the load"]
         out = []
         if checked(s.margin, "the size's margin") < 1.0:
@@ -104,7 +104,7 @@ class Sizing:
 
         c = self.cycle
         return {
-            "index_angle_deg": math.degrees(c.index_angle_rad),
+            "input_angle_deg": math.degrees(c.index_angle_rad),
             "cam_angle_per_index_deg": math.degrees(c.cam_angle_rad),
             "output_angle_per_index_deg": math.degrees(c.output_angle_rad),
             "index_time_s": c.index_time_s,
@@ -123,7 +123,7 @@ class Sizing:
             "life_factor": self.life_factor,
             "torque_Nm": asdict(self.torques),
             "power_W": self.power_W,
-            "catalog": self.catalog,
+            "catalogue": self.catalogue_series,
             "selection": asdict(self.selection) if self.selection else None,
             "feasible": self.feasible,
             "failures": self.failures,
@@ -166,41 +166,41 @@ def _inertia_parts(load) -> list[dict]:
     return parts
 
 
-def _select(catalog: Catalog, M_V: float, M_P: float, rate: float) -> CatalogSize | None:
+def _select(catalogue: Catalogue, M_V: float, M_P: float, rate: float) -> CatalogueSize | None:
     """Smallest size whose rating at `rate` carries M_V and whose static limit carries M_P (Eq 5-14)."""
     M_V, M_P = checked(M_V, "M_V"), checked(M_P, "M_P")
-    for s in sorted(catalog.sizes, key=lambda s: s.center_distance_mm):
-        if checked(catalog.rated_torque(s, rate), f"the rating of {s.size}") >= M_V and s.static_torque_Nm >= M_P:
+    for s in sorted(catalogue.sizes, key=lambda s: s.center_distance_mm):
+        if checked(catalogue.rated_torque(s, rate), f"the rating of {s.size}") >= M_V and s.static_torque_Nm >= M_P:
             return s
     return None
 
 
 def size_indexer(spec, base_dir: Path | None = None) -> Sizing:
-    """Size the indexer of `spec` (sections indexer, timing, load, life_h; catalog optional)."""
+    """Size the indexer of `spec` (sections indexer, timing, load, life_h; catalogue optional)."""
     indexer, timing, load = spec.require("indexer", "timing", "load", command="size")
     if not load.bodies:
         raise BadInput("load.bodies: empty; list what the output drives (Table 5-2 shapes)")
-    catalog = load_catalog(spec.catalog, base_dir)
-    config = catalog.configuration(indexer)
+    catalogue = load_catalogue(spec.catalogue, base_dir)
+    config = catalogue.configuration(indexer)
     warnings: list[str] = []
 
     if indexer.kind == "oscillator":
         cycle = oscillator_cycle(indexer.stroke_deg, indexer.rise_angle_deg, timing)
     else:
-        cycle = indexer_cycle(indexer.stops, indexer.index_angle_deg, timing)
+        cycle = indexer_cycle(indexer.stops, indexer.input_angle_deg, timing)
     warnings.extend(cycle.warnings)
 
-    catalog_law = config.motion.build()
+    catalogue_law = config.motion.build()
     if indexer.motion is not None:
         law = indexer.motion.build()
-        if law.label() != catalog_law.label():
+        if law.label() != catalogue_law.label():
             warnings.append(
-                f"indexer.motion {law.label()} differs from the catalogue's {catalog_law.label()} "
+                f"indexer.motion {law.label()} differs from the catalogue's {catalogue_law.label()} "
                 f"for this configuration; the ratings assume the catalogue's cam"
             )
         coeff = coefficients(law, cycle, None)
     else:
-        law = catalog_law
+        law = catalogue_law
         coeff = coefficients(law, cycle, config)
 
     t1, tau_h = cycle.index_time_s, cycle.output_angle_rad
@@ -214,23 +214,23 @@ def size_indexer(spec, base_dir: Path | None = None) -> Sizing:
     M_L = tq.external_torque(load.external_index.force_N, load.external_index.radius_m, load.ratio)
     M_P = abs(tq.external_torque(load.external_dwell.force_N, load.external_dwell.radius_m, load.ratio))
     M_D = M_J + M_F + abs(M_L)
-    life_h = spec.life_h if spec.life_h is not None else catalog.rating.rated_life_h
+    life_h = spec.life_h if spec.life_h is not None else catalogue.rating.rated_life_h
     if spec.life_h is None:
         warnings.append(f"life_h not given: sized for the catalogue's rated {life_h:g} h")
-    Cd = float(life_factor(life_h, catalog.rating.rated_life_h))
+    Cd = float(life_factor(life_h, catalogue.rating.rated_life_h))
     M_V = max(M_D, M_P) * Cd  # Eq 5-13, 5-14
 
     rate = cycle.index_rate_per_min
     if indexer.size:
-        chosen = catalog.size(indexer.size)
+        chosen = catalogue.size(indexer.size)
     else:
-        chosen = _select(catalog, M_V, M_P, rate)
+        chosen = _select(catalogue, M_V, M_P, rate)
     selection = None
     M_1 = Ja_chosen = 0.0
     if chosen is not None:
-        rated = catalog.rated_torque(chosen, rate)
+        rated = catalogue.rated_torque(chosen, rate)
         selection = Selection(
-            catalog.designation_of(chosen, indexer), chosen.size, rated, chosen.static_torque_Nm,
+            catalogue.designation_of(chosen, indexer), chosen.size, rated, chosen.static_torque_Nm,
             rated / M_V, chosen.center_distance_mm, bool(indexer.size),
         )
         Ja_chosen = chosen.output_inertia_kgm2[config.inertia]
@@ -248,23 +248,23 @@ def size_indexer(spec, base_dir: Path | None = None) -> Sizing:
                 )
     else:
         warnings.append(
-            f"no size of catalogue {catalog.series} carries M_V = {M_V:.1f} N*m at {rate:.1f} index/min "
-            f"(largest: {catalog.sizes[-1].size}); lengthen the index time or split the load"
+            f"no size of catalogue {catalogue.series} carries M_V = {M_V:.1f} N*m at {rate:.1f} index/min "
+            f"(largest: {catalogue.sizes[-1].size}); lengthen the index time or split the load"
         )
     M_e = tq.input_peak_torque(M_J, M_1, coeff.k, coeff.Cv, tau_h, cycle.cam_angle_rad, M_F, abs(M_L))
     P = tq.power(M_e, cycle.input_speed_rad_s)
-    if catalog.estimated:
+    if catalogue.estimated:
         warnings.append(
-            f"catalogue {catalog.series}: ratings are camtool estimates, not vendor data; confirm with the maker"
+            f"catalogue {catalogue.series}: ratings are camtool estimates, not vendor data; confirm with the maker"
         )
     torques = Torques(M_J, M_F, M_L, M_D, M_P, M_V, M_1, M_e)
     result = Sizing(
-        cycle, coeff, w_max, a_max, J_T, parts, Cd, torques, P, selection, catalog.series, warnings,
-        law=law, output_inertia_kgm2=Ja_chosen, catalogue=catalog,
+        cycle, coeff, w_max, a_max, J_T, parts, Cd, torques, P, selection, catalogue.series, warnings,
+        law=law, output_inertia_kgm2=Ja_chosen, catalogue=catalogue,
     )
     # the book's M_1 uses the Ja of the size it chose, when the spec records it
     ref_size = spec.reference.size if spec.reference is not None and spec.reference.size else None
-    ja_size = (catalog.find_size(ref_size) or chosen) if ref_size else chosen
+    ja_size = (catalogue.find_size(ref_size) or chosen) if ref_size else chosen
     Ja = ja_size.output_inertia_kgm2[config.inertia] if ja_size is not None else None
     result.book_comparison = comparison(spec, result, Ja)
     return result

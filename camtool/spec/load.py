@@ -177,6 +177,45 @@ def _line_of(node, path: tuple) -> int | None:
     return line
 
 
+# Renamed keys ---------------------------------------------------------------------------------
+
+#: Keys that earlier specs used, by the path of their section ("*" matches any list item):
+#: the new key and why. An old key is bad input that names the new one.
+SPEC_RENAMES = {
+    ((), "catalog"): ("catalogue", "one spelling"),
+    (("indexer",), "index_angle_deg"): (
+        "input_angle_deg", "beta, the input angle of one index, apart from cam.index_angle_deg, theta_h"),
+    (("machining",), "cylinder"): ("barrel", "the book's name of the family"),
+}
+CATALOGUE_RENAMES = {
+    (("configurations", "*"), "index_angles_deg"): ("input_angles_deg", "beta, as indexer.input_angle_deg"),
+}
+
+
+def renamed_keys(data, node, renames: dict) -> list[SpecProblem]:
+    """A problem for each old key of `renames` in the parsed document `data`."""
+    out = []
+
+    def sections(value, path, pattern):
+        if not pattern:
+            yield value, path
+            return
+        head, rest = pattern[0], pattern[1:]
+        if head == "*" and isinstance(value, list):
+            for i, item in enumerate(value):
+                yield from sections(item, (*path, i), rest)
+        elif isinstance(value, dict) and head in value:
+            yield from sections(value[head], (*path, head), rest)
+
+    for (where, old), (new, why) in renames.items():
+        for section, path in sections(data, (), where):
+            if isinstance(section, dict) and old in section:
+                at = (*path, old)
+                out.append(SpecProblem(_format_path(at), f"renamed {new} ({why}); write {new}",
+                                       _line_of(node, at) if node is not None else None))
+    return sorted(out, key=lambda p: p.line or 0)
+
+
 # Validation errors ----------------------------------------------------------------------------
 
 
@@ -199,6 +238,10 @@ def _walk(loc: tuple, root: type[BaseModel] = Spec) -> tuple[tuple, list[type[Ba
         if isinstance(step, int):
             data_path.append(step)
             continue
+        tagged = [m for m in candidates if m.__name__ == step or _tag_of(m) == step]
+        if len(candidates) > 1 and tagged:  # a union's tag, even where a member has a field of that name
+            candidates = tagged
+            continue
         owners = [m for m in candidates if step in m.model_fields]
         if owners:
             data_path.append(step)
@@ -214,11 +257,17 @@ def _walk(loc: tuple, root: type[BaseModel] = Spec) -> tuple[tuple, list[type[Ba
 
 
 def _tag_of(model: type[BaseModel]) -> str | None:
-    shape = model.model_fields.get("shape")
-    if shape is None:
-        return None
-    args = typing.get_args(shape.annotation)
-    return args[0] if args else None
+    """The tag a union member is chosen by: its `union_tag`, or the Literal of its `shape` or
+    `kind` field."""
+    tag = getattr(model, "union_tag", None)
+    if isinstance(tag, str):
+        return tag
+    for name in ("shape", "kind"):
+        f = model.model_fields.get(name)
+        args = typing.get_args(f.annotation) if f is not None else ()
+        if len(args) == 1 and isinstance(args[0], str):
+            return args[0]
+    return None
 
 
 def _format_path(path: tuple) -> str:
@@ -282,10 +331,13 @@ def _message(err: dict, candidates: list[type[BaseModel]]) -> str:
         return f"unknown key; {hint}"
     if kind == "literal_error":
         return f"must be one of {ctx.get('expected')}, got {shown}"
-    if kind == "union_tag_invalid":
-        return f"unknown {ctx.get('discriminator', 'tag').strip(chr(39))} {ctx.get('tag')!r}; use one of {ctx.get('expected_tags')}"
-    if kind == "union_tag_not_found":
-        return f"missing {ctx.get('discriminator', 'tag').strip(chr(39))}; add it"
+    if kind in ("union_tag_invalid", "union_tag_not_found"):
+        # a field discriminator is named as 'shape'; a function one as _cam_kind(): say "kind"
+        key = str(ctx.get("discriminator", "tag")).strip("'")
+        key = "kind" if key.endswith("()") else key
+        if kind == "union_tag_not_found":
+            return f"missing {key}; add it"
+        return f"unknown {key} {ctx.get('tag')!r}; use one of {ctx.get('expected_tags')}"
     if kind in ("model_type", "dict_type", "model_attributes_type"):
         return f"must be a mapping of keys to values, got {shown}"
     if kind in ("list_type", "tuple_type"):
@@ -305,6 +357,11 @@ def problems_from(exc: ValidationError, node, root: type[BaseModel] = Spec) -> l
     for err in exc.errors():
         path, candidates = _walk(tuple(err["loc"]), root)
         msg = _message(err, candidates)
+        # a section's cross-field rule that blames one of its fields ("roller_radius_mm: ..."):
+        # the field goes into the path, so that the line and the path point at it
+        head, sep, rest = msg.partition(": ")
+        if sep and err["type"] == "value_error" and any(head in m.model_fields for m in candidates):
+            path, msg = (*path, head), rest
         out.append(SpecProblem(_format_path(path), msg, _line_of(node, path) if node is not None else None))
     return sorted(out, key=lambda p: p.line or 0)
 
@@ -318,6 +375,9 @@ def validate(data, source: str = "spec", node=None) -> Spec:
         raise SpecInvalid(source, [SpecProblem("", "empty spec; start with `name: ...` (see specs/)")])
     if not isinstance(data, dict):
         raise SpecInvalid(source, [SpecProblem("", "a spec must be a mapping of sections (name:, indexer:, ...)")])
+    old = renamed_keys(data, node, SPEC_RENAMES)
+    if old:
+        raise SpecInvalid(source, old)
     try:
         return Spec.model_validate(data)
     except ValidationError as exc:

@@ -7,8 +7,9 @@ so a misspelt key is never silently ignored. The spec keeps the units the engine
 
 from __future__ import annotations
 
+import math
 from fractions import Fraction
-from typing import Annotated, Any, Literal, Union
+from typing import Annotated, Any, ClassVar, Literal, Union
 
 from pydantic import (
     BaseModel, BeforeValidator, ConfigDict, Discriminator, Field, Tag, WithJsonSchema, field_validator, model_validator,
@@ -109,8 +110,9 @@ class Indexer(Section):
     rise_angle_deg: Annotated[float, Field(gt=0, lt=360)] | None = Field(
         None, description="oscillator: cam angle of one stroke"
     )
-    index_angle_deg: Annotated[float, Field(gt=0, lt=360)] | None = Field(
-        None, description="beta, cam (input) angle of one index; must be < 360"
+    input_angle_deg: Annotated[float, Field(gt=0, lt=360)] | None = Field(
+        None, description="beta, the input (drive shaft) angle of one index, below 360 deg; the cam angle "
+        "theta_h of a cam section is cam.index_angle_deg"
     )
     motion: MotionSpec | None = Field(None, description="default: the catalogue's law for the configuration")
     size: str | None = Field(None, description="fix a catalogue size, e.g. 130P, to report its margin")
@@ -124,8 +126,8 @@ class Indexer(Section):
         else:
             if self.stops is None:
                 raise ValueError(f"a {self.kind} indexer needs stops (the number of stations S)")
-            if self.index_angle_deg is None:
-                raise ValueError("needs index_angle_deg (cam angle of one index, beta)")
+            if self.input_angle_deg is None:
+                raise ValueError("needs input_angle_deg (beta, the input angle of one index)")
         return self
 
 
@@ -298,19 +300,28 @@ class Load(Section):
 # cam ----------------------------------------------------------------------------------------
 
 
-class Cam(Section):
-    """Cam geometry of one indexing cam (book 3.3 and chapter 8)."""
+class _CamCommon(Section):
+    """What every indexing cam has: the stops of its output, the cam angle of one index, the
+    motion law and the sense of rotation (book 3.3)."""
 
-    kind: Literal["parallel", "barrel", "roller_gear"] = "parallel"
-    stops: Annotated[int, Field(ge=1, le=60)] = Field(description="n")
-    rollers_per_index: Literal[1, 2, 4] = Field(2, description="Gm (Eq 3-1)")
-    index_angle_deg: Annotated[float, Field(gt=0, lt=360)] = Field(description="theta_h")
-    center_distance_mm: CamLength = Field(description="c")
-    roller_pitch_radius_mm: CamLength = Field(description="l")
-    roller_radius_mm: CamLength
-    roller_width_mm: CamLength | None = None
-    motion: MotionSpec = Field(default_factory=lambda: MotionSpec(law="modified_sine"))
-    cam_rotation: Literal["cw", "ccw"] = "ccw"
+    stops: Annotated[int, Field(ge=1, le=60)] = Field(description="n, stops per output turn")
+    index_angle_deg: Annotated[float, Field(gt=0, lt=360)] = Field(
+        description="theta_h, cam angle of one index (deg); the indexer's input angle is indexer.input_angle_deg"
+    )
+    motion: MotionSpec = Field(default_factory=lambda: MotionSpec(law="modified_sine"),
+                               description="the motion law of the index (book 3.1)")
+    cam_rotation: Literal["cw", "ccw"] = Field("ccw", description="sense of the cam's rotation, seen as drawn")
+
+
+class ParallelCam(_CamCommon):
+    """The two conjugate plate cams of a parallel indexer (book 3.3.1 and chapter 8)."""
+
+    kind: Literal["parallel"] = Field("parallel", description="the indexer family: parallel (conjugate plate cams)")
+    rollers_per_index: Literal[1, 2, 4] = Field(2, description="Gm, rollers driven per index (Eq 3-1)")
+    center_distance_mm: CamLength = Field(description="c, cam to turret centre distance (mm)")
+    roller_pitch_radius_mm: CamLength = Field(description="l, radius of the roller centres on the turret (mm)")
+    roller_radius_mm: CamLength = Field(description="r, roller radius (mm)")
+    roller_width_mm: CamLength | None = Field(None, description="roller width (mm), the cam's contact length")
     chord_tolerance_mm: span(1e-5, 1.0, lo_open=False) | None = Field(
         0.001, description="largest chord sag of the sampled contour, 0.00001 mm to 1 mm"
     )
@@ -318,9 +329,47 @@ class Cam(Section):
 
     @model_validator(mode="after")
     def _geometry(self):
+        """The turret and the cam fit together (book 3.3.1): the rollers alternate between the two
+        plates, a half-turn cam indexes twice per turn, and neighbouring rollers do not overlap."""
         if self.roller_pitch_radius_mm >= self.center_distance_mm:
             raise ValueError("roller_pitch_radius_mm must be smaller than center_distance_mm")
+        if self.stops * self.rollers_per_index % 2:
+            raise ValueError(
+                "the rollers alternate between two planes, so stops x rollers_per_index must be even "
+                f"(got {self.stops} x {self.rollers_per_index})"
+            )
+        if self.rollers_per_index == 1 and self.index_angle_deg >= 180.0:
+            raise ValueError(
+                "a half-turn cam (rollers_per_index 1) indexes twice per turn, so index_angle_deg must be "
+                f"below 180 (got {self.index_angle_deg:g})"
+            )
+        if self.roller_radius_mm >= self.roller_pitch_radius_mm * math.sin(math.pi / (self.stops * self.rollers_per_index)):
+            raise ValueError("roller_radius_mm: neighbouring rollers of the turret overlap; use smaller rollers")
         return self
+
+
+class BarrelCam(_CamCommon):
+    """A barrel (cylindrical) cam indexer (book 3.3.2): its synthesis is not in camtool yet."""
+
+    kind: Literal["barrel"] = Field(description="the indexer family: barrel (a cylindrical cam)")
+
+
+class RollerGearCam(_CamCommon):
+    """A roller-gear (globoidal) cam indexer (book 3.3.3): its synthesis is not in camtool yet."""
+
+    kind: Literal["roller_gear"] = Field(description="the indexer family: roller_gear (a globoidal cam)")
+
+
+def _cam_kind(value) -> str:
+    kind = value.get("kind", "parallel") if isinstance(value, dict) else getattr(value, "kind", "parallel")
+    return kind if isinstance(kind, str) else "?"
+
+
+Cam = Annotated[
+    Union[Annotated[ParallelCam, Tag("parallel")], Annotated[BarrelCam, Tag("barrel")],
+          Annotated[RollerGearCam, Tag("roller_gear")]],
+    Discriminator(_cam_kind),
+]
 
 
 # machining ----------------------------------------------------------------------------------
@@ -398,8 +447,8 @@ class GuideArcs(Section):
     angle_deg: Annotated[float, Field(gt=0, lt=360)]
 
 
-class Cylinder(Section):
-    """A cylindrical (barrel) cam groove to mill on X + rotary table (book 11.1)."""
+class BarrelGroove(Section):
+    """The groove of a barrel (cylindrical) cam, milled on X and a rotary table (book 11.1)."""
 
     lift_mm: MachineLength
     lift_angle_deg: Annotated[float, Field(gt=0, lt=360)]
@@ -421,29 +470,37 @@ class Cylinder(Section):
     guide_arcs: GuideArcs | None = None
 
 
-class Machining(Section):
-    """NC programming (book chapter 11)."""
+class _MachiningCommon(Section):
+    """What every NC job has: the control, the cutter, the feeds and the program's number."""
 
-    dialect: Literal["fanuc", "bk211"] = "fanuc"
+    dialect: Literal["fanuc", "bk211"] = Field("fanuc", description="the control's program format")
+    cutter_diameter_mm: MachineLength = Field(description="diameter of the end mill (mm)")
+    feed_mm_min: Annotated[float, Field(gt=0, le=100_000)] = Field(200.0, description="cutting feed, at most 100000 mm/min")
+    spindle_rpm: Annotated[float, Field(gt=0, le=100_000)] = Field(1200.0, description="spindle speed, at most 100000 r/min")
+    program_number: Annotated[int, Field(ge=1, le=9999)] = Field(1, description="the O number of the program")
+    backlash_takeup_mm: Backlash | None = Field(None, description="backlash take-up per axis (11.1.7 items 1-2)")
+
+
+class PlateMachining(_MachiningCommon):
+    """A plate cam's contour milled with the cutter beside it (book 11.2)."""
+
+    union_tag: ClassVar[str] = "plate"
     tolerance_mm: span(1e-4, 10, lo_open=False) = Field(0.01, description="0.0001 mm to 10 mm")
-    fit: Literal["arc_spline", "biarc", "lines"] = "arc_spline"
-    cutter_diameter_mm: MachineLength
+    fit: Literal["arc_spline", "biarc", "lines"] = Field(
+        "arc_spline", description="arc_spline: the fewest G1 arcs; biarc; lines: chords (fit: lines needs compensation: none)"
+    )
     compensation: Literal["g41", "g42", "none"] = Field(
         "g41", description="g41: climb milling, g42: conventional (with M03), none: program the tool-centre path"
     )
     cut: Literal["outside", "inside", "groove"] = Field(
         "outside", description="outside: a disc cam; inside: a pocket wall; groove: the contour is a groove's centre line"
     )
-    groove_width_mm: MachineLength | None = Field(None, description="width of the groove, with cut: groove")
-    feed_mm_min: Annotated[float, Field(gt=0, le=100_000)] = Field(200.0, description="cutting feed, at most 100000 mm/min")
-    spindle_rpm: Annotated[float, Field(gt=0, le=100_000)] = Field(1200.0, description="spindle speed, at most 100000 r/min")
-    depth_mm: MachineLength | None = None
-    depth_passes_mm: list[MachineLength] | None = Field(None, max_length=100)
-    contour: Contour | None = None
-    cylinder: Cylinder | None = None
-    program_number: Annotated[int, Field(ge=1, le=9999)] = 1
-    backlash_takeup_mm: Backlash | None = None
-    cutter_radius_offset_mm: span(0, 10, lo_open=False) = 0.0
+    groove_width_mm: MachineLength | None = Field(None, description="width of the groove (mm), with cut: groove")
+    depth_mm: MachineLength | None = Field(None, description="depth of cut (mm); default 1 mm")
+    depth_passes_mm: list[MachineLength] | None = Field(
+        None, max_length=100, description="depth increments of the passes (mm), adding up to depth_mm"
+    )
+    contour: Contour = Field(description="the contour: source cam1 | cam2, points, or start + elements")
 
     @field_validator("depth_passes_mm")
     @classmethod
@@ -461,19 +518,50 @@ class Machining(Section):
 
     @model_validator(mode="after")
     def _cut_and_fit(self):
-        if (self.contour is not None) == (self.cylinder is not None) and self.contour is not None:
-            raise ValueError("give contour (a plate cam) or cylinder (a cylindrical cam's groove), not both")
-        problem = self.dialect_problem(self.dialect) if self.cylinder is None else None
+        problem = self.dialect_problem(self.dialect)
         if problem:
             raise ValueError(problem)
         if (self.cut == "groove") != (self.groove_width_mm is not None):
             raise ValueError("give groove_width_mm with cut: groove, and only then")
-        if self.fit == "lines" and self.compensation != "none" and self.cylinder is None:
+        if self.fit == "lines" and self.compensation != "none":
             raise ValueError(
                 f"fit: lines with compensation: {self.compensation} cannot hold the tolerance (the control's offset of "
                 "a chord polygon bulges at every vertex); use fit: arc_spline or biarc, or compensation: none"
             )
         return self
+
+
+class BarrelMachining(_MachiningCommon):
+    """A barrel cam's groove milled on X and a rotary table (book 11.1)."""
+
+    union_tag: ClassVar[str] = "barrel"
+    barrel: BarrelGroove = Field(description="the groove and the machine's steps (Table 11-1)")
+    cutter_radius_offset_mm: span(0, 10, lo_open=False) = Field(
+        0.0, description="delta of the micro compensation (11.1.7 item 4), mm"
+    )
+
+    @model_validator(mode="before")
+    @classmethod
+    def _not_both(cls, data):
+        if isinstance(data, dict) and "contour" in data:
+            raise ValueError("give contour (a plate cam) or barrel (a barrel cam's groove), not both")
+        return data
+
+    def dialect_problem(self, dialect: str) -> str | None:
+        """Both dialects write a groove program."""
+        return None
+
+
+def _machining_kind(value) -> str:
+    if isinstance(value, dict):
+        return "barrel" if "barrel" in value else "plate"
+    return getattr(value, "union_tag", "plate")
+
+
+Machining = Annotated[
+    Union[Annotated[PlateMachining, Tag("plate")], Annotated[BarrelMachining, Tag("barrel")]],
+    Discriminator(_machining_kind),
+]
 
 
 # life ---------------------------------------------------------------------------------------
@@ -644,7 +732,7 @@ class Spec(Section):
     timing: Timing | None = None
     load: Load | None = None
     life_h: span(0, 1e7) | None = Field(None, description="required life L in hours (Table 5-1)")
-    catalog: str | None = Field(None, description="built-in catalogue name, or a path to a catalogue YAML")
+    catalogue: str | None = Field(None, description="built-in catalogue name, or a path to a catalogue YAML")
     cam: Cam | None = None
     machining: Machining | None = None
     life: Life | None = None

@@ -257,7 +257,7 @@ def verify_barrel(text, job, dialect: str, units, tool_diameter_mm: float, integ
         "closure": sums,
         "nodes_reached": nodes_ok,
         "max_deviation_mm": _groove_deviation(cut, job, units),
-        "deviation_bound_mm": _deviation_bound(job.cylinder, units),
+        "deviation_bound_mm": _deviation_bound(job.barrel, units),
         "x_pulses_total": cam[-1]["x_pulses"] - cam[0]["x_pulses"],
         "table_pulses_total": cam[-1]["table_pulses"] - cam[0]["table_pulses"],
         "rs274": None,
@@ -279,7 +279,7 @@ def _deviation_bound(cyl, units) -> float:
     increments (X, and the table's developed at the cam diameter), for the rounding."""
     import math
 
-    from ..nc.cylinder import mm_per_deg
+    from ..nc.barrel_nodes import mm_per_deg
 
     return cyl.chord_tolerance_mm + 0.5 * math.hypot(units[0], mm_per_deg(cyl.cam_diameter_mm) * units[1])
 
@@ -290,9 +290,9 @@ def _groove_deviation(cut, job, units) -> float:
     import numpy as np
 
     from ..fitting.path import Line, sample_path
-    from ..nc.cylinder import groove_table, mm_per_deg
+    from ..nc.barrel_nodes import groove_table, mm_per_deg
 
-    cyl = job.cylinder
+    cyl = job.barrel
     per_deg = mm_per_deg(cyl.cam_diameter_mm)
     fine = groove_table(cyl.model_copy(update={"node_step": "angle", "step_deg": 0.01, "chord_tolerance_mm": 1e-6}),
                         job.law).rows

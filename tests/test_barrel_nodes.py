@@ -4,11 +4,11 @@ pulses, exact closure, chord steps and width gains."""
 import pytest
 
 from camtool.motion import get_law
-from camtool.nc.cylinder import arc_width_gain, cam_curve_nodes, chord_step_deg, width_gain
-from camtool.spec.model import Cylinder
+from camtool.nc.barrel_nodes import arc_width_gain, cam_curve_nodes, chord_step_deg, width_gain
+from camtool.spec.model import BarrelGroove
 from conftest import printed
 
-BOOK_CAM = Cylinder(lift_mm=55, lift_angle_deg=80, rollers=18, roller_pitch_radius_mm=158.366,
+BOOK_CAM = BarrelGroove(lift_mm=55, lift_angle_deg=80, rollers=18, roller_pitch_radius_mm=158.366,
                     cam_diameter_mm=150, groove_width_mm=22, groove_depth_mm=16, step_deg=1, linear_unit_mm=0.01,
                     rotary_pulses_per_deg=80)
 LAW = get_law("simple_harmonic")

@@ -1,14 +1,14 @@
-# Book 11.1: the cylindrical (barrel) cam milled on an XK5040 vertical mill with an NC rotary
+# Book 11.1: the barrel (cylindrical) cam milled on an XK5040 vertical mill with an NC rotary
 # table, programmed for the BK211 control (Table 11-1 nodes, Table 11-2 program).
-#   camtool gcode specs/book-11.1-cylindrical-cam.yaml -o groove.bk --table nodes.csv
-name: book 11.1 cylindrical cam
+#   camtool gcode specs/book-11.1-barrel-cam.yaml -o groove.bk --table nodes.csv
+name: book 11.1 barrel cam
 machining:
   dialect: bk211
   cutter_diameter_mm: 22          # the finishing cutter, R_f = 11 mm
   cutter_radius_offset_mm: 0.02   # delta of the micro compensation (11.1.7 item 4)
   feed_mm_min: 60
   backlash_takeup_mm: {x: 5.37, rotary_deg: 2.0}
-  cylinder:
+  barrel:
     lift_mm: 55                   # h0
     lift_angle_deg: 80            # phi0
     motion: {law: simple_harmonic}  # the book's "cosine acceleration" law

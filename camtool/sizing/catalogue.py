@@ -36,7 +36,7 @@ class RatingTable(Section):
         return self
 
 
-class CatalogSize(Section):
+class CatalogueSize(Section):
     size: str
     center_distance_mm: Positive
     rated_torque_Nm: Positive | None = Field(None, description="M_u at the reference rate")
@@ -57,7 +57,7 @@ class Configuration(Section):
     kind: Literal["parallel", "barrel", "roller_gear", "oscillator"]
     stops: list[int] | None = None
     strokes_deg: list[Positive] | None = None
-    index_angles_deg: list[Positive]
+    input_angles_deg: list[Positive]
     motion: MotionSpec
     inertia: str = Field(description="key of output_inertia_kgm2 for this configuration")
     Cv: Positive | None = Field(None, description="override the law's velocity coefficient")
@@ -96,13 +96,13 @@ def fill(template: str, **values) -> str:
     return re.sub(r"\{(\w+)\}", lambda m: str(values.get(m.group(1), m.group(0))), template)
 
 
-class Catalog(Section):
+class Catalogue(Section):
     series: str
     title: str = ""
     estimated: bool = False
     rating: Rating = Field(default_factory=Rating)
     designation: Designation = Field(default_factory=Designation)
-    sizes: list[CatalogSize] = Field(min_length=1)
+    sizes: list[CatalogueSize] = Field(min_length=1)
     configurations: list[Configuration] = Field(min_length=1)
 
     @model_validator(mode="after")
@@ -115,13 +115,13 @@ class Catalog(Section):
 
     # look-ups ---------------------------------------------------------------------------------
 
-    def find_size(self, name: str) -> CatalogSize | None:
+    def find_size(self, name: str) -> CatalogueSize | None:
         for s in self.sizes:
             if s.size.lower() == str(name).lower():
                 return s
         return None
 
-    def size(self, name: str) -> CatalogSize:
+    def size(self, name: str) -> CatalogueSize:
         """The size `name` of `indexer.size`, or BadInput listing the sizes."""
         found = self.find_size(name)
         if found is not None:
@@ -141,7 +141,7 @@ class Catalog(Section):
             angle, angle_field = indexer.rise_angle_deg, "rise_angle_deg"
         else:
             key, value, field, offered = "stops", indexer.stops, "stops", "stops"
-            angle, angle_field = indexer.index_angle_deg, "index_angle_deg"
+            angle, angle_field = indexer.input_angle_deg, "input_angle_deg"
         matching = [c for c in mine if any(abs(v - value) < 1e-9 for v in (getattr(c, key) or []))]
         if not matching:
             have = sorted({v for c in mine for v in (getattr(c, key) or [])})
@@ -150,15 +150,15 @@ class Catalog(Section):
                 f"({offered}: {', '.join(f'{v:g}' for v in have)})"
             )
         for c in matching:
-            if any(abs(a - angle) < 1e-9 for a in c.index_angles_deg):
+            if any(abs(a - angle) < 1e-9 for a in c.input_angles_deg):
                 return c
-        have = sorted({a for c in matching for a in c.index_angles_deg})
+        have = sorted({a for c in matching for a in c.input_angles_deg})
         raise BadInput(
             f"indexer.{angle_field}: {angle:g} not offered for {field} {value:g} by catalogue {self.series} "
             f"(offers {', '.join(f'{a:g}' for a in have)})"
         )
 
-    def rated_torque(self, size: CatalogSize, rate_per_min: float) -> float:
+    def rated_torque(self, size: CatalogueSize, rate_per_min: float) -> float:
         """Rated output torque M_u [N*m] of `size` at `rate_per_min` (book 3.5, 5.9).
 
         With a single rating at the reference rate n0: M_u(n) = M_u(n0) (n0/n)^0.3, never above
@@ -176,19 +176,17 @@ class Catalog(Section):
         torque = size.rated_torque_Nm * (r.reference_rate_per_min / rate_per_min) ** r.rate_exponent
         return float(min(torque, size.static_torque_Nm))
 
-    def designation_of(self, size: CatalogSize, indexer) -> str:
+    def designation_of(self, size: CatalogueSize, indexer) -> str:
         if indexer.kind == "oscillator":
             return fill(self.designation.oscillator, series=self.series, size=size.size,
                         stroke=f"{indexer.stroke_deg:g}", angle=f"{indexer.rise_angle_deg:g}")
         return fill(self.designation.indexer, series=self.series, size=size.size, stops=indexer.stops,
-                    angle=f"{indexer.index_angle_deg:g}")
+                    angle=f"{indexer.input_angle_deg:g}")
 
 
-def load_catalog(name_or_path: str | None, base: Path | None = None) -> Catalog:
+def load_catalogue(name_or_path: str | None, base: Path | None = None) -> Catalogue:
     """The built-in catalogue `name_or_path`, or a catalogue YAML file (relative to `base`)."""
-    from ..spec.load import parse_yaml, problems_from
-
-    from ..spec.load import read_text_file
+    from ..spec.load import CATALOGUE_RENAMES, parse_yaml, problems_from, read_text_file, renamed_keys
 
     name = name_or_path or "cf3"
     if name.lower() in BUILTIN:
@@ -197,7 +195,7 @@ def load_catalog(name_or_path: str | None, base: Path | None = None) -> Catalog:
     else:
         shown = name if len(name) <= 60 else name[:59] + "…"
         if not name.lower().endswith((".yaml", ".yml")):
-            raise BadInput(f"catalog: {shown!r} is neither a built-in catalogue ({', '.join(BUILTIN)}) nor a "
+            raise BadInput(f"catalogue: {shown!r} is neither a built-in catalogue ({', '.join(BUILTIN)}) nor a "
                            "catalogue file (.yaml); give cf3 or the path of a catalogue YAML, relative to the spec")
         path = Path(name)
         if not path.is_absolute() and base is not None:
@@ -207,11 +205,14 @@ def load_catalog(name_or_path: str | None, base: Path | None = None) -> Catalog:
         except OSError:
             exists = False
         if not exists:
-            raise BadInput(f"catalog: {shown!r}: no such catalogue file (paths are relative to the spec)")
+            raise BadInput(f"catalogue: {shown!r}: no such catalogue file (paths are relative to the spec)")
         text, source = read_text_file(path, "catalogue"), str(path)
     data, node = parse_yaml(text, source)
+    old = renamed_keys(data, node, CATALOGUE_RENAMES)
+    if old:
+        raise BadInput(f"catalogue: {old[0].render(source)}")
     try:
-        return Catalog.model_validate(data)
+        return Catalogue.model_validate(data)
     except ValidationError as exc:
-        first = problems_from(exc, node, root=Catalog)[0]
-        raise BadInput(f"catalog: {first.render(source)}") from None
+        first = problems_from(exc, node, root=Catalogue)[0]
+        raise BadInput(f"catalogue: {first.render(source)}") from None

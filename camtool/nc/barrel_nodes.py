@@ -1,4 +1,4 @@
-"""Node table of a cylindrical (barrel) cam groove milled on X plus a rotary table (book 11.1.6).
+"""Node table of a barrel (cylindrical) cam groove milled on X plus a rotary table (book 11.1.6).
 
 The cutter follows one roller of the turret: along the cam axis (machine X) by the lift S(phi),
 while the rotary table turns the cam. Because the roller moves on an arc of radius R0 and not on a
@@ -116,7 +116,7 @@ def cam_curve_nodes(cyl, law, x_start_mm: float = 0.0, table_start_deg: float = 
                     prefix: str = "D") -> NodeTable:
     """Nodes of the corrected cam curve (Table 11-1, D1 ... F), at `cam_angles_deg`.
 
-    cyl: the spec's machining.cylinder (lift_mm, lift_angle_deg, rollers, roller_pitch_radius_mm,
+    cyl: the spec's machining.barrel (lift_mm, lift_angle_deg, rollers, roller_pitch_radius_mm,
     cam_diameter_mm, step_deg, linear_unit_mm, rotary_pulses_per_deg); law: the MotionLaw.
     direction -1 runs, as the book does, towards negative X and table angle.
     """
