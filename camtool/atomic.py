@@ -47,6 +47,13 @@ class Target:
     def label(self) -> str:
         return f"{self.option} {self.given}"
 
+    @property
+    def file(self) -> Path:
+        """The regular file this target writes (not standard output)."""
+        if self.path is None:
+            raise ValueError(f"{self.label} is standard output, not a file")
+        return self.path
+
 
 def resolve_target(option: str, given: str, force: bool) -> Target:
     """Check one output path before any work is done (exit 2 with the fix if it cannot be written)."""
@@ -159,10 +166,10 @@ def commit(files: list[tuple[Target, bytes]], force: bool) -> None:
     done: list[tuple[Path, Path | None]] = []  # (target, backup of what it replaced, or None: created)
     umask = _umask()
     try:
-        for folder in {t.path.parent for t, _ in files}:
+        for folder in {t.file.parent for t, _ in files}:
             remove_stale_temps(folder)
         for t, d in files:
-            tmp = _temp_name(t.path)
+            tmp = _temp_name(t.file)
             temps.append((t, tmp))
             try:
                 fd = os.open(tmp, os.O_WRONLY | os.O_CREAT | os.O_EXCL, 0o666 & ~umask)
@@ -171,17 +178,17 @@ def commit(files: list[tuple[Target, bytes]], force: bool) -> None:
             except OSError as exc:
                 raise BadInput(f"{t.label}: cannot write ({exc.strerror}); choose another file or folder") from None
         for t, tmp in temps:
-            if force and os.path.lexists(t.path):
-                st = os.lstat(t.path)
+            if force and os.path.lexists(t.file):
+                st = os.lstat(t.file)
                 if not stat.S_ISREG(st.st_mode):
                     raise BadInput(f"{t.label}: is no longer a regular file; nothing was written")
-                backup = _temp_name(t.path)
-                os.link(t.path, backup)
-                done.append((t.path, backup))  # from here on, undoing puts the old file back
-                os.replace(tmp, t.path)
+                backup = _temp_name(t.file)
+                os.link(t.file, backup)
+                done.append((t.file, backup))  # from here on, undoing puts the old file back
+                os.replace(tmp, t.file)
             else:
                 try:
-                    os.link(tmp, t.path)  # fails if anything is at the path now
+                    os.link(tmp, t.file)  # fails if anything is at the path now
                 except FileExistsError:
                     raise BadInput(f"{t.label}: file exists (written meanwhile by another run?); "
                                    "pass --force to overwrite it") from None
@@ -190,16 +197,16 @@ def commit(files: list[tuple[Target, bytes]], force: bool) -> None:
                         raise
                     _exclusive_copy(tmp, t)  # a filesystem without hard links
                 os.unlink(tmp)
-                done.append((t.path, None))
+                done.append((t.file, None))
     except BaseException:
-        for path, backup in reversed(done):
+        for target, saved in reversed(done):
             try:
-                if backup is None:
-                    os.unlink(path)
-                elif os.path.samefile(path, backup):  # the replace never happened
-                    os.unlink(backup)
+                if saved is None:
+                    os.unlink(target)
+                elif os.path.samefile(target, saved):  # the replace never happened
+                    os.unlink(saved)
                 else:
-                    os.replace(backup, path)
+                    os.replace(saved, target)
             except OSError:
                 pass
         for _, tmp in temps:
@@ -208,10 +215,10 @@ def commit(files: list[tuple[Target, bytes]], force: bool) -> None:
             except OSError:
                 pass
         raise
-    for _, backup in done:
-        if backup is not None:
+    for _, saved in done:
+        if saved is not None:
             try:
-                os.unlink(backup)
+                os.unlink(saved)
             except OSError:
                 pass
 
@@ -219,7 +226,7 @@ def commit(files: list[tuple[Target, bytes]], force: bool) -> None:
 def _exclusive_copy(tmp: Path, t: Target) -> None:
     """Create the target exclusively and copy the temporary file into it."""
     try:
-        fd = os.open(t.path, os.O_WRONLY | os.O_CREAT | os.O_EXCL, 0o666 & ~_umask())
+        fd = os.open(t.file, os.O_WRONLY | os.O_CREAT | os.O_EXCL, 0o666 & ~_umask())
     except FileExistsError:
         raise BadInput(f"{t.label}: file exists; pass --force to overwrite it") from None
     with os.fdopen(fd, "wb") as fh, open(tmp, "rb") as src:

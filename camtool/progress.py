@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import os
 import time
+from typing import Any
 from contextlib import contextmanager
 
 #: A task shows its bar only after running this long [s].
@@ -32,8 +33,8 @@ class _Task:
         self.description, self.total = description, total
         self.start = time.monotonic()
         self.done = 0.0
-        self.bar = None
-        self.id = None
+        self.bar: Any = None  # a rich Progress, once shown
+        self.id: Any = None
 
     def advance(self, amount: float = 1.0, description: str | None = None) -> None:
         self.done += amount

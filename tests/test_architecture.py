@@ -3,6 +3,7 @@ pyproject.toml: a lower layer never imports a higher one."""
 
 import shutil
 import subprocess
+import sys
 
 import pytest
 
@@ -42,3 +43,12 @@ def test_docs_and_code_cite_nothing_outside_the_repository():
     found = [f"{f.relative_to(ROOT)}: {word}" for f in files if f.name != "test_architecture.py"
              for word in outside if word in f.read_text(encoding="utf-8")]
     assert found == []
+
+
+@pytest.mark.slow
+def test_types_check():
+    """mypy passes on the package with the configuration in pyproject.toml."""
+    pytest.importorskip("mypy", reason="mypy is not installed (it is in the test extra: pip install -e '.[test]')")
+    r = subprocess.run([sys.executable, "-m", "mypy", "--no-incremental"], cwd=ROOT, capture_output=True, text=True,
+                       timeout=600)
+    assert r.returncode == 0, r.stdout[-4000:] + r.stderr[-2000:]

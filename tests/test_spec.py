@@ -228,3 +228,18 @@ def test_cam_and_machining_branch_by_kind():
         data = load_spec(SPECS / "book-11.1-barrel-cam.yaml").model_dump(exclude_none=True)
         data["machining"]["fit"] = "biarc"
         validate(data)
+
+
+def test_every_field_is_documented_with_its_unit():
+    """`camtool schema` documents every field of every section: a description, and the unit the
+    field's name carries."""
+    from camtool.spec.model import Spec, unit_of
+
+    schema = Spec.model_json_schema()
+    sections = [schema, *schema["$defs"].values()]
+    undocumented = [(s.get("title"), n) for s in sections for n, p in s.get("properties", {}).items()
+                    if not p.get("description")]
+    assert undocumented == []
+    no_unit = [(s.get("title"), n) for s in sections for n, p in s.get("properties", {}).items()
+               if unit_of(n) and unit_of(n).strip() not in p["description"]]
+    assert no_unit == []

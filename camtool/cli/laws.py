@@ -9,10 +9,10 @@ from .options import console, emit_json, fmt, force_option, json_option
 _UNBOUNDED_KEYS = ("Cv", "Am_pos", "Am_neg", "AVmax", "AVmin", "Jm_pos", "Jm_neg")
 
 
-def _parse_params(items: tuple[str, ...]) -> dict[str, float]:
+def _parse_params(items: tuple[str, ...]) -> dict[str, float | str]:
     from ..errors import BadInput
 
-    params = {}
+    params: dict[str, float | str] = {}
     for item in items:
         key, sep, value = item.partition("=")
         if not sep:

@@ -28,6 +28,7 @@ class Dialect:
     """Formats a Program. Subclasses implement `render`."""
 
     name = "base"
+    unit: float = 1e-4  # the finest step [mm] its words state
 
     def render(self, program: Program) -> str:  # pragma: no cover - interface
         raise NotImplementedError

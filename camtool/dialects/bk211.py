@@ -21,7 +21,7 @@ The listing moves only in straight increments, so this writer refuses arcs: use 
 from __future__ import annotations
 
 from ..errors import CheckFailed
-from ..nc.blocks import ArcMove, Comment, CompOff, CompOn, Coolant, Program, Rapid, Spindle, StretchedFeed
+from ..nc.blocks import ArcMove, Comment, CompOff, CompOn, Coolant, Feed, Program, Rapid, Spindle, StretchedFeed
 from .base import Dialect, register
 
 MAX_BLOCKS = 999
@@ -60,6 +60,7 @@ class BK211(Dialect):
                 continue
             if isinstance(b, (Spindle, Coolant, Comment)):
                 continue  # the listing carries no spindle, coolant or comment words
+            assert isinstance(b, (Rapid, Feed)), b  # the listing has no subprogram calls
             stretched = isinstance(b, StretchedFeed)
             if stretched:
                 pending = ["G39", "G41"]
@@ -71,7 +72,7 @@ class BK211(Dialect):
             ]
             d = [t - p for t, p in zip(target, pos)]
             words_d = list(d)
-            if stretched and d[0]:  # the word is the move less the real cutter radius
+            if isinstance(b, StretchedFeed) and d[0]:  # the word is the move less the real cutter radius
                 short = round(b.short_by / ux)
                 words_d[0] = d[0] - short if d[0] > 0 else d[0] + short
             if not any(d):

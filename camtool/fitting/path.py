@@ -8,10 +8,14 @@ from dataclasses import dataclass
 import numpy as np
 
 
+#: A point of the plane as the elements hold it: (x, y).
+Point = tuple[float, ...]
+
+
 @dataclass(frozen=True)
 class Line:
-    start: tuple[float, float]
-    end: tuple[float, float]
+    start: Point
+    end: Point
 
     @property
     def length(self) -> float:
@@ -34,9 +38,9 @@ class Line:
 class Arc:
     """A circular arc from `start` to `end` about `center`, counter-clockwise if `ccw`."""
 
-    start: tuple[float, float]
-    end: tuple[float, float]
-    center: tuple[float, float]
+    start: Point
+    end: Point
+    center: Point
     ccw: bool
 
     @property
@@ -133,7 +137,7 @@ def offset_path(elements, radius: float, side: str):
     lines and arcs, as a control makes it: a convex corner between elements gets an arc about
     the corner point; at a concave one (the path turns towards the cutter) both offsets are
     trimmed to where they cross."""
-    out = []
+    out: list[Line | Arc] = []
     sign = 1.0 if side == "left" else -1.0
 
     def shifted(e):

@@ -52,7 +52,7 @@ def weld_joints(points, tol: float) -> np.ndarray:
 def weld_arcs(points, tol: float):
     """The welded path: arcs (chords where the points are collinear) from point to point."""
     P = np.asarray(points, float)
-    out = []
+    out: list[Line | Arc] = []
     joints = weld_joints(P, tol)
     for i, j in zip(joints[:-1], joints[1:]):
         centre = _circle(P[i], P[(i + j) // 2], P[j]) if j > i + 1 else None

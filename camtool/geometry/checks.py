@@ -17,7 +17,7 @@ from ..errors import checked
 from ..search import last_true
 from ..motion.characteristics import time_at_displacement
 from .contact import contacts, dwell_pressure_angle, governing_pressure_angle
-from .parallel import ParallelGeometry, Plate, path_points, synthesise
+from .parallel import ParallelGeometry, Plate, RollerPath, path_points, synthesise
 
 #: Table 3-3: recommended l/c by stops n, for the cycloid and the modified sine; one-turn type
 #: (Gm = 2, theta_h,min = 150 deg) and half-turn type (Gm = 1, theta_h,min = 75 deg).
@@ -157,13 +157,15 @@ def _pitch_curvature(g: ParallelGeometry, plates: tuple[Plate, Plate]) -> tuple[
     """
     kmax, at = 0.0, {}
     for plate in plates:
-        spans = []
+        spans: list[list] = []
         for piece in plate.pieces:
             if spans and spans[-1][0] is piece.path:
                 spans[-1][2] = piece.t1
             else:
                 spans.append([piece.path, piece.t0, piece.t1])
-        for path, t0, t1 in spans:
+        for span in spans:
+            path: RollerPath = span[0]
+            t0, t1 = span[1], span[2]
             t = np.linspace(t0, t1, 801 if path.kind == "dwell" else 4001)
             X, dX, d2X = path_points(g, path, t)
             kappa = (dX[:, 0] * d2X[:, 1] - dX[:, 1] * d2X[:, 0]) / np.linalg.norm(dX, axis=1) ** 3

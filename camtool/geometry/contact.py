@@ -52,7 +52,7 @@ def _piece_contacts(g: ParallelGeometry, piece: Piece, n: int):
 
 
 def contacts(g: ParallelGeometry, plates: tuple[Plate, Plate], samples_per_piece: int = 2001) -> Contacts:
-    cols = {k: [] for k in ("plate", "roller", "kind", "T", "phi", "sign", "alpha")}
+    cols: dict[str, list] = {k: [] for k in ("plate", "roller", "kind", "T", "phi", "sign", "alpha")}
     for plate in plates:
         for piece in plate.pieces:
             if piece.path.index != 0:

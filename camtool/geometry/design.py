@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass, field
+from typing import TYPE_CHECKING
 
 import numpy as np
 
@@ -11,6 +12,9 @@ from .. import progress
 from ..errors import BadInput
 from . import checks
 from .parallel import ParallelGeometry, contour_points, path_points, roller_centre, synthesise
+
+if TYPE_CHECKING:  # the simulation is a higher layer; only its report's type is named here
+    from ..verify.conjugacy import ConjugacyReport
 
 
 @dataclass
@@ -20,7 +24,7 @@ class ParallelDesign:
     contours: dict  # plate -> (N, 2) points [m], internal frame
     pitch: dict  # plate -> list of (M, 2) roller-centre polylines [m]
     report: checks.Report
-    conjugacy: object | None
+    conjugacy: ConjugacyReport | None  # set by the simulation (verify.conjugacy), after the design
     plates: tuple = ()  # the synthesised plates (parallel.Plate), for callers that need the pieces
     warnings: list[str] = field(default_factory=list)
 

@@ -27,6 +27,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from ..errors import BadInput
+from ..motion.laws import MotionLaw
 from .plane import is_ccw, three_point_curvature
 
 J = np.array([[0.0, -1.0], [1.0, 0.0]])  # rotation by +90 deg
@@ -61,7 +62,7 @@ class ParallelGeometry:
     center_distance_m: float  # c
     pitch_radius_m: float  # l
     roller_radius_m: float  # r
-    law: object  # MotionLaw
+    law: MotionLaw
 
     @property
     def output_angle_rad(self) -> float:
@@ -78,7 +79,7 @@ class ParallelGeometry:
 
 
 @dataclass
-class Path:
+class RollerPath:
     """One roller's centre path in the cam frame over a parameter interval.
 
     kind "index": parameter T in [0, 1] of index k; kind "dwell": parameter is the cam angle.
@@ -93,7 +94,7 @@ class Path:
     t1: float
 
 
-def path_points(g: ParallelGeometry, p: Path, t):
+def path_points(g: ParallelGeometry, p: RollerPath, t):
     """Roller centre X, dX/dt, d2X/dt2 in the cam frame at parameters t (vectorised)."""
     t = np.asanyarray(t, dtype=float)
     c, l = g.center_distance_m, g.pitch_radius_m
@@ -123,7 +124,7 @@ def path_points(g: ParallelGeometry, p: Path, t):
     return X, dX, d2X
 
 
-def offset_points(g: ParallelGeometry, p: Path, t):
+def offset_points(g: ParallelGeometry, p: RollerPath, t):
     """Contact point on the cam (the roller centre moved by r along the left normal),
     the unit normal pointing from the cam into the roller, and the path's signed curvature
     (positive when it turns towards the cam body)."""
@@ -131,7 +132,7 @@ def offset_points(g: ParallelGeometry, p: Path, t):
     return P, normal, kappa
 
 
-def _offset(g: ParallelGeometry, p: Path, t):
+def _offset(g: ParallelGeometry, p: RollerPath, t):
     """`offset_points` and dP/dt = dX/dt (1 - r kappa), the contact curve's own derivative."""
     X, dX, d2X = path_points(g, p, t)
     speed = np.linalg.norm(dX, axis=-1)
@@ -141,7 +142,7 @@ def _offset(g: ParallelGeometry, p: Path, t):
     return X + r * left, -left, kappa, dX * (1.0 - r * kappa)[..., None]
 
 
-def paths(g: ParallelGeometry) -> list[Path]:
+def paths(g: ParallelGeometry) -> list[RollerPath]:
     """Every roller path of one cam turn: index paths and dwell arcs, with their plate."""
     tau0 = start_angles(g.stops, g.rollers_per_index)
     Gm = g.rollers_per_index
@@ -154,9 +155,9 @@ def paths(g: ParallelGeometry) -> list[Path]:
                 break
             m = i + 1 + k * Gm  # global roller number
             plate = 1 if m % 2 == 1 else 2
-            out.append(Path(plate, m, "index", k, float(t0), 0.0, 1.0))
+            out.append(RollerPath(plate, m, "index", k, float(t0), 0.0, 1.0))
             out.append(
-                Path(plate, m, "dwell", k, float(t0 + g.output_angle_rad),
+                RollerPath(plate, m, "dwell", k, float(t0 + g.output_angle_rad),
                      base + g.index_angle_rad, base + g.cycle_angle_rad)
             )
     return out
@@ -169,7 +170,7 @@ def paths(g: ParallelGeometry) -> list[Path]:
 class Piece:
     """A trimmed part of one path that belongs to a plate's working contour."""
 
-    path: Path
+    path: RollerPath
     t0: float
     t1: float
 
@@ -206,7 +207,7 @@ _MEET_M = 1e-14  # Newton's method stops when two offsets are this close
 _JOINT_M = 1e-9  # two paths whose ends are this close continue each other (a dwell into an index)
 
 
-def _offset_and_tangent(g: ParallelGeometry, p: Path, t):
+def _offset_and_tangent(g: ParallelGeometry, p: RollerPath, t):
     """Contact point P and dP/dt of the offset of a path."""
     P, _, _, dP = _offset(g, p, t)
     return P, dP
@@ -361,7 +362,7 @@ def envelope(g: ParallelGeometry, plate: int) -> Plate:
     # drop the empty pieces that two nearly coincident crossings leave, and join what they split
     tiny = 1e-9 * path_step
     pieces = [pc for pc in pieces if pc[2] - pc[1] > tiny[pc[0]]]
-    merged = []
+    merged: list[list] = []
     for pc in pieces:
         if merged and merged[-1][0] == pc[0] and abs(merged[-1][2] - pc[1]) <= tiny[pc[0]]:
             merged[-1][2] = pc[2]
@@ -370,12 +371,12 @@ def envelope(g: ParallelGeometry, plate: int) -> Plate:
     if len(merged) > 1 and merged[0][0] == merged[-1][0] and abs(merged[-1][2] - merged[0][1]) <= tiny[merged[0][0]]:
         merged[0][1] = merged.pop()[1]
     for m, (i, t0, t1) in enumerate(merged):
-        nxt = merged[(m + 1) % len(merged)]
-        if nxt[0] == i and len(merged) > 1:
+        following = merged[(m + 1) % len(merged)]
+        if following[0] == i and len(merged) > 1:
             result.self_crossings.append((plate_paths[i].roller, t1))
         result.pieces.append(Piece(plate_paths[i], t0, t1))
         end, _ = _offset_and_tangent(g, plate_paths[i], np.array([t1]))
-        start, _ = _offset_and_tangent(g, plate_paths[nxt[0]], np.array([nxt[1]]))
+        start, _ = _offset_and_tangent(g, plate_paths[following[0]], np.array([following[1]]))
         result.largest_step_m = max(result.largest_step_m, float(np.linalg.norm(end[0] - start[0])))
     return result
 
@@ -429,11 +430,12 @@ def contour_points(g: ParallelGeometry, plate: Plate, chord_tolerance_m: float |
     spread evenly by arc length."""
     pts, which = [], []
     pieces = [p for p in plate.pieces if p.t1 - p.t0 > 1e-15]
-    lengths = [_piece_length(g, p) for p in pieces] if count else None
+    lengths = [_piece_length(g, p) for p in pieces] if count else []
     for i, piece in enumerate(pieces):
         if count:
             t = _even_params(g, piece, max(3, int(round(count * lengths[i] / sum(lengths)))) + 1)
         else:
+            assert chord_tolerance_m is not None  # a chord tolerance or a count
             t = sample_piece(g, piece, chord_tolerance_m)
         P, _, _ = offset_points(g, piece.path, t[:-1])
         pts.append(P)

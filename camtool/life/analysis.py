@@ -66,6 +66,7 @@ class LifeAnalysis:
         lim = next(c for c in self.components if c.name == self.limiting_component)
         head = (f"life_h: the system life (Eq 4-6) is {self.system_life_h:,.0f} h, below the required "
                 f"{self.required_life_h:,.0f} h; it is limited by {lim.name} ({lim.adjusted_life_h:,.0f} h)")
+        assert self.required_life_h is not None  # only called when the system falls short of it
         need = required_rating_N(lim, [c.adjusted_life_h for c in self.components if c is not lim],
                                  self.required_life_h)
         if need is None:
@@ -209,6 +210,7 @@ def life_analysis(spec, base_dir: Path | None = None, pressure_history=None) -> 
         if c.equivalent_load_N is not None:
             P, source = c.equivalent_load_N, "given"
         else:
+            assert history is not None  # made above whenever a load is omitted
             P, source = equivalent_load(history, p), "load history (Eq 4-12)"
             P1 = history.peak_index_load_N
             b413, b415 = book_two_level(P1, history.index_fraction, p)

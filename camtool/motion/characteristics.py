@@ -89,7 +89,7 @@ def characteristics(law: MotionLaw) -> Characteristics:
     """Compute Cv, Am+/-, max/min(v*a), Jm+/- and the Table 3-2 values of `law`."""
 
     curve = law.curve
-    ext = {"v": [], "a+": [], "a-": [], "va+": [], "va-": [], "j+": [], "j-": []}
+    ext: dict[str, list[float]] = {"v": [], "a+": [], "a-": [], "va+": [], "va-": [], "j+": [], "j-": []}
     funcs = {
         "v": (lambda t: curve(t).v, 1.0),
         "a+": (lambda t: curve(t).a, 1.0),

@@ -16,19 +16,20 @@ All evaluation is vectorised over arrays of T.
 from __future__ import annotations
 
 from dataclasses import dataclass, field
-from typing import NamedTuple
+from typing import Any, NamedTuple
 
 import numpy as np
 from numpy.polynomial import Polynomial
 
 
 class Kinematics(NamedTuple):
-    """Dimensionless displacement S, velocity v = dS/dT, acceleration a and jerk j."""
+    """Dimensionless displacement S, velocity v = dS/dT, acceleration a and jerk j: arrays over
+    T, or floats at one end of a segment."""
 
-    S: np.ndarray
-    v: np.ndarray
-    a: np.ndarray
-    j: np.ndarray
+    S: Any
+    v: Any
+    a: Any
+    j: Any
 
 
 @dataclass(frozen=True)

@@ -23,7 +23,9 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
-from .blocks import Comment, CompOff, Coolant, Feed, Program, Rapid, Spindle, StretchedFeed
+from ..motion.laws import MotionLaw
+from ..spec.model import BarrelGroove
+from .blocks import Block, Comment, CompOff, Coolant, Feed, Program, Rapid, Spindle, StretchedFeed
 from ..errors import BadInput, CheckFailed, checked
 from .barrel_nodes import NodeTable, groove_table
 
@@ -32,8 +34,8 @@ from .barrel_nodes import NodeTable, groove_table
 class BarrelJob:
     program: Program
     table: NodeTable
-    barrel: object  # the spec's machining.barrel (BarrelGroove)
-    law: object  # its MotionLaw
+    barrel: BarrelGroove  # the spec's machining.barrel
+    law: MotionLaw  # its law
     passes: list[dict]
     gain_min_mm: float
     gain_max_mm: float
@@ -70,7 +72,7 @@ def build_barrel_job(name: str, m, law) -> BarrelJob:
     depth = cyl.groove_depth_mm
     Q = a1["x_mm"] + cyl.approach_mm
     P = Q + tx
-    blocks = [Comment(f"{name}: barrel cam groove, {len(rows)} nodes")]
+    blocks: list[Block] = [Comment(f"{name}: barrel cam groove, {len(rows)} nodes")]
     if delta > 0:
         blocks.append(Comment(f"run twice: offset {R_f + delta:.3f} for flank M, {R_f - delta:.3f} for flank N"))
     blocks += [Spindle(m.spindle_rpm), Coolant(True)]

@@ -275,16 +275,16 @@ def groove_table(cyl, law) -> NodeTable:
                                             "x_mm", "table_deg")}, "section": "cam", "gain": float(gain)})
     table_g1 = rows[-1]["table_deg"] - cyl.dwell_deg
     exit_nodes = list(reversed(entry))  # C, B_n ... B1, A_m ... A1 become G1 ..., H1 ..., I
-    g = h = 0
+    n_g = n_h = 0
     for k, e in enumerate(exit_nodes):
         if k == len(exit_nodes) - 1 and len(exit_nodes) > 1:
             name = "I"
         elif e.name == "C" or (e.name.startswith("B") and e.name != "B1"):
-            g += 1
-            name = f"G{g}"
+            n_g += 1
+            name = f"G{n_g}"
         else:
-            h += 1
-            name = f"H{h}"
+            n_h += 1
+            name = f"H{n_h}"
         add(name, "exit", x1 - e.dx, table_g1 - e.dy / per_deg, abs(math.cos(math.radians(e.theta_deg))))
     for i, r in enumerate(rows):
         turn = 360.0 * math.ceil(round(r["table_deg"] / 360.0, 6))

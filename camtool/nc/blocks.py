@@ -7,6 +7,7 @@ them.
 from __future__ import annotations
 
 from dataclasses import dataclass, field
+from typing import Union
 
 
 @dataclass(frozen=True)
@@ -82,10 +83,14 @@ class CallSub:
     number: int
 
 
+#: Any block of a program.
+Block = Union[Rapid, Feed, StretchedFeed, ArcMove, CompOn, CompOff, Spindle, Coolant, Comment, CallSub]
+
+
 @dataclass
 class Program:
     number: int
     title: str
     work_offset: str = "G54"
-    blocks: list = field(default_factory=list)
-    subprograms: list = field(default_factory=list)  # Programs that CallSub blocks run
+    blocks: list[Block] = field(default_factory=list)
+    subprograms: list[Program] = field(default_factory=list)  # Programs that CallSub blocks run

@@ -71,7 +71,8 @@ class Contour:
 
 def contour_from_elements(start, elements) -> Contour:
     """A contour of lines and arcs from the spec (start point, then `to` / `center` + `dir`)."""
-    exact, p = [], tuple(map(float, start))
+    exact: list[Line | Arc] = []
+    p = tuple(map(float, start))
     for e in elements:
         q = tuple(map(float, e.to))
         if hasattr(e, "center"):
@@ -210,7 +211,7 @@ def _without_loops(pts: np.ndarray) -> np.ndarray:
 def offset_exact(exact, distance: float):
     """A ccw contour of lines and arcs offset by `distance` to its right (outwards; negative:
     inwards), or None where an arc would vanish or the joints are not tangent."""
-    out = []
+    out: list[Line | Arc] = []
     for e in exact:
         if isinstance(e, Line):
             d = np.asarray(e.end) - np.asarray(e.start)
@@ -460,6 +461,8 @@ def _leads(elements, side: str | None, offset: float, tool_dir: str, arcs: bool,
     q_in = centre - r_lead * t0
     centre_out = p0 + r_lead * n_out
     q_out = centre_out + r_lead * t1
+    middle_in: list[Line | Arc]
+    middle_out: list[Line | Arc]
     if arcs:
         middle_in = [Arc(tuple(q_in), tuple(p0), tuple(centre), left)]
         middle_out = [Arc(tuple(p0), tuple(q_out), tuple(centre_out), left)]
@@ -546,7 +549,7 @@ def plan_plate_job(contour: Contour, m, resolution: float = 1e-4) -> PlatePlan:
     return PlatePlan(contour, targets, depths, fit_tol, material, clockwise)
 
 
-def _wall(plan: "PlatePlan", m, target, register: int, shared, arcs: bool) -> Wall:
+def _wall(plan: "PlatePlan", m, target, register: int | None, shared, arcs: bool) -> Wall:
     """One wall's pass: its programmed path (the shared one under compensation, with offset
     register `register`, else its own fitted tool-centre curve), its side, and leads that fit
     beside the material."""
@@ -622,7 +625,7 @@ def build_plate_job(name: str, contour: Contour, m, arcs: bool = True, resolutio
         for k, w in enumerate(walls):
             if k:
                 b.append(Feed(float(w.entry[0]), float(w.entry[1]), feed=m.feed_mm_min))
-            if w.side:
+            if w.side and w.register is not None:
                 b.append(CompOn(w.side, w.register))
             b.append(Feed(float(w.lead_in[0].end[0]), float(w.lead_in[0].end[1]), feed=m.feed_mm_min))
             b.extend(_block(e) for e in w.lead_in[1:])

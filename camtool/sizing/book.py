@@ -32,7 +32,7 @@ def _book_inertia(load) -> tuple[float, bool]:
         if isinstance(body, m.HollowDisc):
             ring = True
             reflect = load.ratio**2 if body.side == "driven" else 1.0
-            total += body.count * body.mass_kg * (body.outer_diameter_m**2 - body.inner_diameter_m**2) / 8 * reflect
+            total += int(body.count) * body.mass_kg * (body.outer_diameter_m**2 - body.inner_diameter_m**2) / 8 * reflect
         else:
             total += body_inertia(body, load.ratio)
     return total, ring

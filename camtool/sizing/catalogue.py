@@ -173,6 +173,7 @@ class Catalogue(Section):
                 np.exp(np.interp(np.log(rate_per_min), np.log(t.rates_per_min), np.log(t.torque_Nm)))
             )
         r = self.rating
+        assert size.rated_torque_Nm is not None  # a size has a rating or a rating table
         torque = size.rated_torque_Nm * (r.reference_rate_per_min / rate_per_min) ** r.rate_exponent
         return float(min(torque, size.static_torque_Nm))
 

@@ -77,9 +77,9 @@ def _single(body) -> float:
         return hollow_cylinder_transverse(
             body.mass_kg, body.outer_diameter_m, body.inner_diameter_m, body.length_m, body.offset_m
         )
-    if isinstance(body, m.Plate):
+    if isinstance(body, m.RectangularPlate):
         return plate(body.mass_kg, body.length_m, body.width_m, body.offset_m)
-    if isinstance(body, m.HollowPlate):
+    if isinstance(body, m.RectangularFrame):
         return hollow_plate(
             body.mass_kg, body.length_m, body.width_m, body.inner_length_m, body.inner_width_m, body.offset_m
         )

@@ -12,6 +12,7 @@ from pathlib import Path
 from ..errors import BadInput, checked
 from .life_factor import life_factor
 from ..motion.characteristics import characteristics
+from ..motion.laws import MotionLaw
 from . import torques as tq
 from .book import comparison
 from .catalogue import Catalogue, CatalogueSize, Configuration, load_catalogue
@@ -74,9 +75,9 @@ class Sizing:
     catalogue_series: str  # the catalogue's name
     warnings: list[str] = field(default_factory=list)
     book_comparison: dict | None = None
-    law: object = None  # the MotionLaw used (not serialised)
+    law: MotionLaw | None = None  # the law used (not serialised)
     output_inertia_kgm2: float = 0.0  # Ja of the chosen size (Table 5-3), 0 without a size
-    catalogue: object = None  # the Catalogue it was sized from (not serialised)
+    catalogue: Catalogue | None = None  # what it was sized from (not serialised)
 
     @property
     def failures(self) -> list[str]:
@@ -221,6 +222,7 @@ def size_indexer(spec, base_dir: Path | None = None) -> Sizing:
     M_V = max(M_D, M_P) * Cd  # Eq 5-13, 5-14
 
     rate = cycle.index_rate_per_min
+    chosen: CatalogueSize | None
     if indexer.size:
         chosen = catalogue.size(indexer.size)
     else:

@@ -10,6 +10,8 @@ from __future__ import annotations
 import difflib
 import math
 import typing
+from collections.abc import Mapping
+from typing import Any
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -17,7 +19,7 @@ import yaml
 from pydantic import BaseModel, ValidationError
 
 from ..errors import BadInput
-from .model import Spec
+from .model import Spec, unit_of
 
 
 @dataclass(frozen=True)
@@ -93,6 +95,11 @@ _UniqueKeyLoader.add_constructor(yaml.resolver.BaseResolver.DEFAULT_MAPPING_TAG,
 _UniqueKeyLoader.add_constructor("tag:yaml.org,2002:int", _construct_int)
 
 
+def _line(event) -> int | str:
+    """1-based line of a YAML event, or '?' where the parser gives none."""
+    return event.start_mark.line + 1 if event.start_mark is not None else "?"
+
+
 def _check_shape(text: str, source: str) -> None:
     """Refuse, before composing, a document nested deeper than MAX_DEPTH or with more than
     MAX_ALIASES aliases (an alias bomb): the event stream is read without recursion."""
@@ -101,14 +108,14 @@ def _check_shape(text: str, source: str) -> None:
         if isinstance(event, (yaml.MappingStartEvent, yaml.SequenceStartEvent)):
             depth += 1
             if depth > MAX_DEPTH:
-                raise BadInput(f"{source}:{event.start_mark.line + 1}: nested more than {MAX_DEPTH} levels deep; "
+                raise BadInput(f"{source}:{_line(event)}: nested more than {MAX_DEPTH} levels deep; "
                                "a spec needs a few")
         elif isinstance(event, (yaml.MappingEndEvent, yaml.SequenceEndEvent)):
             depth -= 1
         elif isinstance(event, yaml.AliasEvent):
             aliases += 1
             if aliases > MAX_ALIASES:
-                raise BadInput(f"{source}:{event.start_mark.line + 1}: more than {MAX_ALIASES} aliases (*name); "
+                raise BadInput(f"{source}:{_line(event)}: more than {MAX_ALIASES} aliases (*name); "
                                "write the values out")
 
 
@@ -277,20 +284,6 @@ def _format_path(path: tuple) -> str:
     return out
 
 
-#: Units by the suffix of a field's name, for messages.
-UNITS = {"_mm": " mm", "_m": " m", "_kg": " kg", "_s": " s", "_N": " N", "_Nm": " N·m", "_deg": " deg",
-         "_rpm": " r/min", "_per_min": " per minute", "_h": " h", "_cSt": " cSt", "_kgm2": " kg·m²", "_MPa": " MPa",
-         "_GPa": " GPa", "_C": " °C", "_pct": " %", "_HRC": " HRC", "_min": " mm/min"}
-
-
-def unit_of(field: str) -> str:
-    """The unit a field's name carries (`mass_kg` -> " kg"), or nothing."""
-    for suffix in sorted(UNITS, key=len, reverse=True):
-        if field.endswith(suffix):
-            return UNITS[suffix]
-    return ""
-
-
 #: Longest piece of a wrong value that a message quotes.
 MAX_SHOWN_CHARS = 60
 
@@ -303,7 +296,7 @@ def _non_finite_text(value) -> bool:
         return False
 
 
-def _message(err: dict, candidates: list[type[BaseModel]]) -> str:
+def _message(err: Mapping[str, Any], candidates: list[type[BaseModel]]) -> str:
     kind = err["type"]
     ctx = err.get("ctx") or {}
     got = err.get("input")

@@ -69,13 +69,36 @@ MAX_TEXT_CHARS = 500
 MAX_ITEMS = 100_000
 
 
+#: Units by the suffix of a field's name, for messages and the schema.
+UNITS = {"_mm": " mm", "_m": " m", "_kg": " kg", "_s": " s", "_N": " N", "_Nm": " N·m", "_deg": " deg",
+         "_rpm": " r/min", "_per_min": " per minute", "_h": " h", "_cSt": " cSt", "_kgm2": " kg·m²", "_MPa": " MPa",
+         "_GPa": " GPa", "_C": " °C", "_pct": " %", "_HRC": " HRC", "_min": " mm/min"}
+
+
+def unit_of(field: str) -> str:
+    """The unit a field's name carries (`mass_kg` -> " kg"), or nothing."""
+    for suffix in sorted(UNITS, key=len, reverse=True):
+        if field.endswith(suffix):
+            return UNITS[suffix]
+    return ""
+
+
+def _units_in_schema(schema: dict, model) -> None:
+    """`camtool schema`: each property's description ends with the unit its name carries."""
+    for name, prop in schema.get("properties", {}).items():
+        unit = unit_of(name).strip()
+        text = prop.get("description", "")
+        if unit and not any(f"{a}{unit}{b}" in text for a, b in (("(", ")"), ("[", "]"), (" ", ""))):
+            prop["description"] = f"{text} [{unit}]".strip()
+
+
 class Section(BaseModel):
     """Base of every spec section: unknown keys are rejected, values are validated on edit, and
     no number may be NaN or infinite (nor the strings "nan" and "inf"): a check that compares a
     NaN passes or fails for no reason."""
 
     model_config = ConfigDict(extra="forbid", validate_assignment=True, frozen=False, allow_inf_nan=False,
-                              str_max_length=MAX_TEXT_CHARS)
+                              str_max_length=MAX_TEXT_CHARS, json_schema_extra=_units_in_schema)
 
 
 class MotionSpec(BaseModel):
@@ -104,7 +127,9 @@ class MotionSpec(BaseModel):
 class Indexer(Section):
     """What the indexer must do (book 5.1). An oscillator gives its stroke instead of stops."""
 
-    kind: Literal["parallel", "barrel", "roller_gear", "oscillator"] = "parallel"
+    kind: Literal["parallel", "barrel", "roller_gear", "oscillator"] = Field(
+        "parallel", description="parallel, barrel, roller_gear, or oscillator (a stroke out and back)"
+    )
     stops: Annotated[int, Field(ge=1, le=60)] | None = Field(None, description="S, stops per output turn")
     stroke_deg: Annotated[float, Field(gt=0, lt=360)] | None = Field(None, description="H, oscillator stroke")
     rise_angle_deg: Annotated[float, Field(gt=0, lt=360)] | None = Field(
@@ -139,7 +164,9 @@ class Timing(Section):
     dwell time is free and only t1 and the index angle set the cam speed.
     """
 
-    input: Literal["continuous", "start_stop"] = "continuous"
+    input: Literal["continuous", "start_stop"] = Field(
+        "continuous", description="continuous: the input turns steadily; start_stop: the motor stops in the dwell (5.2)"
+    )
     index_time_s: span(1e-3, 1e5) | None = Field(None, description="t1, 0.001 s to 100000 s")
     dwell_time_s: span(0, 1e6, lo_open=False) | None = Field(None, description="t2")
     input_speed_rpm: Speed | None = Field(None, description="n_e, continuous input speed")
@@ -161,27 +188,27 @@ class Timing(Section):
 
 
 class _Body(Section):
-    name: str | None = None
-    count: Count = 1
+    name: str | None = Field(None, description="a label for the tables")
+    count: Count = Field(1, description="how many equal bodies")
     side: Literal["output", "driven"] = Field(
         "output", description="driven bodies are reflected to the output by i^2"
     )
 
 
 class _Mass(_Body):
-    mass_kg: Mass
+    mass_kg: Mass = Field(description="m, mass of one body (kg)")
 
 
 class Disc(_Mass):
     """Solid disc or cylinder about its own axis (Table 5-2)."""
 
-    shape: Literal["disc"]
-    diameter_m: BodyLength
+    shape: Literal["disc"] = Field(description="disc: a solid disc or cylinder about its own axis")
+    diameter_m: BodyLength = Field(description="D, diameter (m)")
 
 
 class _Annulus(_Mass):
-    outer_diameter_m: BodyLength
-    inner_diameter_m: BodyOffset
+    outer_diameter_m: BodyLength = Field(description="D, outer diameter (m)")
+    inner_diameter_m: BodyOffset = Field(description="d, inner diameter (m)")
 
     @model_validator(mode="after")
     def _inner_smaller(self):
@@ -193,7 +220,7 @@ class _Annulus(_Mass):
 class HollowDisc(_Annulus):
     """Hollow disc, ring or tube about its own axis (Table 5-2)."""
 
-    shape: Literal["hollow_disc", "ring"]
+    shape: Literal["hollow_disc", "ring"] = Field(description="hollow_disc or ring: about its own axis")
 
 
 class _Offset(_Mass):
@@ -203,31 +230,35 @@ class _Offset(_Mass):
 class CylinderTransverse(_Offset):
     """Solid cylinder about a transverse axis through (or offset from) its centre (Table 5-2)."""
 
-    shape: Literal["cylinder_transverse"]
-    diameter_m: BodyLength
-    length_m: BodyLength
+    shape: Literal["cylinder_transverse"] = Field(
+        description="cylinder_transverse: a solid cylinder about a transverse axis"
+    )
+    diameter_m: BodyLength = Field(description="D, diameter (m)")
+    length_m: BodyLength = Field(description="C, length (m)")
 
 
 class HollowCylinderTransverse(_Annulus):
     """Hollow cylinder about a transverse axis, optionally offset by f (Table 5-2)."""
 
-    shape: Literal["hollow_cylinder_transverse"]
-    length_m: BodyLength
+    shape: Literal["hollow_cylinder_transverse"] = Field(
+        description="hollow_cylinder_transverse: a tube about a transverse axis"
+    )
+    length_m: BodyLength = Field(description="C, length (m)")
     offset_m: BodyOffset = Field(0.0, description="f, distance of the rotation axis from the centroid")
 
 
-class Plate(_Offset):
+class RectangularPlate(_Offset):
     """Rectangular plate a x b about the axis normal to it, optionally offset by f (Table 5-2)."""
 
-    shape: Literal["plate"]
+    shape: Literal["plate"] = Field(description="plate: a rectangular plate about the axis normal to it")
     length_m: BodyLength = Field(description="a")
     width_m: BodyLength = Field(description="b")
 
 
-class HollowPlate(_Offset):
+class RectangularFrame(_Offset):
     """Rectangular frame: plate a x b with a rectangular hole a1 x b1 (Table 5-2)."""
 
-    shape: Literal["hollow_plate"]
+    shape: Literal["hollow_plate"] = Field(description="hollow_plate: a rectangular frame about the axis normal to it")
     length_m: BodyLength = Field(description="a")
     width_m: BodyLength = Field(description="b")
     inner_length_m: BodyLength = Field(description="a1")
@@ -243,27 +274,27 @@ class HollowPlate(_Offset):
 class PointMass(_Mass):
     """A mass whose size is small against its radius: J = m r^2 (Table 5-2)."""
 
-    shape: Literal["point"]
-    radius_m: BodyOffset
+    shape: Literal["point"] = Field(description="point: a small mass at a radius")
+    radius_m: BodyOffset = Field(description="r, radius of its centre (m)")
 
 
 class ThinRing(_Mass):
     """A thin ring (mass on a circle of radius R): J = m R^2 (Table 5-2)."""
 
-    shape: Literal["thin_ring"]
-    radius_m: BodyLength
+    shape: Literal["thin_ring"] = Field(description="thin_ring: a mass on a circle")
+    radius_m: BodyLength = Field(description="R, radius of the ring (m)")
 
 
 class GivenInertia(_Body):
     """A moment of inertia taken from CAD or a data sheet."""
 
-    shape: Literal["inertia"]
-    inertia_kgm2: Inertia
+    shape: Literal["inertia"] = Field(description="inertia: a moment of inertia from CAD or a data sheet")
+    inertia_kgm2: Inertia = Field(description="J about the rotation axis (kg m^2)")
 
 
 Body = Annotated[
     Union[
-        Disc, HollowDisc, CylinderTransverse, HollowCylinderTransverse, Plate, HollowPlate,
+        Disc, HollowDisc, CylinderTransverse, HollowCylinderTransverse, RectangularPlate, RectangularFrame,
         PointMass, ThinRing, GivenInertia,
     ],
     Field(discriminator="shape"),
@@ -272,26 +303,32 @@ Body = Annotated[
 class Friction(Section):
     """Friction on the output during the index: M_F = G_F r_F mu i (Eq 5-9)."""
 
-    normal_force_N: ForceMagnitude = 0.0
-    radius_m: BodyOffset = 0.0
-    mu: Annotated[float, Field(ge=0, le=1)] = 0.0
+    normal_force_N: ForceMagnitude = Field(0.0, description="G_F, normal force on the sliding guide (N)")
+    radius_m: BodyOffset = Field(0.0, description="r_F, radius at which the friction acts (m)")
+    mu: Annotated[float, Field(ge=0, le=1)] = Field(0.0, description="friction coefficient, 0 to 1")
 
 
 class TangentialForce(Section):
     """An external tangential force at a radius on the driven member (Eq 5-10, 5-12)."""
 
-    force_N: Force = 0.0
-    radius_m: BodyOffset = 0.0
+    force_N: Force = Field(0.0, description="tangential force on the driven member (N), signed")
+    radius_m: BodyOffset = Field(0.0, description="radius at which it acts (m)")
 
 
 class Load(Section):
     """What the output drives (book 5.1-5.8)."""
 
     ratio: PositiveRatio = Field(1.0, description="i = speed of the driven member / speed of the output; 1/6 allowed")
-    bodies: list[Body] = Field(default_factory=list, max_length=1000)
-    friction: Friction = Field(default_factory=Friction)
-    external_index: TangentialForce = Field(default_factory=TangentialForce)
-    external_dwell: TangentialForce = Field(default_factory=TangentialForce)
+    bodies: list[Body] = Field(
+        default_factory=list, max_length=1000, description="the bodies the output drives (Table 5-2 shapes)"
+    )
+    friction: Friction = Field(default_factory=Friction, description="friction during the index (Eq 5-9)")
+    external_index: TangentialForce = Field(
+        default_factory=TangentialForce, description="external tangential force during the index (Eq 5-10)"
+    )
+    external_dwell: TangentialForce = Field(
+        default_factory=TangentialForce, description="external tangential force during the dwell (Eq 5-12)"
+    )
     fixture_center_distance_m: BodyLength | None = Field(
         None, description="L_s, for the check L_s/L <= 4 (Eq 5-15)"
     )
@@ -343,7 +380,8 @@ class ParallelCam(_CamCommon):
                 "a half-turn cam (rollers_per_index 1) indexes twice per turn, so index_angle_deg must be "
                 f"below 180 (got {self.index_angle_deg:g})"
             )
-        if self.roller_radius_mm >= self.roller_pitch_radius_mm * math.sin(math.pi / (self.stops * self.rollers_per_index)):
+        gap = math.sin(math.pi / (self.stops * self.rollers_per_index))
+        if self.roller_radius_mm >= self.roller_pitch_radius_mm * gap:
             raise ValueError("roller_radius_mm: neighbouring rollers of the turret overlap; use smaller rollers")
         return self
 
@@ -378,15 +416,15 @@ Cam = Annotated[
 class LineTo(Section):
     """A straight element of a contour, to the point `to` (mm)."""
 
-    to: Point2
+    to: Point2 = Field(description="end point [x, y] (mm)")
 
 
 class ArcTo(Section):
     """A circular element to `to` about `center` (mm), in direction `dir`."""
 
-    to: Point2
-    center: Point2
-    dir: Literal["cw", "ccw"]
+    to: Point2 = Field(description="end point [x, y] (mm)")
+    center: Point2 = Field(description="centre [x, y] (mm)")
+    dir: Literal["cw", "ccw"] = Field(description="cw or ccw")
 
 
 def _element_kind(value) -> str:
@@ -398,13 +436,21 @@ Element = Annotated[
 ]
 
 
-class Contour(Section):
+class ContourSection(Section):
     """The plate contour to mill: from the cam synthesis, a point list, or lines and arcs."""
 
-    source: Literal["cam1", "cam2"] | None = None
-    points: list[Point2] | None = Field(None, max_length=MAX_ITEMS)
-    start: Point2 | None = None
-    elements: list[Element] | None = Field(None, min_length=1, max_length=10_000)
+    source: Literal["cam1", "cam2"] | None = Field(
+        None, description="cam1 or cam2: a plate of this spec's parallel cam"
+    )
+    points: list[Point2] | None = Field(
+        None, max_length=MAX_ITEMS, description="[x, y] points (mm) of a closed list curve, milled as its parabolic "
+        " interpolant (appendix 1)"
+    )
+    start: Point2 | None = Field(None, description="[x, y] where the lines and arcs start (mm)")
+    elements: list[Element] | None = Field(
+        None, min_length=1, max_length=10_000, description="lines {to: [x, y]} and arcs {to, center, dir}, closing "
+        " on start"
+    )
 
     @model_validator(mode="after")
     def _one_source(self):
@@ -431,10 +477,10 @@ class Contour(Section):
 class Backlash(Section):
     """Backlash take-up distance per axis (book 11.1.7 items 1-2)."""
 
-    x: span(0, 100, lo_open=False) | None = None
-    y: span(0, 100, lo_open=False) | None = None
-    z: span(0, 100, lo_open=False) | None = None
-    rotary_deg: span(0, 360, lo_open=False) | None = None
+    x: span(0, 100, lo_open=False) | None = Field(None, description="take-up distance of the X axis (mm)")
+    y: span(0, 100, lo_open=False) | None = Field(None, description="take-up distance of the Y axis (mm)")
+    z: span(0, 100, lo_open=False) | None = Field(None, description="take-up distance of the Z axis (mm)")
+    rotary_deg: span(0, 360, lo_open=False) | None = Field(None, description="take-up angle of the rotary table (deg)")
 
 
 class GuideArcs(Section):
@@ -442,32 +488,43 @@ class GuideArcs(Section):
     an S curve, from outside the cam's end face into the first dwell groove; the exit mirrors it
     out of the other end."""
 
-    radii_mm: tuple[MachineLength, MachineLength]
-    axial_mm: MachineLength
-    angle_deg: Annotated[float, Field(gt=0, lt=360)]
+    radii_mm: tuple[MachineLength, MachineLength] = Field(description="the two arc radii (mm), entry first")
+    axial_mm: MachineLength = Field(description="X travel of the S curve (mm)")
+    angle_deg: Annotated[float, Field(gt=0, lt=360)] = Field(description="table angle of the S curve (deg)")
 
 
 class BarrelGroove(Section):
     """The groove of a barrel (cylindrical) cam, milled on X and a rotary table (book 11.1)."""
 
-    lift_mm: MachineLength
-    lift_angle_deg: Annotated[float, Field(gt=0, lt=360)]
-    motion: MotionSpec = Field(default_factory=lambda: MotionSpec(law="simple_harmonic"))
-    rollers: whole(2, 360)
-    roller_pitch_radius_mm: MachineLength
-    cam_diameter_mm: MachineLength
-    groove_width_mm: MachineLength
-    groove_depth_mm: MachineLength
-    groove_tolerance_mm: tuple[span(-10, 10, lo_open=False), span(-10, 10, lo_open=False)] | None = None  # 22F8: 0.020, 0.053
-    step_deg: span(0.01, 30, lo_open=False) = 1.0
-    linear_unit_mm: span(1e-4, 1, lo_open=False) = 0.01
-    rotary_pulses_per_deg: span(0, 10_000) = 80.0
-    chord_tolerance_mm: span(1e-4, 10, lo_open=False) = 0.02
-    node_step: Literal["angle", "chord"] = "angle"  # every step_deg, or as few as chord_tolerance_mm allows
-    track_x_mm: Coordinate = 0.0  # X of the first dwell groove's centre line (book: -21.50)
-    dwell_deg: span(0, 3600, lo_open=False) = 0.0  # each straight dwell groove, before and after the cam curve (book: 292)
-    approach_mm: MachineLength = 20.0  # X feed onto the first node, after the take-up (book: 20)
-    guide_arcs: GuideArcs | None = None
+    lift_mm: MachineLength = Field(description="h0, lift of the cam curve along the axis (mm)")
+    lift_angle_deg: Annotated[float, Field(gt=0, lt=360)] = Field(description="phi0, cam angle of the lift (deg)")
+    motion: MotionSpec = Field(
+        default_factory=lambda: MotionSpec(law="simple_harmonic"), description="the motion law of the cam curve "
+        " (book 3.1)"
+    )
+    rollers: whole(2, 360) = Field(description="z, rollers of the turret")
+    roller_pitch_radius_mm: MachineLength = Field(description="R0, radius of the roller centres on the turret (mm)")
+    cam_diameter_mm: MachineLength = Field(description="diameter at which the groove is developed (mm)")
+    groove_width_mm: MachineLength = Field(description="nominal groove width (mm)")
+    groove_depth_mm: MachineLength = Field(description="groove depth (mm)")
+    groove_tolerance_mm: tuple[span(-10, 10, lo_open=False), span(-10, 10, lo_open=False)] | None = Field(
+        None, description="lower and upper deviation of the width (mm), e.g. 22F8: [0.020, 0.053]"
+    )
+    step_deg: span(0.01, 30, lo_open=False) = Field(1.0, description="cam angle between nodes (deg), 0.01 to 30")
+    linear_unit_mm: span(1e-4, 1, lo_open=False) = Field(0.01, description="least increment of X and Z (mm)")
+    rotary_pulses_per_deg: span(0, 10_000) = Field(80.0, description="pulses of the rotary table per degree")
+    chord_tolerance_mm: span(1e-4, 10, lo_open=False) = Field(
+        0.02, description="largest chord deviation of the guide arcs (mm)"
+    )
+    node_step: Literal["angle", "chord"] = Field(
+        "angle", description="angle: a node every step_deg; chord: as few as chord_tolerance_mm allows"
+    )
+    track_x_mm: Coordinate = Field(0.0, description="X of the first dwell groove's centre line (mm); book: -21.50")
+    dwell_deg: span(0, 3600, lo_open=False) = Field(
+        0.0, description="table angle of each straight dwell groove (deg); book: 292"
+    )
+    approach_mm: MachineLength = Field(20.0, description="X feed onto the first node after the take-up (mm); book: 20")
+    guide_arcs: GuideArcs | None = Field(None, description="the entry and exit S curves (11.1.6 (2), Fig 11-9)")
 
 
 class _MachiningCommon(Section):
@@ -475,8 +532,12 @@ class _MachiningCommon(Section):
 
     dialect: Literal["fanuc", "bk211"] = Field("fanuc", description="the control's program format")
     cutter_diameter_mm: MachineLength = Field(description="diameter of the end mill (mm)")
-    feed_mm_min: Annotated[float, Field(gt=0, le=100_000)] = Field(200.0, description="cutting feed, at most 100000 mm/min")
-    spindle_rpm: Annotated[float, Field(gt=0, le=100_000)] = Field(1200.0, description="spindle speed, at most 100000 r/min")
+    feed_mm_min: Annotated[float, Field(gt=0, le=100_000)] = Field(
+        200.0, description="cutting feed, at most 100000 mm/min"
+    )
+    spindle_rpm: Annotated[float, Field(gt=0, le=100_000)] = Field(
+        1200.0, description="spindle speed, at most 100000 r/min"
+    )
     program_number: Annotated[int, Field(ge=1, le=9999)] = Field(1, description="the O number of the program")
     backlash_takeup_mm: Backlash | None = Field(None, description="backlash take-up per axis (11.1.7 items 1-2)")
 
@@ -487,20 +548,22 @@ class PlateMachining(_MachiningCommon):
     union_tag: ClassVar[str] = "plate"
     tolerance_mm: span(1e-4, 10, lo_open=False) = Field(0.01, description="0.0001 mm to 10 mm")
     fit: Literal["arc_spline", "biarc", "lines"] = Field(
-        "arc_spline", description="arc_spline: the fewest G1 arcs; biarc; lines: chords (fit: lines needs compensation: none)"
+        "arc_spline",
+        description="arc_spline: the fewest G1 arcs; biarc; lines: chords (fit: lines needs compensation: none)",
     )
     compensation: Literal["g41", "g42", "none"] = Field(
         "g41", description="g41: climb milling, g42: conventional (with M03), none: program the tool-centre path"
     )
     cut: Literal["outside", "inside", "groove"] = Field(
-        "outside", description="outside: a disc cam; inside: a pocket wall; groove: the contour is a groove's centre line"
+        "outside",
+        description="outside: a disc cam; inside: a pocket wall; groove: the contour is a groove's centre line",
     )
     groove_width_mm: MachineLength | None = Field(None, description="width of the groove (mm), with cut: groove")
     depth_mm: MachineLength | None = Field(None, description="depth of cut (mm); default 1 mm")
     depth_passes_mm: list[MachineLength] | None = Field(
         None, max_length=100, description="depth increments of the passes (mm), adding up to depth_mm"
     )
-    contour: Contour = Field(description="the contour: source cam1 | cam2, points, or start + elements")
+    contour: ContourSection = Field(description="the contour: source cam1 | cam2, points, or start + elements")
 
     @field_validator("depth_passes_mm")
     @classmethod
@@ -577,14 +640,14 @@ class RatingGeometry(Section):
     rolling_elements: whole(1, 1000) = Field(description="Z, rollers per row")
     effective_length_mm: span(0, 1000) = Field(description="L_a, roller length less chamfers")
     diameter_mm: span(0, 1000) = Field(description="D_a, roller diameter")
-    contact_angle_deg: Annotated[float, Field(ge=0, lt=90)] = 0.0
+    contact_angle_deg: Annotated[float, Field(ge=0, lt=90)] = Field(0.0, description="alpha, contact angle (deg)")
 
 
 class LifeComponent(Section):
     """One rolling part whose life counts: a cam follower, an input or output bearing."""
 
-    name: str = Field(min_length=1)
-    kind: BearingKind = "roller"
+    name: str = Field(min_length=1, description="a label for the tables")
+    kind: BearingKind = Field("roller", description="bearing kind: its life exponent and least viscosity")
     dynamic_rating_N: Load_N | None = Field(None, description="C, from the data sheet")
     rating: RatingGeometry | None = Field(None, description="or C by Eq 4-9")
     equivalent_load_N: Load_N | None = Field(
@@ -620,7 +683,7 @@ class BacklashStage(Section):
 class Clearance(Section):
     """The clearance factor a4 (4.4.6): given, from a measured acceleration, or the book's 1.2."""
 
-    a4: span(1, 10, lo_open=False) | None = None
+    a4: span(1, 10, lo_open=False) | None = Field(None, description="the clearance factor given directly, 1 to 10")
     measured_accel_ratio: span(1, 100, lo_open=False) | None = Field(
         None, description="B/A, measured peak output acceleration over the cam law's (Eq 4-25)"
     )
@@ -640,7 +703,7 @@ class FollowerLoad(Section):
     pressure_angle_deg: Annotated[float, Field(ge=0, lt=80)] | None = Field(
         None, description="one pressure angle for the whole cycle; omit to take the history of the cam section"
     )
-    rollers_in_contact: whole(1, 100) = 1
+    rollers_in_contact: whole(1, 100) = Field(1, description="rollers that share the load")
 
 
 class Contact(Section):
@@ -670,17 +733,29 @@ class Contact(Section):
 class Life(Section):
     """Life of followers, bearings and the indexer (book chapter 4)."""
 
-    reliability_pct: Annotated[float, Field(ge=90, le=99.9)] = 90.0
-    reliability_standard: Literal["iso281_2007", "iso281_1990"] = "iso281_2007"
-    material: Literal["air_melted", "vacuum_degassed", "vacuum_melted"] = "air_melted"
-    oil_viscosity_cSt: span(0.1, 1e5, lo_open=False) | None = Field(None, description="nu_T at operating temperature (a3)")
+    reliability_pct: Annotated[float, Field(ge=90, le=99.9)] = Field(
+        90.0, description="required reliability (%), 90 to 99.9 (a1, 4.4.3)"
+    )
+    reliability_standard: Literal["iso281_2007", "iso281_1990"] = Field(
+        "iso281_2007", description="the a1 table: ISO 281:2007 or 1990"
+    )
+    material: Literal["air_melted", "vacuum_degassed", "vacuum_melted"] = Field(
+        "air_melted", description="bearing steel making (a2, 4.4.4)"
+    )
+    oil_viscosity_cSt: span(0.1, 1e5, lo_open=False) | None = Field(
+        None, description="nu_T at operating temperature (a3)"
+    )
     oil: Oil | None = Field(None, description="or the oil's 40/100 C data with operating_temperature_C")
-    operating_temperature_C: Annotated[float, Field(ge=-40, le=300)] = 40.0
-    hardness_HRC: Annotated[float, Field(gt=20, le=70)] = 60.0
-    clearance: Clearance = Field(default_factory=Clearance)
-    follower: FollowerLoad | None = None
-    contact: Contact | None = None
-    components: list[LifeComponent] = Field(min_length=1, max_length=100)
+    operating_temperature_C: Annotated[float, Field(ge=-40, le=300)] = Field(
+        40.0, description="operating temperature (deg C): f_t and the oil's viscosity"
+    )
+    hardness_HRC: Annotated[float, Field(gt=20, le=70)] = Field(60.0, description="raceway hardness (HRC): f_H")
+    clearance: Clearance = Field(default_factory=Clearance, description="the clearance factor a4 (4.4.6)")
+    follower: FollowerLoad | None = Field(None, description="how the output torque loads the cam follower (4.4.1)")
+    contact: Contact | None = Field(None, description="the Hertz check of roller and cam (Eq 4-7)")
+    components: list[LifeComponent] = Field(
+        min_length=1, max_length=100, description="the followers and bearings whose lives count"
+    )
 
     @model_validator(mode="after")
     def _one_oil(self):
@@ -695,30 +770,34 @@ class Life(Section):
 class Printed(Section):
     """Values as a source prints them, in its own (possibly mixed) units."""
 
-    J_T: span(-1e12, 1e12, lo_open=False) | None = Field(None, description="total inertia as printed (the book rounds it before use)")
-    M_J: span(-1e12, 1e12, lo_open=False) | None = None
-    M_D: span(-1e12, 1e12, lo_open=False) | None = None
-    M_V: span(-1e12, 1e12, lo_open=False) | None = None
-    M_e: span(-1e12, 1e12, lo_open=False) | None = None
-    P_kW: span(-1e12, 1e12, lo_open=False) | None = None
+    J_T: span(-1e12, 1e12, lo_open=False) | None = Field(
+        None, description="total inertia as printed (the book rounds it before use)"
+    )
+    M_J: span(-1e12, 1e12, lo_open=False) | None = Field(None, description="inertia torque as printed")
+    M_D: span(-1e12, 1e12, lo_open=False) | None = Field(None, description="dynamic torque as printed")
+    M_V: span(-1e12, 1e12, lo_open=False) | None = Field(None, description="design torque as printed")
+    M_e: span(-1e12, 1e12, lo_open=False) | None = Field(None, description="input peak torque as printed")
+    P_kW: span(-1e12, 1e12, lo_open=False) | None = Field(None, description="power as printed (kW)")
 
 
 class PrintedCoefficients(Section):
     """Catalogue coefficients as a source prints them (5.12: "from the catalogue: Cv, Ca, k")."""
 
-    Cv: span(0, 100) | None = None
-    Ca: span(0, 1000) | None = None
-    k: span(0, 100) | None = None
+    Cv: span(0, 100) | None = Field(None, description="Cv as printed")
+    Ca: span(0, 1000) | None = Field(None, description="Ca as printed")
+    k: span(0, 100) | None = Field(None, description="k as printed")
 
 
 class Reference(Section):
     """Where a spec comes from, and the values its source prints (shown in `book_comparison`)."""
 
-    source: str
-    printed: Printed = Field(default_factory=Printed)
-    coefficients: PrintedCoefficients = Field(default_factory=PrintedCoefficients)
+    source: str = Field(description="where the printed values come from")
+    printed: Printed = Field(default_factory=Printed, description="the source's printed results")
+    coefficients: PrintedCoefficients = Field(
+        default_factory=PrintedCoefficients, description="the cam coefficients as the source prints them"
+    )
     size: str | None = Field(None, description="the size the source selected")
-    notes: list[str] = Field(default_factory=list, max_length=100)
+    notes: list[str] = Field(default_factory=list, max_length=100, description="remarks shown beside the comparison")
 
 
 # the document -------------------------------------------------------------------------------
@@ -727,16 +806,18 @@ class Reference(Section):
 class Spec(Section):
     """A camtool design spec. Each command needs some sections; `require` names what is missing."""
 
-    name: str = Field(min_length=1, max_length=200)
-    indexer: Indexer | None = None
-    timing: Timing | None = None
-    load: Load | None = None
+    name: str = Field(min_length=1, max_length=200, description="the design's name, in tables and program titles")
+    indexer: Indexer | None = Field(None, description="what the indexer must do (5.1)")
+    timing: Timing | None = Field(None, description="the cycle (Eq 5-1..5-5)")
+    load: Load | None = Field(None, description="what the output drives (5.3-5.8)")
     life_h: span(0, 1e7) | None = Field(None, description="required life L in hours (Table 5-1)")
     catalogue: str | None = Field(None, description="built-in catalogue name, or a path to a catalogue YAML")
-    cam: Cam | None = None
-    machining: Machining | None = None
-    life: Life | None = None
-    reference: Reference | None = None
+    cam: Cam | None = Field(None, description="the cam, by kind (parallel; barrel and roller_gear to come)")
+    machining: Machining | None = Field(
+        None, description="the NC job: a plate cam's contour or a barrel cam's groove (chapter 11)"
+    )
+    life: Life | None = Field(None, description="life of the followers, bearings and indexer (chapter 4)")
+    reference: Reference | None = Field(None, description="a source's printed values, for the book comparison")
 
     def require(self, *sections: str, command: str):
         """Return the named sections, or raise BadInput naming the first that is missing."""

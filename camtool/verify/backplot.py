@@ -26,9 +26,9 @@ _WORD = re.compile(r"([A-Z])([-+]?\d*\.?\d*)")
 @dataclass
 class Move:
     kind: str  # rapid | line | arc
-    start: tuple[float, float, float]
-    end: tuple[float, float, float]
-    center: tuple[float, float] | None = None
+    start: tuple[float, ...]  # (x, y, z)
+    end: tuple[float, ...]
+    center: tuple[float, ...] | None = None
     ccw: bool = False
     comp: str = "off"  # off | left | right
     feed: float | None = None
@@ -47,7 +47,9 @@ MAX_CALL_DEPTH = 4
 
 def _programs(text: str) -> tuple[list[str], dict[int, list[str]]]:
     """The main program's lines and each subprogram's (by its O number), comments removed."""
-    main, subs, current = [], {}, None
+    main: list[str] = []
+    subs: dict[int, list[str]] = {}
+    current: list[str] | None = None
     for raw in text.splitlines():
         line = re.sub(r"\(.*?\)", "", raw).strip().upper()
         if not line or line == "%":
@@ -237,7 +239,8 @@ _NUM = r"([-+]?\d+\.?\d*(?:[eE][-+]?\d+)?)"
 
 
 def _canon_moves(out: str) -> list[Move]:
-    moves, pos = [], (0.0, 0.0, 0.0)
+    moves: list[Move] = []
+    pos: tuple[float, ...] = (0.0, 0.0, 0.0)
     for ln in out.splitlines():
         if "STRAIGHT_FEED(" in ln or "STRAIGHT_TRAVERSE(" in ln:
             nums = [float(v) for v in re.findall(_NUM, ln.split("(", 1)[1])[:3]]

@@ -132,13 +132,13 @@ def simulate(contour1, contour2, stops, rollers_per_index, center_distance, pitc
     # cam angles and the follower angle the law asks for
     T = np.linspace(0.0, 1.0, steps_per_index)
     dwell = np.linspace(index_angle_rad, cycle, dwell_steps + 2)[1:-1]
-    alpha, tau_law = [], []
+    alphas, taus = [], []
     for k in range(per_turn):
-        alpha.append(k * cycle + index_angle_rad * T)
-        tau_law.append(k * tau_h + tau_h * law(T).S)
-        alpha.append(k * cycle + dwell)
-        tau_law.append(np.full(dwell.shape, (k + 1) * tau_h))
-    alpha, tau_law = np.concatenate(alpha), np.concatenate(tau_law)
+        alphas.append(k * cycle + index_angle_rad * T)
+        taus.append(k * tau_h + tau_h * law(T).S)
+        alphas.append(k * cycle + dwell)
+        taus.append(np.full(dwell.shape, (k + 1) * tau_h))
+    alpha, tau_law = np.concatenate(alphas), np.concatenate(taus)
 
     def clearance(tau_follower):
         """Clearance [n_alpha, n_rollers] of every roller to its plane's plate."""
