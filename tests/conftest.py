@@ -12,6 +12,17 @@ def printed(value: float, text: str) -> bool:
     return abs(value - float(text)) <= 0.5 * 10.0**-digits + 1e-12
 
 
+def ran_rs274(rs: dict) -> dict:
+    """rs274's part of a report, for a program rs274 must read. Without rs274 installed the test
+    is skipped, visibly, at this point (its other checks have passed by then)."""
+    import shutil
+
+    if shutil.which("rs274") is None:
+        pytest.skip("rs274 (linuxcnc-uspace) not installed")
+    assert "skipped" not in rs, rs
+    return rs
+
+
 @pytest.fixture
 def runner():
     """A CliRunner that holds `camtool check` to its promise: whenever a command refuses a spec as

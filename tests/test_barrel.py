@@ -12,7 +12,7 @@ import pytest
 from camtool.motion import get_law
 from camtool.nc.barrel_nodes import COLUMNS, groove_table, guide_nodes
 from camtool.spec.load import load_spec
-from conftest import SPECS, printed
+from conftest import SPECS, printed, ran_rs274
 
 BOOK = SPECS / "book-11.1-barrel-cam.yaml"
 needs_rs274 = pytest.mark.skipif(shutil.which("rs274") is None, reason="rs274 (linuxcnc-uspace) not installed")
@@ -151,10 +151,10 @@ def test_every_program_closes(runner, cli, tmp_path, dialect, change):
     else:
         sums = {a: round(sum(float(v) for v in re.findall(rf"{a}(-?\d+\.?\d*)", d["program"])) / 1e-4) for a in "XAZ"}
         assert sums == {"X": 0, "A": 0, "Z": 0}
-        if shutil.which("rs274"):  # LinuxCNC reads the cut through every node, A in degrees, and returns home
-            assert d["rs274"] == {"accepted": True, "message": "", "nodes_reached": True, "returns_home": True}
     if change == "chord":
         assert d["nodes"] < 151
+    if dialect != "bk211":  # LinuxCNC reads the cut through every node, A in degrees, and returns home
+        assert ran_rs274(d["rs274"]) == {"accepted": True, "message": "", "nodes_reached": True, "returns_home": True}
 
 
 def test_chord_steps_hold_the_chord_tolerance():

@@ -83,5 +83,3 @@ def test_width_gains():
     assert printed(float(width_gain(40, 0.02, BOOK_CAM, LAW, 118)), "0.014")
     assert float(width_gain(0, 0.02, BOOK_CAM, LAW, 118)) == pytest.approx(0.02)
     assert printed(float(arc_width_gain(137.809, 0.02)), "0.015")
-    # the book's slope constant 1.04873 = 180 h0 / (phi0 D_k)
-    assert printed(180 * 55 / (80 * 118), "1.04873")

@@ -14,7 +14,7 @@ from camtool.fitting.biarc import fit_biarcs
 from camtool.fitting.path import sample_path
 from camtool.fitting.path import distance_to_polyline
 from camtool.verify.backplot import parse, run_rs274
-from conftest import SPECS
+from conftest import SPECS, ran_rs274
 
 EX1 = SPECS / "book-11.2-example1.yaml"
 needs_rs274 = pytest.mark.skipif(shutil.which("rs274") is None, reason="rs274 (linuxcnc-uspace) not installed")
@@ -146,8 +146,8 @@ def test_parallel_cam_programs(runner, cli, tmp_path, plate, comp, tol, fit):
     assert d["max_deviation_mm"] <= tol
     if fit == "arc_spline":  # it spends its share of the tolerance (85 %) on fewer blocks, not on accuracy
         assert d["max_deviation_mm"] > 0.6 * tol
-    if shutil.which("rs274"):
-        assert d["rs274"]["accepted"] and d["rs274"]["tool_centre_deviation_mm"] <= tol * 1.001
+    rs = ran_rs274(d["rs274"])
+    assert rs["accepted"] and rs["tool_centre_deviation_mm"] <= tol * 1.001
 
 
 def test_fit_that_would_gouge_is_refused():
@@ -299,8 +299,7 @@ def test_backlash_takeup(runner, cli, tmp_path):
     # at the end: the same approach onto the origin
     last_over, last_back = xy[-2], xy[-1]
     assert last_back.end[:2] == (0.0, 0.0) and np.allclose(np.subtract(last_back.end[:2], last_over.end[:2]), step)
-    if shutil.which("rs274"):
-        assert d["rs274"]["accepted"]
+    assert ran_rs274(d["rs274"])["accepted"]
 
 
 def test_newton_densification():
@@ -435,8 +434,7 @@ def test_free_text_never_reaches_the_program_live(runner, cli, tmp_path, name):
     assert not any(ln.startswith("G00 Z-50") for ln in lines)
     assert lines[3].startswith("G21 G90")  # the set-up follows the title directly
     assert d["program"].count("%") == 2
-    if shutil.which("rs274"):
-        assert d["rs274"]["accepted"], d["rs274"]
+    assert ran_rs274(d["rs274"])["accepted"], d["rs274"]
 
 
 @pytest.mark.slow

@@ -99,7 +99,7 @@ def largest_feasible_l_over_c(law, stops: int, rollers_per_index: int, index_ang
     return brentq(margin, lo, hi, xtol=1e-6)
 
 
-@dataclass
+@dataclass(kw_only=True)
 class Report:
     """The design checks of one parallel cam, in SI (the CLI converts to mm and degrees)."""
 
@@ -285,9 +285,13 @@ def check(g: ParallelGeometry, plates: tuple[Plate, Plate], contours, search: bo
         warnings.append(f"l/c = {lc:.3f} is outside the recommended {band[0]:g}..{band[1]:g} of Table 3-3")
     nearest = nearest_feasible(g) if found and search else {}
     return Report(
-        lc, band, outer, under, dwell, gov_max, gov_T, flank_rows, rho_min, measured["at"],
-        rho_min - r, measured["undercut"], continuous, float(radii.max()), float(radii.min()), body,
-        found, warnings, nearest, governing,
+        l_over_c=lc, recommended_l_over_c=band, theta_h_min_outer_rad=outer, theta_h_min_undercut_rad=under,
+        dwell_pressure_angle_rad=dwell, max_pressure_angle_rad=gov_max, max_pressure_angle_T=gov_T,
+        flank_pressure_angles=flank_rows, min_pitch_curvature_radius_m=rho_min,
+        min_pitch_curvature_at=measured["at"], min_profile_curvature_radius_m=rho_min - r,
+        undercut=measured["undercut"], continuous=continuous, outer_radius_m=float(radii.max()),
+        root_radius_m=float(radii.min()), body=body, problems=found, warnings=warnings, nearest_feasible=nearest,
+        governing=governing,
     )
 
 

@@ -17,7 +17,7 @@ if TYPE_CHECKING:  # the simulation is a higher layer; only its report's type is
     from ..verify.conjugacy import ConjugacyReport
 
 
-@dataclass
+@dataclass(kw_only=True)
 class ParallelDesign:
     geometry: ParallelGeometry
     mirror: bool  # cam_rotation ccw: the drawing is the mirror image of the internal (cw) one
@@ -117,7 +117,8 @@ def design_parallel(spec, base_dir=None) -> ParallelDesign:
             pitch[plate.number] = lines
         report = checks.check(g, plates, list(contours.values()))
         bar.advance()
-    return ParallelDesign(g, cam.cam_rotation == "ccw", contours, pitch, report, None, plates)
+    return ParallelDesign(geometry=g, mirror=cam.cam_rotation == "ccw", contours=contours, pitch=pitch, report=report,
+                          conjugacy=None, plates=plates)
 
 
 def pressure_history(cam):

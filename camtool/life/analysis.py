@@ -15,7 +15,7 @@ from . import hertz, indexer, rating
 from .load import LoadHistory, book_two_level, cycle_history, equivalent_load
 
 
-@dataclass
+@dataclass(kw_only=True)
 class ComponentLife:
     name: str
     kind: str
@@ -34,7 +34,7 @@ class ComponentLife:
     equivalent_load_book: dict | None = None  # the book's two-level forms, for a load from the history
 
 
-@dataclass
+@dataclass(kw_only=True)
 class LifeAnalysis:
     components: list[ComponentLife]
     factors: dict
@@ -220,9 +220,10 @@ def life_analysis(spec, base_dir: Path | None = None, pressure_history=None) -> 
         L10_h = float(rating.life_hours(L10, c.speed_rpm))
         comps.append(
             ComponentLife(
-                c.name, c.kind, C, P, source, c.speed_rpm, L10, L10_h, a3, a1 * a2 * a3 * L10_h,
-                float(rating.speed_factor(c.speed_rpm, p)), float(rating.life_coefficient(C, P, c.speed_rpm, p)),
-                f_t * f_H, p, book,
+                name=c.name, kind=c.kind, dynamic_rating_N=C, equivalent_load_N=P, load_source=source,
+                speed_rpm=c.speed_rpm, L10_rev=L10, L10_h=L10_h, a3=a3, adjusted_life_h=a1 * a2 * a3 * L10_h,
+                fn=float(rating.speed_factor(c.speed_rpm, p)), fh=float(rating.life_coefficient(C, P, c.speed_rpm, p)),
+                rating_factor=f_t * f_H, exponent=p, equivalent_load_book=book,
             )
         )
         if a3 < 1.0:
@@ -233,8 +234,8 @@ def life_analysis(spec, base_dir: Path | None = None, pressure_history=None) -> 
     system = float(rating.system_life(lives))
     limiting = comps[int(np.argmin(lives))].name
     result = LifeAnalysis(
-        comps, {"a1": a1, "a2": a2, "a4": a4, "f_t": f_t, "f_H": f_H, "viscosity_cSt": nu},
-        system, limiting, spec.life_h, warnings=warnings,
+        components=comps, factors={"a1": a1, "a2": a2, "a4": a4, "f_t": f_t, "f_H": f_H, "viscosity_cSt": nu},
+        system_life_h=system, limiting_component=limiting, required_life_h=spec.life_h, warnings=warnings,
     )
     if life.contact is not None:
         result.hertz = _hertz(spec, history)

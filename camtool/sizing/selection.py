@@ -60,7 +60,7 @@ class Selection:
     fixed: bool  # the spec fixed the size
 
 
-@dataclass
+@dataclass(kw_only=True)
 class Sizing:
     cycle: Cycle
     coefficients: Coefficients
@@ -261,8 +261,10 @@ def size_indexer(spec, base_dir: Path | None = None) -> Sizing:
         )
     torques = Torques(M_J, M_F, M_L, M_D, M_P, M_V, M_1, M_e)
     result = Sizing(
-        cycle, coeff, w_max, a_max, J_T, parts, Cd, torques, P, selection, catalogue.series, warnings,
-        law=law, output_inertia_kgm2=Ja_chosen, catalogue=catalogue,
+        cycle=cycle, coefficients=coeff, omega_max_rad_s=w_max, alpha_max_rad_s2=a_max, inertia_kgm2=J_T,
+        inertia_parts=parts, life_factor=Cd, torques=torques, power_W=P, selection=selection,
+        catalogue_series=catalogue.series, warnings=warnings, law=law, output_inertia_kgm2=Ja_chosen,
+        catalogue=catalogue,
     )
     # the book's M_1 uses the Ja of the size it chose, when the spec records it
     ref_size = spec.reference.size if spec.reference is not None and spec.reference.size else None
