@@ -148,6 +148,11 @@ def _closure_problems(g: ParallelGeometry, plates: tuple[Plate, Plate], outer: f
     return out
 
 
+#: Samples of a roller path for its largest curvature: a dwell arc is a circle, an index path is not.
+DWELL_CURVATURE_POINTS = 801
+INDEX_CURVATURE_POINTS = 4001
+
+
 def _pitch_curvature(g: ParallelGeometry, plates: tuple[Plate, Plate]) -> tuple[float, dict]:
     """Largest convex curvature [1/m] of the pitch curves over the contour, with where it is.
 
@@ -166,7 +171,7 @@ def _pitch_curvature(g: ParallelGeometry, plates: tuple[Plate, Plate]) -> tuple[
         for span in spans:
             path: RollerPath = span[0]
             t0, t1 = span[1], span[2]
-            t = np.linspace(t0, t1, 801 if path.kind == "dwell" else 4001)
+            t = np.linspace(t0, t1, DWELL_CURVATURE_POINTS if path.kind == "dwell" else INDEX_CURVATURE_POINTS)
             X, dX, d2X = path_points(g, path, t)
             kappa = (dX[:, 0] * d2X[:, 1] - dX[:, 1] * d2X[:, 0]) / np.linalg.norm(dX, axis=1) ** 3
             i = int(np.argmax(kappa))

@@ -17,6 +17,10 @@ if TYPE_CHECKING:  # the simulation is a higher layer; only its report's type is
     from ..verify.conjugacy import ConjugacyReport
 
 
+#: Points of each drawn pitch-curve (roller-centre) piece.
+PITCH_CURVE_POINTS = 200
+
+
 @dataclass(kw_only=True)
 class ParallelDesign:
     geometry: ParallelGeometry
@@ -112,7 +116,7 @@ def design_parallel(spec, base_dir=None) -> ParallelDesign:
             contours[plate.number] = contour_points(g, plate, tol, cam.points)[0] if plate.pieces else np.zeros((1, 2))
             lines = []
             for piece in plate.pieces:
-                t = np.linspace(piece.t0, piece.t1, 200)
+                t = np.linspace(piece.t0, piece.t1, PITCH_CURVE_POINTS)
                 lines.append(path_points(g, piece.path, t)[0])
             pitch[plate.number] = lines
         report = checks.check(g, plates, list(contours.values()))

@@ -386,13 +386,17 @@ def synthesise(g: ParallelGeometry) -> tuple[Plate, Plate]:
     return envelope(g, 1), envelope(g, 2)
 
 
+#: Points along a piece for its length and curvature, before it is sampled to a tolerance.
+PIECE_SURVEY_POINTS = 2001
+
+
 def sample_piece(g: ParallelGeometry, piece: Piece, chord_tolerance_m: float, min_points: int = 8):
     """Parameters along a piece such that the chord sag stays below the tolerance.
 
     The sag of a chord of length s on a curve of radius rho is s^2 / (8 rho); the step is set
     from the largest curvature of the piece (sampled densely first).
     """
-    t = np.linspace(piece.t0, piece.t1, 2001)
+    t = np.linspace(piece.t0, piece.t1, PIECE_SURVEY_POINTS)
     P, _, _ = offset_points(g, piece.path, t)
     seg = np.linalg.norm(np.diff(P, axis=0), axis=1)
     length = float(seg.sum())
@@ -413,12 +417,12 @@ def sample_piece(g: ParallelGeometry, piece: Piece, chord_tolerance_m: float, mi
 
 
 def _piece_length(g: ParallelGeometry, piece: Piece) -> float:
-    P, _, _ = offset_points(g, piece.path, np.linspace(piece.t0, piece.t1, 2001))
+    P, _, _ = offset_points(g, piece.path, np.linspace(piece.t0, piece.t1, PIECE_SURVEY_POINTS))
     return float(np.sum(np.linalg.norm(np.diff(P, axis=0), axis=1)))
 
 
 def _even_params(g: ParallelGeometry, piece: Piece, n: int):
-    t = np.linspace(piece.t0, piece.t1, 2001)
+    t = np.linspace(piece.t0, piece.t1, PIECE_SURVEY_POINTS)
     P, _, _ = offset_points(g, piece.path, t)
     s = np.concatenate([[0.0], np.cumsum(np.linalg.norm(np.diff(P, axis=0), axis=1))])
     return np.interp(np.linspace(0.0, s[-1], n), s, t)

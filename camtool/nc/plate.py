@@ -351,9 +351,13 @@ def refuse_tight_concave_arcs(elements, offset: float, fit: str, side: str = "ri
             )
 
 
-#: Lead sizes tried, largest first: the lead arc's radius is the offset plus 2 mm times the
-#: factor, and the entry line the offset plus (offset + 2 mm) times it.
+#: Lead sizes tried, largest first: the lead arc's radius is the offset plus LEAD_RADIUS_MM
+#: times the factor, and the entry line the offset plus (offset + LEAD_RADIUS_MM) times it.
 LEAD_SCALES = (1.0, 0.5, 0.25, 0.1)
+#: Radius of a lead arc beyond the cutter offset, at scale 1 [mm].
+LEAD_RADIUS_MM = 2.0
+#: Least length of a lead beyond the cutter (a groove's straight lead, a tool-centre lead arc) [mm].
+LEAD_CLEARANCE_MM = 0.1
 
 
 def _walls_to_cut(contour: Contour, m, R: float):
@@ -450,11 +454,11 @@ def _leads(elements, side: str | None, offset: float, tool_dir: str, arcs: bool,
     t0, t1 = start_tangent(elements[0]), end_tangent(elements[-1])
     left = tool_dir == "left"
     if groove:
-        L = offset + 2.0 * scale + 0.1
+        L = offset + LEAD_RADIUS_MM * scale + LEAD_CLEARANCE_MM
         q_in, q_out = p0 - L * t0, p0 + L * t1
         return [Line(tuple(q_in), tuple(p0))], [Line(tuple(p0), tuple(q_out))]
-    r_lead = offset + 2.0 * scale if side else 2.0 * scale + 0.1
-    lead = offset + (offset + 2.0) * scale if side else (offset + 2.0) * scale
+    r_lead = offset + LEAD_RADIUS_MM * scale if side else LEAD_RADIUS_MM * scale + LEAD_CLEARANCE_MM
+    lead = offset + (offset + LEAD_RADIUS_MM) * scale if side else (offset + LEAD_RADIUS_MM) * scale
     n_in = np.array([-t0[1], t0[0]]) if left else np.array([t0[1], -t0[0]])
     n_out = np.array([-t1[1], t1[0]]) if left else np.array([t1[1], -t1[0]])
     centre = p0 + r_lead * n_in
