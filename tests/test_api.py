@@ -71,6 +71,8 @@ def test_bad_input_raises_with_the_field():
         api.size(42)
     with pytest.raises(BadInput, match="least increment"):
         api.gcode(SPECS / "book-11.2-example1.yaml", integer_units=0.0)
+    with pytest.raises(BadInput, match="not a dialect camtool writes; use one of bk211, fanuc"):
+        api.gcode(SPECS / "book-11.2-example1.yaml", dialect="heidenhain")
 
 
 def test_artefacts_are_attributes_written_by_nothing(tmp_path, monkeypatch):

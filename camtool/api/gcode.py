@@ -36,6 +36,10 @@ def gcode(spec: SpecLike, *, dialect: str | None = None, arc_format: str = "ij",
     program can be made (a gouge, no room for a lead); a program made but out of tolerance
     comes back with its `failures`."""
     check_integer_unit(integer_units)
+    from ..dialects import DIALECTS
+
+    if dialect is not None and dialect not in DIALECTS:
+        raise BadInput(f"dialect: {dialect!r} is not a dialect camtool writes; use one of {', '.join(sorted(DIALECTS))}")
     if arc_format not in ("ij", "r"):
         raise BadInput(f"arc_format: 'ij' or 'r', not {arc_format!r}")
     src = open_spec(spec, base_dir)
