@@ -268,3 +268,12 @@ def test_a_parameter_called_name_is_just_unknown():
     """get_law's own argument cannot be hit by a law parameter of the same name (fuzz seed 959)."""
     with pytest.raises(ValueError, match="has no parameter 'name'"):
         get_law("modified_sine", name=1)
+
+
+def test_every_law_of_the_vocabulary_has_a_shape():
+    """The spec validates a motion section against its vocabulary (spec/laws.py); motion gives
+    every one of those laws a shape, and no other."""
+    from camtool.motion.laws import SHAPES
+    from camtool.spec.laws import TERMS
+
+    assert set(SHAPES) == {t.name for t in TERMS}

@@ -3,6 +3,7 @@
 import pytest
 
 from camtool.errors import BadInput
+from camtool.motion.laws import law_of
 from camtool.spec import SpecInvalid, load_spec, validate
 from camtool.spec.load import parse_yaml
 from conftest import SPECS
@@ -35,7 +36,7 @@ def test_good_spec():
     spec = validate(data, "t.yaml", node)
     assert spec.indexer.stops == 6
     assert spec.load.bodies[1].count == 6
-    assert spec.indexer.motion.build().params == {"F": 0.3333}
+    assert law_of(spec.indexer.motion).params == {"F": 0.3333}
 
 
 @pytest.mark.parametrize("path", sorted(SPECS.glob("*.yaml")), ids=lambda p: p.name)

@@ -86,12 +86,13 @@ def _plate(src, m, name: str, arc_format: str, integer_units: float | None) -> G
 
 def _barrel(spec, m, name: str, integer_units: float | None, node_table: bool) -> GcodeResult:
     from ..dialects.base import count_blocks, get_dialect
+    from ..motion.laws import law_of
     from ..nc.barrel import build_barrel_job
     from ..nc.barrel_nodes import node_table_csv
     from ..verify.job import barrel_failures, verify_barrel
 
     cyl = m.barrel
-    job = build_barrel_job(spec.name, m, cyl.motion.build())
+    job = build_barrel_job(spec.name, m, law_of(cyl.motion))
     if name == "bk211":
         writer = get_dialect("bk211", unit=cyl.linear_unit_mm, rotary_unit=1.0 / cyl.rotary_pulses_per_deg)
         units = (cyl.linear_unit_mm, 1.0 / cyl.rotary_pulses_per_deg, cyl.linear_unit_mm)

@@ -47,9 +47,10 @@ def _machining(spec, base_dir) -> None:
 
     m = spec.machining
     if isinstance(m, BarrelMachining):
+        from ..motion.laws import law_of
         from ..nc.barrel import build_barrel_job
 
-        build_barrel_job(spec.name, m, m.barrel.motion.build())
+        build_barrel_job(spec.name, m, law_of(m.barrel.motion))
         return
     from ..dialects.base import get_dialect
     from ..nc.plate import plan_plate_job, spec_contour

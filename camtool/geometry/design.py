@@ -10,6 +10,7 @@ import numpy as np
 
 from .. import progress
 from ..errors import BadInput
+from ..motion.laws import law_of
 from . import checks
 from .parallel import ParallelGeometry, contour_points, path_points, roller_centre, synthesise
 
@@ -98,7 +99,7 @@ def geometry_from_spec(cam) -> ParallelGeometry:
         raise BadInput(f"cam.kind: {cam.kind} cams are not synthesised yet; camtool profile handles parallel cams")
     return ParallelGeometry(
         cam.stops, cam.rollers_per_index, math.radians(cam.index_angle_deg), cam.center_distance_mm / 1000.0,
-        cam.roller_pitch_radius_mm / 1000.0, cam.roller_radius_mm / 1000.0, cam.motion.build(),
+        cam.roller_pitch_radius_mm / 1000.0, cam.roller_radius_mm / 1000.0, law_of(cam.motion),
     )
 
 

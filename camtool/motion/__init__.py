@@ -1,6 +1,7 @@
 """Dimensionless motion laws (book 3.1): definitions, registry and characteristic values."""
 
-from .laws import LAWS, LawDefinition, MotionLaw, Param, get_law, law_names
+from ..spec.laws import Param, law_names
+from .laws import LAWS, LawDefinition, MotionLaw, get_law, law_of
 from .piecewise import Kinematics
 
-__all__ = ["LAWS", "LawDefinition", "MotionLaw", "Param", "Kinematics", "get_law", "law_names"]
+__all__ = ["LAWS", "LawDefinition", "MotionLaw", "Param", "Kinematics", "get_law", "law_names", "law_of"]

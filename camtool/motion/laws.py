@@ -11,13 +11,12 @@ a = d2S/dT2, j = d3S/dT3.
 
 from __future__ import annotations
 
-import math
 from dataclasses import dataclass
-from fractions import Fraction
 from typing import Callable, Mapping
 
 import numpy as np
 
+from ..spec.laws import BY_NAME, LawTerms, Param, bind
 from .piecewise import (
     Kinematics,
     PiecewiseCurve,
@@ -32,59 +31,32 @@ from .piecewise import (
 
 
 @dataclass(frozen=True)
-class Param:
-    """A numeric parameter of a law with its default and admissible interval."""
-
-    name: str
-    default: float
-    low: float
-    high: float
-    low_inclusive: bool = False
-    high_inclusive: bool = False
-    doc: str = ""
-
-    def check(self, value) -> float:
-        try:
-            if isinstance(value, str):
-                text = value.replace(" ", "")
-                if len(text) > 40:
-                    raise ValueError
-                value = float(Fraction(text))
-            else:
-                value = float(value)
-        except OverflowError:
-            value = math.inf
-        except (TypeError, ValueError, ZeroDivisionError):
-            shown = repr(value) if len(repr(value)) <= 40 else repr(value)[:39] + "…"
-            raise ValueError(f"{self.name} must be a number, got {shown}") from None
-        lo_ok = value >= self.low if self.low_inclusive else value > self.low
-        hi_ok = value <= self.high if self.high_inclusive else value < self.high
-        if not (lo_ok and hi_ok and np.isfinite(value)):
-            raise ValueError(f"{self.name} must be in {self.interval()}, got {value:g}")
-        return value
-
-    def interval(self) -> str:
-        lo = "[" if self.low_inclusive else "("
-        hi = "]" if self.high_inclusive else ")"
-        return f"{lo}{self.low:g}, {self.high:g}{hi}"
-
-
-@dataclass(frozen=True)
 class LawDefinition:
-    """A registered law: how to build it and what it promises.
+    """A law of the spec's vocabulary (`spec.laws.LawTerms`) with the function that builds its
+    shape from its bound parameters."""
 
-    continuity : highest derivative of S that is continuous over the whole motion, the dwells
-        before T = 0 and after T = 1 included: 0 for S only (constant velocity), 1 for S and v,
-        2 for S, v and a (the dwell-to-dwell laws), 3 when the jerk is continuous too.
-    """
-
-    name: str
-    title: str
-    source: str
-    continuity: int
-    params: tuple[Param, ...]
+    terms: LawTerms
     build: Callable[..., PiecewiseCurve]
-    aliases: tuple[str, ...] = ()
+
+    @property
+    def name(self) -> str:
+        return self.terms.name
+
+    @property
+    def params(self) -> tuple[Param, ...]:
+        return self.terms.params
+
+    @property
+    def continuity(self) -> int:
+        return self.terms.continuity
+
+    @property
+    def title(self) -> str:
+        return self.terms.title
+
+    @property
+    def source(self) -> str:
+        return self.terms.source
 
 
 @dataclass(frozen=True)
@@ -223,72 +195,25 @@ def poly4567() -> PiecewiseCurve:
 
 # Registry ----------------------------------------------------------------------------------
 
-_T31 = "Table 3-1 row {}"
+#: The shape of every law of the spec's vocabulary, by its name.
+SHAPES: dict[str, Callable[..., PiecewiseCurve]] = {
+    "constant_velocity": constant_velocity,
+    "constant_acceleration": constant_acceleration,
+    "simple_harmonic": simple_harmonic,
+    "cycloid": cycloid,
+    "composite_sine": composite_sine,
+    "modified_trapezoid": modified_trapezoid,
+    "modified_sine": modified_sine,
+    "modified_constant_velocity": modified_constant_velocity,
+    "asymmetric_modified_trapezoid": asymmetric_modified_trapezoid,
+    "trapecloid": trapecloid,
+    "msc": msc,
+    "poly345": poly345,
+    "poly4567": poly4567,
+}
 
-LAWS: dict[str, LawDefinition] = {}
-
-
-def _register(defn: LawDefinition) -> None:
-    for key in (defn.name, *defn.aliases):
-        LAWS[key] = defn
-
-
-for _d in (
-    LawDefinition("constant_velocity", "constant velocity (等速)", _T31.format(1), 0, (), constant_velocity),
-    LawDefinition(
-        "constant_acceleration", "constant acceleration (等加速等减速)", _T31.format(2), 1, (), constant_acceleration,
-        aliases=("parabolic",),
-    ),
-    LawDefinition(
-        "simple_harmonic", "simple harmonic / cosine acceleration (简谐)", _T31.format(3), 1, (), simple_harmonic,
-        aliases=("cosine", "harmonic"),
-    ),
-    LawDefinition("cycloid", "cycloid / sine acceleration (摆线)", _T31.format(4), 2, (), cycloid, aliases=("cycloidal",)),
-    LawDefinition("composite_sine", "composite sine (合成正弦)", _T31.format(5), 2, (), composite_sine),
-    LawDefinition(
-        "modified_trapezoid", "modified trapezoid (修正梯形)", _T31.format(6), 2,
-        (Param("Ta", 1 / 8, 0.0, 0.25, high_inclusive=True, doc="duration of each sine ramp"),),
-        modified_trapezoid, aliases=("mt",),
-    ),
-    LawDefinition(
-        "modified_sine", "modified sine (修正正弦)", _T31.format(7), 2,
-        (Param("Ta", 1 / 8, 0.0, 0.5, doc="duration of the steep quarter sine at each end"),),
-        modified_sine, aliases=("ms",),
-    ),
-    LawDefinition(
-        "modified_constant_velocity", "modified constant velocity (修正等速)", _T31.format(8), 2,
-        (
-            Param("Ta", 1 / 16, 0.0, 0.5, doc="end of the steep quarter sine"),
-            Param("Tb", 1 / 4, 0.0, 0.5, high_inclusive=True, doc="start of the constant velocity"),
-        ),
-        modified_constant_velocity, aliases=("mcv",),
-    ),
-    LawDefinition(
-        "asymmetric_modified_trapezoid", "asymmetric modified trapezoid (非对称修正梯形)", _T31.format(9), 2,
-        (Param("m", 2 / 3, 0.0, 10.0, high_inclusive=True, doc="ratio |Am-|/Am+ of the peak accelerations"),),
-        asymmetric_modified_trapezoid, aliases=("amt",),
-    ),
-    LawDefinition(
-        "trapecloid", "trapecloid / modified cycloid (梯形摆线)", _T31.format(10) + ", Table 3-2", 2, (), trapecloid,
-        aliases=("modified_cycloid",),
-    ),
-    LawDefinition(
-        "msc", "modified sine with constant velocity (msc, CAMCO)", "3.1 note; docs/motion-laws.md", 2,
-        (Param("F", 0.0, 0.0, 1.0, low_inclusive=True, doc="constant-velocity fraction of the index"),),
-        msc,
-    ),
-    LawDefinition("poly345", "3-4-5 polynomial", "standard cam literature", 2, (), poly345, aliases=("3-4-5",)),
-    LawDefinition("poly4567", "4-5-6-7 polynomial", "standard cam literature", 3, (), poly4567, aliases=("4-5-6-7",)),
-):
-    _register(_d)
-
-
-def law_names() -> list[str]:
-    """Canonical names of all registered laws, in registry order (Table 3-1 order first)."""
-    seen: dict[str, None] = {}
-    for defn in LAWS.values():
-        seen.setdefault(defn.name, None)
-    return list(seen)
+#: Every law by its name and by each alias, with its shape.
+LAWS: dict[str, LawDefinition] = {key: LawDefinition(t, SHAPES[t.name]) for key, t in BY_NAME.items()}
 
 
 def get_law(name: str, /, **params) -> MotionLaw:
@@ -296,15 +221,11 @@ def get_law(name: str, /, **params) -> MotionLaw:
 
     Raises ValueError with a message that names the offending law or parameter.
     """
-    defn = LAWS.get(name)
-    if defn is None:
-        raise ValueError(f"unknown motion law {name!r}; use one of: {', '.join(law_names())}")
-    known = {p.name: p for p in defn.params}
-    unknown = sorted(set(params) - set(known))
-    if unknown:
-        takes = ", ".join(known) if known else "no parameters"
-        raise ValueError(f"law {defn.name!r} has no parameter {unknown[0]!r}; it takes {takes}")
-    bound = {p.name: p.check(params.get(p.name, p.default)) for p in defn.params}
-    if defn.name == "modified_constant_velocity" and not bound["Ta"] < bound["Tb"]:
-        raise ValueError(f"Ta must be < Tb, got Ta={bound['Ta']:g}, Tb={bound['Tb']:g}")
+    terms, bound = bind(name, params)
+    defn = LAWS[terms.name]
     return MotionLaw(defn, bound, defn.build(**bound))
+
+
+def law_of(motion) -> MotionLaw:
+    """The law a spec's motion section names (`spec.model.MotionSpec`), bound."""
+    return get_law(motion.law, **motion.parameters())

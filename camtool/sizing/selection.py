@@ -12,7 +12,7 @@ from pathlib import Path
 from ..errors import BadInput, checked
 from .life_factor import life_factor
 from ..motion.characteristics import characteristics
-from ..motion.laws import MotionLaw
+from ..motion.laws import MotionLaw, law_of
 from . import torques as tq
 from .book import comparison
 from .catalogue import Catalogue, CatalogueSize, Configuration, load_catalogue
@@ -191,9 +191,9 @@ def size_indexer(spec, base_dir: Path | None = None) -> Sizing:
         cycle = indexer_cycle(indexer.stops, indexer.input_angle_deg, timing)
     warnings.extend(cycle.warnings)
 
-    catalogue_law = config.motion.build()
+    catalogue_law = law_of(config.motion)
     if indexer.motion is not None:
-        law = indexer.motion.build()
+        law = law_of(indexer.motion)
         if law.label() != catalogue_law.label():
             warnings.append(
                 f"indexer.motion {law.label()} differs from the catalogue's {catalogue_law.label()} "

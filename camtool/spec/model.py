@@ -15,7 +15,7 @@ from pydantic import (
     BaseModel, BeforeValidator, ConfigDict, Discriminator, Field, Tag, WithJsonSchema, field_validator, model_validator,
 )
 
-from ..motion.laws import get_law
+from .laws import bind
 
 def _fraction(value):
     """Accept ratios written as fractions, e.g. `ratio: 1/6`."""
@@ -110,15 +110,11 @@ class MotionSpec(BaseModel):
 
     @model_validator(mode="after")
     def _law_exists(self):
-        get_law(self.law, **self.parameters())  # raises ValueError naming the problem
+        bind(self.law, self.parameters())  # raises ValueError naming the problem
         return self
 
     def parameters(self) -> dict[str, Any]:
         return dict(self.model_extra or {})
-
-    def build(self):
-        """The bound `MotionLaw`."""
-        return get_law(self.law, **self.parameters())
 
 
 # indexer ------------------------------------------------------------------------------------
