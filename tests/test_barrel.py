@@ -162,14 +162,14 @@ def test_chord_steps_hold_the_chord_tolerance():
     curve, sampled ten times finer than the nodes."""
     import numpy as np
 
-    from camtool.nc.barrel_nodes import _developed_curve, cam_angles_deg
+    from camtool.nc.barrel_nodes import developed_curve, cam_angles_deg
 
     cyl = load_spec(BOOK).machining.barrel.model_copy(update={"node_step": "chord"})
     law = get_law("simple_harmonic")
     phi = cam_angles_deg(cyl, law)
     assert 20 < len(phi) < 81 and phi[0] == 0 and phi[-1] == pytest.approx(80.0)
     for a, b in zip(phi[:-1], phi[1:]):
-        S, y = _developed_curve(cyl, law, np.linspace(a, b, 41))
+        S, y = developed_curve(cyl, law, np.linspace(a, b, 41))
         d = np.array([S[-1] - S[0], y[-1] - y[0]])
         sag = np.abs(d[0] * (y - y[0]) - d[1] * (S - S[0])) / np.hypot(*d)
         assert sag.max() <= 0.02 + 1e-9

@@ -342,11 +342,11 @@ def test_each_component_reports_its_own_load(runner, cli, tmp_path):
     roller, ball, given = d["components"][:3]
     s = load_spec(spec)
     from camtool.geometry.design import pressure_history
-    from camtool.life.analysis import _history
+    from camtool.life.analysis import follower_load_history
     from camtool.sizing.selection import size_indexer
 
     phi = lambda: pressure_history(s.cam)  # noqa: E731
-    history = _history(s, size_indexer(s), 1.2, phi)
+    history = follower_load_history(s, size_indexer(s), 1.2, phi)
     assert roller["equivalent_load_N"] == pytest.approx(equivalent_load(history, 10 / 3), rel=1e-12)
     assert ball["equivalent_load_N"] == pytest.approx(equivalent_load(history, 3.0), rel=1e-12)
     assert roller["equivalent_load_N"] != pytest.approx(ball["equivalent_load_N"], rel=1e-6)

@@ -46,10 +46,10 @@ def test_si_values(n):
 
 def test_example_2_book_inertia_variant():
     """With the book's ring (De^2 - Di^2)/8 the total is the printed 3.77 (SI table row 2, book J_T)."""
-    from camtool.sizing.book import _book_inertia
+    from camtool.sizing.book import book_inertia
 
     spec, _ = sized(2)
-    J_book, ring = _book_inertia(spec.load)
+    J_book, ring = book_inertia(spec.load)
     assert ring and close(J_book, 3.76646, rel=2e-4)
 
 

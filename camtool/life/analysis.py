@@ -130,7 +130,7 @@ def _clearance(life, warnings) -> float:
     return fx.A4_REDUCER
 
 
-def _history(spec, sizing, a4, pressure_history) -> LoadHistory:
+def follower_load_history(spec, sizing, a4, pressure_history) -> LoadHistory:
     """The follower load over one cycle from the sizing result (needs life.follower), with the
     pressure angle given, or over the cycle from `pressure_history()` (the synthesised cam)."""
     life = spec.life
@@ -195,7 +195,7 @@ def life_analysis(spec, base_dir: Path | None = None, pressure_history=None) -> 
                 "life.components: equivalent_load_N omitted, but the spec has no indexer, timing and load "
                 "sections to derive it from; give equivalent_load_N"
             )
-        history = _history(spec, sizing, a4, pressure_history)
+        history = follower_load_history(spec, sizing, a4, pressure_history)
 
     comps = []
     for c in life.components:

@@ -86,7 +86,7 @@ def _corrected(cyl, law, phi_deg):
     return S, dy, mm_per_deg(cyl.cam_diameter_mm) * phi
 
 
-def _developed_curve(cyl, law, phi_deg):
+def developed_curve(cyl, law, phi_deg):
     """The corrected cam curve in the developed plane [mm]: (lift S, y_lin + dy)."""
     S, dy, y_lin = _corrected(cyl, law, phi_deg)
     return S, y_lin + dy
@@ -98,7 +98,7 @@ def cam_angles_deg(cyl, law) -> np.ndarray:
     if cyl.node_step == "angle":
         return np.linspace(0.0, cyl.lift_angle_deg, int(round(cyl.lift_angle_deg / cyl.step_deg)) + 1)
     fine = np.linspace(0.0, cyl.lift_angle_deg, int(math.ceil(cyl.lift_angle_deg / 0.005)) + 1)
-    P = np.stack(_developed_curve(cyl, law, fine), -1)
+    P = np.stack(developed_curve(cyl, law, fine), -1)
     out, i = [0], 0
     while i < len(fine) - 1:
         lo, hi = i + 1, len(fine) - 1

@@ -25,7 +25,7 @@ _HALF_TURN = (
 _RING = "; the book computes a ring with (D^2 - d^2)/8 (5.12 example 2), Table 5-2 gives (D^2 + d^2)/8"
 
 
-def _book_inertia(load) -> tuple[float, bool]:
+def book_inertia(load) -> tuple[float, bool]:
     """J_T as the book's example 2 computes it: a ring with m (D^2 - d^2)/8."""
     total, ring = 0.0, False
     for body in load.bodies:
@@ -52,7 +52,7 @@ def book_method(spec, result, Ja: float | None) -> dict:
         getattr(given, name, None) or round(value, 2) for name, value in (("Cv", co.Cv), ("Ca", co.Ca), ("k", co.k))
     )
     Cd = round(result.life_factor, 2)
-    J_computed, ring = _book_inertia(load)
+    J_computed, ring = book_inertia(load)
     J_printed = spec.reference.printed.J_T if spec.reference is not None else None
     J_T = J_printed or J_computed
     t1 = cyc.index_time_s
