@@ -22,3 +22,28 @@ def test_finds_the_last_pass(lo, length, cut, first):
 
     assert last_true(ok, lo, hi, first) == end
     assert len(calls) <= 2 * math.log2(length + 2) + math.log2(first + 1) + 2
+
+
+@settings(max_examples=50, deadline=None)
+@given(seed=st.integers(0, 10_000), within=st.floats(0.05, 5.0))
+def test_distance_to_polylines(seed, within):
+    """Distances to the nearest of two closed polylines: those of the nearer one wherever they are
+    below `within`, inf only beyond it; and close to shapely's exact distances (the polyline
+    rule takes the two segments at the nearest vertex, which holds for dense sampling)."""
+    import numpy as np
+    import shapely
+
+    from camtool.fitting.path import distance_to_polyline, distance_to_polylines
+
+    rng = np.random.default_rng(seed)
+    t = np.linspace(0, 2 * np.pi, 4000, endpoint=False)
+    inner = np.stack([3 * np.cos(t), 2 * np.sin(t)], -1)
+    outer = np.stack([6 * np.cos(t), 5 * np.sin(t)], -1) + rng.normal(0, 0.0005, (4000, 2))
+    q = rng.uniform(-12, 12, (300, 2))
+    each = np.minimum(distance_to_polyline(q, inner), distance_to_polyline(q, outer))
+    d = distance_to_polylines(q, [inner, outer], within=within)
+    near = each <= within
+    assert np.array_equal(d[near], each[near])
+    assert np.all((d[~near] == np.inf) | (d[~near] == each[~near]))
+    rings = shapely.MultiLineString([np.vstack([inner, inner[:1]]), np.vstack([outer, outer[:1]])])
+    assert np.allclose(distance_to_polylines(q, [inner, outer]), shapely.distance(rings, shapely.points(q)), atol=1e-3)

@@ -241,20 +241,39 @@ def _cross_point(a: Line, b: Line):
 def distance_to_polyline(q, points, closed: bool = True) -> np.ndarray:
     """Distance from points q to a densely sampled polyline (closed unless `closed` is false):
     to the two segments at the nearest vertex."""
+    return distance_to_polylines(q, [points], closed)
+
+
+def distance_to_polylines(q, polylines, closed: bool = True, within: float = math.inf) -> np.ndarray:
+    """Distance from points q to the nearest of several densely sampled polylines: one k-d tree
+    over all their vertices, then the two segments at the nearest vertex of its own polyline. (A
+    tree per polyline costs far more: a point far from a polyline makes its nearest-vertex search
+    visit much of it.) Points farther than `within` from every vertex get inf, which spares the
+    search for the far ones where only near distances matter (clearances)."""
     from scipy.spatial import cKDTree
 
-    P = np.asarray(points, float)
+    lines = [np.asarray(p, float) for p in polylines]
+    P = np.concatenate(lines)
+    start = np.repeat(np.cumsum([0] + [len(p) for p in lines[:-1]]), [len(p) for p in lines])
+    size = np.repeat([len(p) for p in lines], [len(p) for p in lines])
     q = np.atleast_2d(np.asarray(q, float))
-    m = len(P)
-    _, idx = cKDTree(P).query(q)
     best = np.full(len(q), np.inf)
-    for a_i in (idx - 1, idx):
+    # a point within `within` of a segment is within it plus half the segment of a vertex
+    longest = max(float(np.max(np.linalg.norm(np.diff(p, axis=0), axis=1), initial=0.0)) for p in lines)
+    _, k = cKDTree(P).query(q, distance_upper_bound=within + 0.5 * longest)
+    hit = k < len(P)
+    if not hit.all():
+        best[hit] = distance_to_polylines(q[hit], lines, closed) if hit.any() else best[hit]
+        return best
+    first, m = start[k], size[k]
+    local = k - first
+    for a_i in (local - 1, local):
         if closed:
             a_i, b_i = a_i % m, (a_i + 1) % m
         else:
             a_i = np.clip(a_i, 0, m - 2)
             b_i = a_i + 1
-        a, d = P[a_i], P[b_i] - P[a_i]
+        a, d = P[first + a_i], P[first + b_i] - P[first + a_i]
         L2 = np.einsum("ij,ij->i", d, d)
         s = np.clip(np.einsum("ij,ij->i", q - a, d) / np.where(L2 > 0, L2, 1), 0, 1)
         best = np.minimum(best, np.linalg.norm(q - (a + s[:, None] * d), axis=1))

@@ -20,7 +20,7 @@ from ..errors import BadInput, CheckFailed, checked
 from ..fitting.arcspline import fit_arc_spline
 from ..fitting.biarc import fit_biarcs, tangents_of
 from ..fitting.path import (
-    Arc, Line, compensated_path, distance_to_polyline, end_tangent, halves, reversed_element, start_tangent,
+    Arc, Line, compensated_path, distance_to_polylines, end_tangent, halves, reversed_element, start_tangent,
 )
 from ..geometry.plane import closed_curvature, is_ccw, spikes, turn_angles_deg
 
@@ -402,8 +402,9 @@ class Material:
     region: object
     walls: list
 
-    def clearance(self, points) -> float:
-        """Smallest distance [mm] from tool-centre points to the material (0 inside it)."""
+    def clearance(self, points, within: float = math.inf) -> float:
+        """Smallest distance [mm] from tool-centre points to the material (0 inside it); inf
+        where every point is farther than `within` (a clearance of interest is below it)."""
         import shapely
 
         P = np.asarray(points, float)
@@ -411,7 +412,7 @@ class Material:
             return math.inf
         if shapely.contains_xy(self.region, P[:, 0], P[:, 1]).any():
             return 0.0
-        return float(min(distance_to_polyline(P, w).min() for w in self.walls))
+        return float(distance_to_polylines(P, self.walls, within=within).min())
 
 
 def _require_simple(points, what: str, fix: str) -> None:
@@ -484,7 +485,7 @@ def _room(w_elements, lead_in, lead_out, side, offset, R, material, tolerance) -
         tool = compensated_path(lead_in[0].start, middle, lead_out[-1].end, offset, side)
     else:
         tool = [*lead_in, *w_elements, *lead_out]
-    return material.clearance(np.concatenate([e.sample(16) for e in tool])) >= R - tolerance
+    return material.clearance(np.concatenate([e.sample(16) for e in tool]), within=2.0 * R) >= R - tolerance
 
 
 @dataclass
@@ -539,7 +540,8 @@ def plan_plate_job(contour: Contour, m, resolution: float = 1e-4) -> PlatePlan:
                        "use a number below 9999")
     if contour.exact is None:
         contour = _rotate(contour, _start_index(contour, 2.0 * R))
-    _require_simple(contour.points, "machining.contour: the contour", "make a closed contour that does not cross itself")
+    _require_simple(contour.points, "machining.contour: the contour",
+                    "make a closed contour that does not cross itself")
     targets = _walls_to_cut(contour, m, R)
     for name, wall, _, _ in targets:
         if name != "contour":

@@ -78,6 +78,14 @@ def _wall_distances(tool, wall_true) -> tuple[float, float]:
     return float(d.min()), float(d.max())
 
 
+def _move_distances(moves, curve) -> np.ndarray:
+    """The largest distance of each move's ON_CURVE_SAMPLES samples from `curve` (one query)."""
+    if not moves:
+        return np.zeros(0)
+    samples = np.concatenate([e.sample(ON_CURVE_SAMPLES) for e in moves])
+    return distance_to_polyline(samples, curve).reshape(len(moves), ON_CURVE_SAMPLES).max(axis=1)
+
+
 def _uncut(tool, wall_true, radius: float) -> tuple[float, tuple[float, float]]:
     """How far [mm] the cutter stays from the farthest point of the wall it should cut (0 when
     every point of the wall is touched), and where: an inside corner sharper than the cutter, or
@@ -119,7 +127,9 @@ def verify_plate(text, job, integer_unit, tolerance, dialect: str = "fanuc", uni
             lines += sum(isinstance(e, Line) for e in path)
         rows.append(row)
     tool_all = _tool_path(moves, job.registers)
-    clearance = job.material.clearance(sample_path(tool_all, CLEARANCE_STEP_MM)) if tool_all else math.inf
+    # the gouge is R - clearance where positive: clearances beyond 2R need not be exact
+    clearance = (job.material.clearance(sample_path(tool_all, CLEARANCE_STEP_MM), within=2.0 * R)
+                 if tool_all else math.inf)
     feed_moves = [m for m in bp.moves if m.kind != "rapid"]
     length = 0.0
     time_s = 0.0
@@ -222,13 +232,13 @@ def _rs274_report(text, job, z, tolerance, unit, step) -> dict:
             mv, cursor = _wall_moves(canon_moves, w.start, cursor, SAME_POINT_INCREMENTS * RS274_DIGITS + unit)
             on = elements(mv)
         else:  # the control's offset path: the moves that follow the wall's true tool-centre curve
-            on = [e for e in tool_moves
-                  if distance_to_polyline(e.sample(ON_CURVE_SAMPLES), w.tool_centre_true).max() <= near]
+            on = [e for e, d in zip(tool_moves, _move_distances(tool_moves, w.tool_centre_true)) if d <= near]
         dev = deviation(on, w.tool_centre_true, step) if on else math.inf
         walls.append({"wall": w.name, "tool_centre_deviation_mm": dev,
                       "wall_distance_mm": _wall_distances(on, w.wall_true) if on else None})
         worst = max(worst, dev)
-    clearance = job.material.clearance(sample_path(tool_moves, CLEARANCE_STEP_MM)) if tool_moves else math.inf
+    clearance = (job.material.clearance(sample_path(tool_moves, CLEARANCE_STEP_MM), within=2.0 * R)
+                 if tool_moves else math.inf)
     entry.update(tool_centre_deviation_mm=worst, gouge_mm=max(0.0, R - clearance), walls=walls)
     return entry
 
