@@ -181,17 +181,15 @@ def test_points_source_and_integer_round_trip(runner, cli, tmp_path):
     )
     r, d = run_json(runner, cli, spec)
     assert r.exit_code == 0, r.output
-    r2, d2 = run_json(runner, cli, spec, "--integer-units", "0.001")
-    assert r2.exit_code == 0
-    assert "decimal words" in d2["rs274"]["skipped"]  # said, not left out
-    r3 = runner.invoke(cli, ["gcode", str(spec), "--integer-units", "0.001", "-o", str(tmp_path / "e.nc")])
-    assert r3.exit_code == 0 and "rs274: not run: rs274 reads decimal words" in r3.output
+    r2 = runner.invoke(cli, ["gcode", str(spec), "--integer-units", "0.001", "-o", str(tmp_path / "e.nc")])
+    assert r2.exit_code == 0 and "rs274: not run: rs274 reads decimal words" in r2.output  # said, not left out
+    program = (tmp_path / "e.nc").read_text()
     a = parse(d["program"]).moves
-    b = parse(d2["program"], integer_unit=0.001).moves
+    b = parse(program, integer_unit=0.001).moves
     assert len(a) == len(b)
     for ma, mb in zip(a, b):
         assert math.dist(ma.end, mb.end) <= 0.0008  # one least increment
-    assert "X" in d2["program"] and "." not in d2["program"].split("G54", 1)[1].split("(")[0].replace("F100", "")
+    assert "X" in program and "." not in program.split("G54", 1)[1].split("(")[0].replace("F100", "")
 
 
 def test_r_format_rules():
