@@ -3,7 +3,9 @@
 from __future__ import annotations
 
 import math
+from collections.abc import Sequence
 from dataclasses import dataclass
+from typing import Union
 
 import numpy as np
 
@@ -25,7 +27,7 @@ class Line:
         s = np.linspace(0.0, 1.0, n)[:, None]
         return (1 - s) * np.asarray(self.start) + s * np.asarray(self.end)
 
-    def distance(self, q) -> np.ndarray:
+    def distance(self, q: np.ndarray) -> np.ndarray:
         """Distance from points q to the segment."""
         a, b = np.asarray(self.start), np.asarray(self.end)
         d = b - a
@@ -65,7 +67,7 @@ class Arc:
         a = a0 + (1 if self.ccw else -1) * self.sweep * np.linspace(0.0, 1.0, n)
         return np.asarray(self.center) + self.radius * np.stack([np.cos(a), np.sin(a)], -1)
 
-    def distance(self, q) -> np.ndarray:
+    def distance(self, q: np.ndarray) -> np.ndarray:
         c = np.asarray(self.center)
         w = q - c
         a0 = math.atan2(self.start[1] - c[1], self.start[0] - c[0])
@@ -78,12 +80,16 @@ class Arc:
         return np.where(inside, radial, ends)
 
 
-def reversed_element(e):
+#: A tool-path element.
+Element = Union[Line, Arc]
+
+
+def reversed_element(e: Element) -> Element:
     """The same element run the other way."""
     return Line(e.end, e.start) if isinstance(e, Line) else Arc(e.end, e.start, e.center, not e.ccw)
 
 
-def halves(e) -> tuple:
+def halves(e: Element) -> tuple[Element, Element]:
     """A line or arc split at the middle of its length."""
     if isinstance(e, Line):
         m = tuple((np.asarray(e.start) + np.asarray(e.end)) / 2.0)
@@ -94,7 +100,7 @@ def halves(e) -> tuple:
     return Arc(e.start, m, e.center, e.ccw), Arc(m, e.end, e.center, e.ccw)
 
 
-def start_tangent(e) -> np.ndarray:
+def start_tangent(e: Element) -> np.ndarray:
     """Unit direction of travel at the start of a line or arc."""
     if isinstance(e, Line):
         d = np.asarray(e.end) - np.asarray(e.start)
@@ -104,16 +110,16 @@ def start_tangent(e) -> np.ndarray:
     return t / np.hypot(*t)
 
 
-def end_tangent(e) -> np.ndarray:
+def end_tangent(e: Element) -> np.ndarray:
     """Unit direction of travel at the end of a line or arc."""
     return -start_tangent(reversed_element(e))
 
 
-def path_length(elements) -> float:
+def path_length(elements: Sequence[Element]) -> float:
     return float(sum(e.length for e in elements))
 
 
-def sample_path(elements, step: float) -> np.ndarray:
+def sample_path(elements: Sequence[Element], step: float) -> np.ndarray:
     """Points along a path no more than `step` apart."""
     pts = []
     for e in elements:
@@ -123,7 +129,7 @@ def sample_path(elements, step: float) -> np.ndarray:
     return np.concatenate(pts)
 
 
-def distance_to_path(q, elements) -> np.ndarray:
+def distance_to_path(q: np.ndarray, elements: Sequence[Element]) -> np.ndarray:
     """Distance from points q to the nearest element of a path."""
     q = np.atleast_2d(np.asarray(q, dtype=float))
     best = np.full(len(q), np.inf)
@@ -132,7 +138,7 @@ def distance_to_path(q, elements) -> np.ndarray:
     return best
 
 
-def offset_path(elements, radius: float, side: str):
+def offset_path(elements: Sequence[Element], radius: float, side: str) -> list[Element]:
     """The path of a cutter centre `radius` to the `side` ("left"/"right") of a G1 path of
     lines and arcs, as a control makes it: a convex corner between elements gets an arc about
     the corner point; at a concave one (the path turns towards the cutter) both offsets are
@@ -152,11 +158,11 @@ def offset_path(elements, radius: float, side: str):
         t = c + (np.asarray(e.end) - c) * r / e.radius
         return Arc(tuple(s), tuple(t), e.center, e.ccw)
 
-    previous = None
+    previous: Element | None = None
     for e in elements:
         o = shifted(e)
         # a real corner opens a gap; word rounding leaves micrometres, which are no corner
-        if out and math.dist(out[-1].end, o.start) > 1e-3 * max(1.0, radius):
+        if previous is not None and out and math.dist(out[-1].end, o.start) > 1e-3 * max(1.0, radius):
             corner = e.start
             t_in, t_out = end_tangent(previous), start_tangent(e)
             turn = t_in[0] * t_out[1] - t_in[1] * t_out[0]
@@ -174,7 +180,8 @@ def offset_path(elements, radius: float, side: str):
     return [e for e in out if e.length > 0]
 
 
-def compensated_path(entry, middle, exit, radius: float, side: str):
+def compensated_path(entry: Point, middle: Sequence[Element], exit: Point, radius: float,
+                     side: str) -> list[Element]:
     """The tool-centre path of a compensated pass as a control makes it: `middle` (lines and
     arcs) offset by `radius` to `side`, reached by a straight start-up move from the
     uncompensated `entry` point and left by a straight move to the uncompensated `exit`."""
@@ -238,13 +245,14 @@ def _cross_point(a: Line, b: Line):
     return tuple(p + t * r)
 
 
-def distance_to_polyline(q, points, closed: bool = True) -> np.ndarray:
+def distance_to_polyline(q: np.ndarray, points: np.ndarray, closed: bool = True) -> np.ndarray:
     """Distance from points q to a densely sampled polyline (closed unless `closed` is false):
     to the two segments at the nearest vertex."""
     return distance_to_polylines(q, [points], closed)
 
 
-def distance_to_polylines(q, polylines, closed: bool = True, within: float = math.inf) -> np.ndarray:
+def distance_to_polylines(q: np.ndarray, polylines: Sequence[np.ndarray], closed: bool = True,
+                          within: float = math.inf) -> np.ndarray:
     """Distance from points q to the nearest of several densely sampled polylines: one k-d tree
     over all their vertices, then the two segments at the nearest vertex of its own polyline. (A
     tree per polyline costs far more: a point far from a polyline makes its nearest-vertex search

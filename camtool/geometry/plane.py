@@ -10,7 +10,7 @@ import numpy as np
 SPIKE_RATIO = 3.0
 
 
-def is_ccw(points) -> bool:
+def is_ccw(points: np.ndarray) -> bool:
     """Whether the closed polyline runs counter-clockwise (its signed area is positive; shapely)."""
     import shapely
 
@@ -18,7 +18,7 @@ def is_ccw(points) -> bool:
     return bool(shapely.is_ccw(shapely.linearrings(np.vstack([P, P[:1]]))))
 
 
-def turn_angles_deg(points) -> np.ndarray:
+def turn_angles_deg(points: np.ndarray) -> np.ndarray:
     """Turning angle [deg] of the closed polyline at each vertex, in [0, 180]."""
     P = np.asarray(points, float)
     d_in = P - np.roll(P, 1, axis=0)
@@ -34,7 +34,7 @@ def spikes(turn_deg: np.ndarray, min_turn_deg: float = 0.5) -> np.ndarray:
     return (t > SPIKE_RATIO * np.maximum(np.roll(t, 1), np.roll(t, -1))) & (t > min_turn_deg)
 
 
-def three_point_curvature(a, b, c) -> np.ndarray:
+def three_point_curvature(a: np.ndarray, b: np.ndarray, c: np.ndarray) -> np.ndarray:
     """Signed curvature of the circles through the points a, b, c (arrays of shape (N, 2)):
     positive where a -> b -> c turns left; 0 for collinear points."""
     a, b, c = (np.asarray(p, float) for p in (a, b, c))
@@ -43,7 +43,7 @@ def three_point_curvature(a, b, c) -> np.ndarray:
     return 2.0 * cross / np.maximum(den, 1e-300)
 
 
-def closed_curvature(points) -> np.ndarray:
+def closed_curvature(points: np.ndarray) -> np.ndarray:
     """Signed curvature at each vertex of a closed polyline, from the circle through it and its
     two neighbours (positive where it turns left)."""
     P = np.asarray(points, float)
