@@ -4,16 +4,23 @@ pyproject.toml: a lower layer never imports a higher one."""
 import shutil
 import subprocess
 import sys
+from pathlib import Path
 
 import pytest
 
 from conftest import ROOT
 
 
-def test_layers_hold():
-    exe = shutil.which("lint-imports")
+def _lint_imports() -> str:
+    """import-linter's command: on the PATH, or beside the interpreter where pip put it."""
+    exe = shutil.which("lint-imports") or shutil.which("lint-imports", path=str(Path(sys.executable).parent))
     if exe is None:
         pytest.skip("import-linter is not installed (it is in the test extra: pip install -e '.[test]')")
+    return exe
+
+
+def test_layers_hold():
+    exe = _lint_imports()
     r = subprocess.run([exe, "--no-cache"], cwd=ROOT, capture_output=True, text=True, timeout=120)
     assert r.returncode == 0, r.stdout[-3000:] + r.stderr[-2000:]
     assert "BROKEN" not in r.stdout and r.stdout.count("KEPT") == 2
@@ -21,9 +28,7 @@ def test_layers_hold():
 
 def test_a_layer_violation_is_caught(tmp_path):
     """The contract is live: a geometry module that imports the NC layer breaks it."""
-    exe = shutil.which("lint-imports")
-    if exe is None:
-        pytest.skip("import-linter is not installed (it is in the test extra: pip install -e '.[test]')")
+    exe = _lint_imports()
     copy = tmp_path / "repo"
     shutil.copytree(ROOT / "camtool", copy / "camtool")
     shutil.copy(ROOT / "pyproject.toml", copy / "pyproject.toml")

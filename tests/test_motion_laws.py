@@ -190,10 +190,10 @@ def _param_value(p, draw):
 
 @st.composite
 def laws(draw):
-    from camtool.motion.laws import LAWS
+    from camtool.spec.laws import BY_NAME
 
     name = draw(st.sampled_from(law_names()))
-    defn = LAWS[name]
+    defn = BY_NAME[name]
     params = {p.name: _param_value(p, draw) for p in defn.params}
     if name == "modified_constant_velocity" and params["Ta"] >= params["Tb"] * 0.95:
         params["Ta"] = params["Tb"] * draw(st.floats(0.05, 0.9))

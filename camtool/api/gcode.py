@@ -74,10 +74,9 @@ def _plate(src, m, name: str, arc_format: str, integer_units: float | None) -> G
 
     contour = spec_contour(src.spec, m, src.base_dir)
     writer = get_dialect(name, arc_format=arc_format, integer_unit=integer_units)
-    resolution = getattr(writer, "unit", None) or integer_units or 1e-4
-    job = build_plate_job(src.spec.name, contour, m, arcs=name != "bk211", resolution=resolution)
+    job = build_plate_job(src.spec.name, contour, m, arcs=name != "bk211", resolution=writer.unit)
     text = _render(writer, job.program)
-    report = verify_plate(text, job, integer_units, m.tolerance_mm, name, getattr(writer, "unit", 0.01))
+    report = verify_plate(text, job, integer_units, m.tolerance_mm, name, writer.unit)
     failures = plate_failures(report, m.tolerance_mm)
     document = {"dialect": name, "tolerance_mm": m.tolerance_mm, **report, "blocks": count_blocks(text),
                 "passes": len(job.depths), "failures": failures}

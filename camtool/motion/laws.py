@@ -16,7 +16,7 @@ from typing import Callable, Mapping
 
 import numpy as np
 
-from ..spec.laws import BY_NAME, LawTerms, Param, bind
+from ..spec.laws import LawTerms, bind
 from .piecewise import (
     Kinematics,
     PiecewiseCurve,
@@ -31,39 +31,10 @@ from .piecewise import (
 
 
 @dataclass(frozen=True)
-class LawDefinition:
-    """A law of the spec's vocabulary (`spec.laws.LawTerms`) with the function that builds its
-    shape from its bound parameters."""
-
-    terms: LawTerms
-    build: Callable[..., PiecewiseCurve]
-
-    @property
-    def name(self) -> str:
-        return self.terms.name
-
-    @property
-    def params(self) -> tuple[Param, ...]:
-        return self.terms.params
-
-    @property
-    def continuity(self) -> int:
-        return self.terms.continuity
-
-    @property
-    def title(self) -> str:
-        return self.terms.title
-
-    @property
-    def source(self) -> str:
-        return self.terms.source
-
-
-@dataclass(frozen=True)
 class MotionLaw:
     """A law with its parameters bound. Calling it evaluates S, v, a, j at T (vectorised)."""
 
-    definition: LawDefinition
+    definition: LawTerms  # the law as the spec's vocabulary names it
     params: Mapping[str, float]
     curve: PiecewiseCurve
 
@@ -212,18 +183,13 @@ SHAPES: dict[str, Callable[..., PiecewiseCurve]] = {
     "poly4567": poly4567,
 }
 
-#: Every law by its name and by each alias, with its shape.
-LAWS: dict[str, LawDefinition] = {key: LawDefinition(t, SHAPES[t.name]) for key, t in BY_NAME.items()}
-
-
 def get_law(name: str, /, **params) -> MotionLaw:
     """Look a law up by name (or alias) and bind its parameters; unset ones take defaults.
 
     Raises ValueError with a message that names the offending law or parameter.
     """
     terms, bound = bind(name, params)
-    defn = LAWS[terms.name]
-    return MotionLaw(defn, bound, defn.build(**bound))
+    return MotionLaw(terms, bound, SHAPES[terms.name](**bound))
 
 
 def law_of(motion) -> MotionLaw:

@@ -254,12 +254,10 @@ def _walk(loc: tuple, root: type[BaseModel] = Spec) -> tuple[tuple, list[type[Ba
             data_path.append(step)
             if i < len(loc) - 1:
                 candidates = _models_in(owners[0].model_fields[step].annotation)
-        else:  # a union tag (body shape, element kind) or a class name: not part of the data
-            tagged = [m for m in candidates if m.__name__ == step or _tag_of(m) == step]
-            if tagged:
-                candidates = tagged
-            elif i == len(loc) - 1:
-                data_path.append(step)
+        elif tagged:  # a union tag (body shape, element kind) or a class name: not part of the data
+            candidates = tagged
+        elif i == len(loc) - 1:
+            data_path.append(step)
     return tuple(data_path), candidates
 
 
