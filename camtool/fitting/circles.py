@@ -62,7 +62,8 @@ def common_tangents(c1, r1: float, c2, r2: float, internal: bool = False) -> lis
     return out
 
 
-def _circle_intersections(c1, d1: float, c2, d2: float) -> list[np.ndarray]:
+def circle_intersections(c1, d1: float, c2, d2: float) -> list[np.ndarray]:
+    """Where the circles (c1, d1) and (c2, d2) meet: two points, one where they touch, none."""
     c1, c2 = _v(c1), _v(c2)
     D = c2 - c1
     d = float(np.hypot(*D))
@@ -86,7 +87,7 @@ def fillet_circle_circle(c1, r1: float, c2, r2: float, radius: float, inside1: b
     d1 = abs(r1 - radius) if inside1 else r1 + radius
     d2 = abs(r2 - radius) if inside2 else r2 + radius
     out = []
-    for o in _circle_intersections(c1, d1, c2, d2):
+    for o in circle_intersections(c1, d1, c2, d2):
         t = []
         for c, r, inside in ((_v(c1), r1, inside1), (_v(c2), r2, inside2)):
             u = (o - c) / np.hypot(*(o - c))
@@ -94,6 +95,22 @@ def fillet_circle_circle(c1, r1: float, c2, r2: float, radius: float, inside1: b
             t.append(tuple(c - r * u if inside and radius > r else c + r * u))
         out.append(Fillet(tuple(o), radius, t[0], t[1]))
     return out
+
+
+def line_circle_intersections(p, direction, c, r: float) -> list[np.ndarray]:
+    """Where the line through p along `direction` meets the circle (c, r), in the direction's
+    order: two points, one where it touches, none."""
+    p, c = _v(p), _v(c)
+    length = float(np.hypot(*direction))
+    if length == 0:
+        return []
+    u = _v(direction) / length
+    w = p - c
+    b = float(np.dot(w, u))
+    disc = b * b - (float(np.dot(w, w)) - r * r)
+    if disc < 0:
+        return []
+    return [p + s * u for s in sorted({-b + math.sqrt(disc), -b - math.sqrt(disc)})]
 
 
 def fillet_line_circle(p, direction, c, r: float, radius: float, inside: bool) -> list[Fillet]:
@@ -105,15 +122,8 @@ def fillet_line_circle(p, direction, c, r: float, radius: float, inside: bool) -
     dc = abs(r - radius) if inside else r + radius
     out = []
     for side in (+1.0, -1.0):
-        q = p + side * radius * n  # the centre lies on this parallel line
-        # points x = q + s u at distance dc from c
-        w = q - c
-        b = float(np.dot(w, u))
-        disc = b * b - (float(np.dot(w, w)) - dc * dc)
-        if disc < 0:
-            continue
-        for s in sorted({-b + math.sqrt(disc), -b - math.sqrt(disc)}):
-            o = q + s * u
+        q = p + side * radius * n  # the centre lies on this parallel line, at dc from c
+        for o in line_circle_intersections(q, u, c, dc):
             on_line = o - side * radius * n
             uc = (o - c) / np.hypot(*(o - c))
             out.append(Fillet(tuple(o), radius, tuple(on_line), tuple(c + r * uc)))

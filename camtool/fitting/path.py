@@ -9,6 +9,8 @@ from typing import Union
 
 import numpy as np
 
+from .circles import circle_intersections, line_circle_intersections
+
 
 #: A point of the plane as the elements hold it: (x, y).
 Point = tuple[float, ...]
@@ -213,22 +215,9 @@ def _crossing(a, b, near):
         pts = [np.asarray(x)] if x is not None else []
     elif ca is None or cb is None:
         line, (c, r) = (a, cb) if ca is None else (b, ca)
-        p, d = np.asarray(line.start, float), np.asarray(line.end, float) - np.asarray(line.start, float)
-        f = p - c
-        A, B, C = d @ d, 2 * (f @ d), f @ f - r * r
-        disc = B * B - 4 * A * C
-        if disc >= 0 and A > 0:
-            pts = [p + t * d for t in ((-B - math.sqrt(disc)) / (2 * A), (-B + math.sqrt(disc)) / (2 * A))]
+        pts = line_circle_intersections(line.start, np.subtract(line.end, line.start), c, r)
     else:
-        (c1, r1), (c2, r2) = ca, cb
-        dvec = c2 - c1
-        dist = float(np.hypot(*dvec))
-        if 0 < dist <= r1 + r2 and dist >= abs(r1 - r2):
-            along = (r1 * r1 - r2 * r2 + dist * dist) / (2 * dist)
-            h = math.sqrt(max(r1 * r1 - along * along, 0.0))
-            base = c1 + along * dvec / dist
-            perp = np.array([-dvec[1], dvec[0]]) / dist
-            pts = [base + h * perp, base - h * perp]
+        pts = circle_intersections(*ca, *cb)
     if not pts:
         return None
     best = min(pts, key=lambda q: math.dist(q, near))
