@@ -10,6 +10,7 @@ from __future__ import annotations
 import os
 import time
 from typing import Any
+from collections.abc import Iterator
 from contextlib import contextmanager
 
 #: A task shows its bar only after running this long [s].
@@ -66,7 +67,7 @@ _active: list[_Task] = []
 
 
 @contextmanager
-def task(description: str, total: float | None = None):
+def task(description: str, total: float | None = None) -> Iterator[_Task]:
     """A unit of work with `total` steps; call `.advance()` as steps finish."""
     t = _Task(description, total)
     _active.append(t)

@@ -1,3 +1,4 @@
+import functools
 from pathlib import Path
 
 import pytest
@@ -21,6 +22,26 @@ def ran_rs274(rs: dict) -> dict:
         pytest.skip("rs274 (linuxcnc-uspace) not installed")
     assert "skipped" not in rs, rs
     return rs
+
+
+@functools.cache
+def _job(job: str, spec: str, is_path: bool, options: tuple):
+    from camtool import api
+
+    if is_path:
+        return getattr(api, job)(spec, **dict(options))
+    import yaml
+
+    return getattr(api, job)(yaml.safe_load(spec), base_dir=SPECS, **dict(options))
+
+
+def run_job(job: str, spec, **options):
+    """The library's result of `job` ("size", "gcode"...) on a spec file's path or on YAML text
+    (its relative names resolved in specs/), computed once per session: results are frozen and
+    their documents copies, so the tests that read one job share it."""
+    if isinstance(spec, Path):
+        return _job(job, str(spec), True, tuple(sorted(options.items())))
+    return _job(job, spec, False, tuple(sorted(options.items())))
 
 
 @pytest.fixture

@@ -11,7 +11,7 @@ import yaml
 from camtool import api
 from camtool.errors import BadInput
 from camtool.spec import load_spec
-from conftest import SPECS
+from conftest import SPECS, run_job
 
 JOBS = {"size": ("indexer", "timing", "load"), "life": ("life",), "profile": ("cam",), "gcode": ("machining",)}
 
@@ -34,7 +34,7 @@ def test_every_job_has_a_bundled_spec():
 
 @pytest.mark.parametrize("job,path", CASES)
 def test_document_is_the_json_and_exit_follows_failures(runner, cli, tmp_path, job, path):
-    result = getattr(api, job)(str(path))
+    result = run_job(job, path)  # the library's result, shared with the tests that read it
     args = [job, str(path), "--json"] + (["-o", str(tmp_path / "p.nc")] if job == "gcode" else [])
     r = runner.invoke(cli, args)
     assert r.exit_code == (3 if result.failures else 0), r.output

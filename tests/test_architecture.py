@@ -57,3 +57,42 @@ def test_types_check():
     r = subprocess.run([sys.executable, "-m", "mypy", "--no-incremental"], cwd=ROOT, capture_output=True, text=True,
                        timeout=600)
     assert r.returncode == 0, r.stdout[-4000:] + r.stderr[-2000:]
+
+
+def _unannotated(source: str, name: str) -> list[str]:
+    """Public functions and methods of a module's source with a parameter or the return left
+    unannotated (self and cls apart; __init__ returns None)."""
+    import ast
+
+    found = []
+
+    def visit(node: ast.AST, prefix: str, in_class: bool) -> None:
+        for n in ast.iter_child_nodes(node):
+            if isinstance(n, ast.ClassDef) and not n.name.startswith("_"):
+                visit(n, f"{prefix}{n.name}.", True)
+            elif isinstance(n, (ast.FunctionDef, ast.AsyncFunctionDef)):
+                if n.name.startswith("_") and n.name not in ("__init__", "__call__"):
+                    continue
+                a = n.args
+                params = [*a.posonlyargs, *a.args, *a.kwonlyargs, *filter(None, (a.vararg, a.kwarg))]
+                if in_class and params and params[0].arg in ("self", "cls"):
+                    params = params[1:]
+                missing = [p.arg for p in params if p.annotation is None]
+                if n.returns is None and n.name != "__init__":
+                    missing.append("return")
+                if missing:
+                    found.append(f"{name}:{n.lineno} {prefix}{n.name}: {', '.join(missing)}")
+
+    visit(ast.parse(source), "", False)
+    return found
+
+
+def test_every_public_function_is_annotated():
+    found = [f for path in sorted((ROOT / "camtool").rglob("*.py"))
+             for f in _unannotated(path.read_text(encoding="utf-8"), str(path.relative_to(ROOT)))]
+    assert found == []
+
+
+def test_the_annotation_check_finds_a_gap():
+    src = "def f(x: int, y):\n    pass\n\nclass C:\n    def g(self) -> int:\n        return 1\n    def h(self, z: int):\n        pass\n"
+    assert _unannotated(src, "m") == ["m:1 f: y, return", "m:7 C.h: return"]

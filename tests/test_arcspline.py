@@ -5,8 +5,8 @@ import math
 import numpy as np
 import pytest
 
-from camtool.fitting.arcspline import _Chain, _equidistributed, _Stretch, fit_arc_spline
-from camtool.fitting.biarc import _Curve, tangents_of
+from camtool.fitting.arcspline import ArcChain, equidistributed, Stretch, fit_arc_spline
+from camtool.fitting.biarc import SampledCurve, tangents_of
 from camtool.fitting.path import end_tangent, sample_path, start_tangent
 from camtool.fitting.weld import weld_arcs
 from camtool.fitting.path import distance_to_polyline
@@ -32,7 +32,7 @@ def resample(P, step):
 def _stretch(n_samples=20001, grid=400):
     P = disc_cam_tool_centre(n_samples)
     S = np.concatenate([[0.0], np.cumsum(np.linalg.norm(np.diff(P, axis=0), axis=1))])
-    st = _Stretch(_Curve(P, tangents_of(P)), S, 0, len(P) - 1)
+    st = Stretch(SampledCurve(P, tangents_of(P)), S, 0, len(P) - 1)
     st.grid(grid)
     return st
 
@@ -43,8 +43,8 @@ def test_chain_deviations_are_distances_to_the_arcs():
     from camtool.fitting.biarc import arc_from_tangent
 
     st, n = _stretch(), 6
-    ch = _Chain(st, n, None, None)
-    z = np.array([*_equidistributed(st, n)[1:-1], 1.2, 0.0])
+    ch = ArcChain(st, n, None, None)
+    z = np.array([*equidistributed(st, n)[1:-1], 1.2, 0.0])
     d, _, th, _ = ch.evaluate(z)
     s, _ = ch.unpack(z)
     J, _ = st.joints(s)
@@ -63,15 +63,15 @@ def test_chain_jacobian_matches_finite_differences(free_start):
     """The analytic derivatives of the deviations and joint tangents (carried through the chain
     of reflections) against central differences."""
     st, n = _stretch(), 5
-    ch = _Chain(st, n, None if free_start else 0.3, "closure")
-    z = np.array([*_equidistributed(st, n)[1:-1], *([1.5] if free_start else []), 0.01])
+    ch = ArcChain(st, n, None if free_start else 0.3, "closure")
+    z = np.array([*equidistributed(st, n)[1:-1], *([1.5] if free_start else []), 0.01])
     d, D, th, Th = ch.evaluate(z)
     h = 1e-6
     for j in range(len(z)):
         up, down = z.copy(), z.copy()
         up[j] += h
         down[j] -= h
-        a, b = ch._evaluate(up), ch._evaluate(down)
+        a, b = ch.evaluate(up), ch.evaluate(down)
         assert D[:, j] == pytest.approx((a[0] - b[0]) / (2 * h), abs=1e-6 * max(1.0, np.abs(D[:, j]).max()))
         assert Th[:, j] == pytest.approx((a[2] - b[2]) / (2 * h), abs=1e-7)
 

@@ -14,7 +14,7 @@ from camtool.fitting.biarc import fit_biarcs
 from camtool.fitting.path import sample_path
 from camtool.fitting.path import distance_to_polyline
 from camtool.verify.backplot import parse, run_rs274
-from conftest import SPECS, ran_rs274
+from conftest import SPECS, ran_rs274, run_job
 
 EX1 = SPECS / "book-11.2-example1.yaml"
 needs_rs274 = pytest.mark.skipif(shutil.which("rs274") is None, reason="rs274 (linuxcnc-uspace) not installed")
@@ -24,9 +24,12 @@ TABLE_11_3 = [(149.997, 0.974), (122.564, -56.044), (54.839, -75.443), (-7.539, 
               (7.955, 87.463), (102.740, 89.511), (148.525, 20.984)]
 
 
-def run_json(runner, cli, *args):
-    r = runner.invoke(cli, ["gcode", *map(str, args), "--json"])
-    return r, (json.loads(r.stdout) if r.stdout.strip().startswith("{") else None)
+def gcode_doc(spec, **options):
+    """The gcode job on a spec file or YAML text, through the library (shared per session): its
+    document with the program, as `camtool gcode --json` prints them; the job must pass."""
+    job = run_job("gcode", spec, **options)
+    assert not job.failures, job.failures
+    return {**job.to_dict(), "program": job.program}
 
 
 def _subprogram_ends(program: str, number: int):
@@ -37,13 +40,12 @@ def _subprogram_ends(program: str, number: int):
 
 
 @pytest.mark.slow
-def test_example_1_reproduces_table_11_3(runner, cli):
+def test_example_1_reproduces_table_11_3():
     """Table 11-3 mills one clockwise path, the groove's centre line, twice: with G42 (the cutter
     inside the path, the inner wall, N008-N016) and then with G41 (outside, the outer wall,
     N019-N027). camtool writes that path once, as a subprogram that both passes call, and its
     blocks end at Table 11-3's points in the book's order."""
-    r, d = run_json(runner, cli, EX1)
-    assert r.exit_code == 0, r.output
+    d = gcode_doc(EX1)
     prog = d["program"]
     comp = re.findall(r"(G4[12]) (D\d)", prog)
     assert comp[:2] == [("G42", "D1"), ("G41", "D2")] and len(comp) == 2 * d["passes"]
@@ -70,8 +72,8 @@ def test_example_1_reproduces_table_11_3(runner, cli):
 
 
 @pytest.mark.slow
-def test_json_keys(runner, cli):
-    _, d = run_json(runner, cli, EX1)
+def test_json_keys():
+    d = gcode_doc(EX1)
     assert {"dialect", "tolerance_mm", "max_deviation_mm", "blocks", "arcs", "lines", "path_length_mm",
             "machining_time_s"} <= set(d) and "output" not in set(d)
     # time at the programmed feed: path length over feed (the plunges at half feed)
@@ -101,10 +103,9 @@ def test_program_frame(runner, cli, tmp_path):
 
 @pytest.mark.slow
 @needs_rs274
-@pytest.mark.parametrize("extra", [[], ["--arc-format", "r"]])
-def test_rs274_accepts_example_1(runner, cli, extra):
-    r, d = run_json(runner, cli, EX1, *extra)
-    assert r.exit_code == 0, r.output
+@pytest.mark.parametrize("arc_format", ["ij", "r"])
+def test_rs274_accepts_example_1(arc_format):
+    d = gcode_doc(EX1, arc_format=arc_format)
     assert d["rs274"]["accepted"] is True
     assert d["rs274"]["tool_centre_deviation_mm"] < 1e-3  # LinuxCNC's compensated path vs the offset profile
 
@@ -138,11 +139,8 @@ machining:
                                                 (1, "none", 0.01, "biarc"), (1, "g41", 0.001, "biarc"),
                                                 (2, "none", 0.01, "arc_spline"), (1, "g41", 0.001, "arc_spline")])
 @pytest.mark.slow
-def test_parallel_cam_programs(runner, cli, tmp_path, plate, comp, tol, fit):
-    spec = tmp_path / "s.yaml"
-    spec.write_text(CAM_SPEC.format(plate=plate, comp=comp, tol=tol).replace("dialect: fanuc", f"dialect: fanuc\n  fit: {fit}"))
-    r, d = run_json(runner, cli, spec)
-    assert r.exit_code == 0, r.output
+def test_parallel_cam_programs(plate, comp, tol, fit):
+    d = gcode_doc(CAM_SPEC.format(plate=plate, comp=comp, tol=tol).replace("dialect: fanuc", f"dialect: fanuc\n  fit: {fit}"))
     assert d["max_deviation_mm"] <= tol
     if fit == "arc_spline":  # it spends its share of the tolerance (85 %) on fewer blocks, not on accuracy
         assert d["max_deviation_mm"] > 0.6 * tol
@@ -179,8 +177,7 @@ def test_points_source_and_integer_round_trip(runner, cli, tmp_path):
         "name: ellipse\nmachining:\n  tolerance_mm: 0.01\n  cutter_diameter_mm: 10\n  compensation: g41\n"
         f"  depth_mm: 5\n  contour:\n    points: {json.dumps(pts)}\n"
     )
-    r, d = run_json(runner, cli, spec)
-    assert r.exit_code == 0, r.output
+    d = gcode_doc(spec.read_text())
     r2 = runner.invoke(cli, ["gcode", str(spec), "--integer-units", "0.001", "-o", str(tmp_path / "e.nc")])
     assert r2.exit_code == 0 and "rs274: not run: rs274 reads decimal words" in r2.output  # said, not left out
     program = (tmp_path / "e.nc").read_text()
@@ -278,13 +275,10 @@ def test_bad_input(runner, cli, tmp_path, old, new, message):
 
 
 @pytest.mark.slow
-def test_backlash_takeup(runner, cli, tmp_path):
+def test_backlash_takeup():
     """11.1.7 items 1-2: each axis approaches the start, and finally the origin, from its feed
     direction after an overshoot of backlash_takeup_mm."""
-    spec = tmp_path / "s.yaml"
-    spec.write_text(EX1.read_text().replace("  program_number: 1001", "  program_number: 1001\n  backlash_takeup_mm: {x: 2.0, y: 1.5}"))
-    r, d = run_json(runner, cli, spec)
-    assert r.exit_code == 0, r.output
+    d = gcode_doc(EX1.read_text().replace("  program_number: 1001", "  program_number: 1001\n  backlash_takeup_mm: {x: 2.0, y: 1.5}"))
     moves = parse(d["program"]).moves
     xy = [m for m in moves if m.start[:2] != m.end[:2]]
     # before cutting: an overshoot rapid, then a feed back onto the lead-in point, then the entry line
@@ -323,25 +317,28 @@ BK_SPEC_CHANGES = [("dialect: fanuc", "dialect: bk211"), ("fit: biarc", "fit: li
                    ("  cut: groove\n  groove_width_mm: 24\n", "")]
 
 
-def _bk_spec(tmp_path, extra=""):
+def _bk_text(extra=""):
     text = EX1.read_text()
     for a, b in BK_SPEC_CHANGES:
         assert a in text
         text = text.replace(a, b)
+    return text.replace("  program_number: 1001", "  program_number: 1001" + extra)
+
+
+def _bk_spec(tmp_path, extra=""):
     spec = tmp_path / "bk.yaml"
-    spec.write_text(text.replace("  program_number: 1001", "  program_number: 1001" + extra))
+    spec.write_text(_bk_text(extra))
     return spec
 
 
 @pytest.mark.slow
 @pytest.mark.parametrize("takeup", ["", "\n  backlash_takeup_mm: {x: 2.0, y: 2.0}"])
-def test_bk211_program(runner, cli, tmp_path, takeup):
+def test_bk211_program(takeup):
     """Table 11-2's format: N + 3 digits, signed increments in 0.01 mm, F codes, G18 around Z
     moves, CR; the increments of every axis add up to zero."""
     import re
 
-    r, d = run_json(runner, cli, _bk_spec(tmp_path, takeup))
-    assert r.exit_code == 0, r.output
+    d = gcode_doc(_bk_text(takeup))
     lines = d["program"].strip().splitlines()
     assert all(re.fullmatch(r"N\d{3} .+ CR", ln) for ln in lines)
     assert [int(ln[1:4]) for ln in lines] == list(range(1, len(lines) + 1))
@@ -375,7 +372,7 @@ def test_bk211_block_limit(runner, cli, tmp_path):
 @pytest.mark.slow
 @pytest.mark.parametrize("tol", [0.08, 0.1, 0.2, 0.5])
 @pytest.mark.parametrize("cut", ["outside", "groove"])
-def test_coarse_tolerances_verify(runner, cli, tmp_path, tol, cut):
+def test_coarse_tolerances_verify(tol, cut):
     """A chord program of the tool centre at a coarse tolerance verifies like a fine one: every
     threshold of the verification follows the tolerance (rs274's reading included), none is a
     fixed 0.05 mm."""
@@ -383,10 +380,7 @@ def test_coarse_tolerances_verify(runner, cli, tmp_path, tol, cut):
     text = re.sub(r"compensation: g41.*", "compensation: none", text)
     if cut == "outside":
         text = text.replace("  cut: groove\n  groove_width_mm: 24\n", "")
-    spec = tmp_path / "s.yaml"
-    spec.write_text(text)
-    r, d = run_json(runner, cli, spec)
-    assert r.exit_code == 0, r.output
+    d = gcode_doc(text)
     assert 0.5 * tol < d["max_deviation_mm"] <= tol  # the chords spend the tolerance
     if "skipped" not in d["rs274"]:
         assert d["rs274"]["accepted"]
@@ -418,13 +412,10 @@ def test_plate_failures_name_the_reading():
 
 @pytest.mark.slow
 @pytest.mark.parametrize("name", ['"cam)\\nG00 Z-50 X0 Y0\\n(x"', '"cam (rev 2)"', '"Nocken ÄÖÜ 凸轮 %; [x] \\t tab"'])
-def test_free_text_never_reaches_the_program_live(runner, cli, tmp_path, name):
+def test_free_text_never_reaches_the_program_live(name):
     """The spec's name goes into a comment: parentheses, line breaks, control characters, '%' and
     non-ASCII are removed, so no text can close the comment and leave live words."""
-    spec = tmp_path / "s.yaml"
-    spec.write_text(re.sub(r"^name: .*$", f"name: {name}", EX1.read_text(), count=1, flags=re.M))
-    r, d = run_json(runner, cli, spec)
-    assert r.exit_code == 0, r.output
+    d = gcode_doc(re.sub(r"^name: .*$", f"name: {name}", EX1.read_text(), count=1, flags=re.M))
     lines = d["program"].splitlines()
     title = lines[2]
     assert title.startswith("(") and title.endswith(")") and title.count("(") == 1 and title.count(")") == 1
@@ -439,10 +430,7 @@ def test_free_text_never_reaches_the_program_live(runner, cli, tmp_path, name):
 def test_feed_and_speed_words(runner, cli, tmp_path):
     """F and S are written as plain numbers whatever their size (no exponent), within the spec's bounds."""
     spec = tmp_path / "s.yaml"
-    text = EX1.read_text().replace("spindle_rpm: 450 ", "spindle_rpm: 99999.4 ").replace("feed_mm_min: 200 ", "feed_mm_min: 12.5 ")
-    spec.write_text(text)
-    r, d = run_json(runner, cli, spec)
-    assert r.exit_code == 0, r.output
+    d = gcode_doc(EX1.read_text().replace("spindle_rpm: 450 ", "spindle_rpm: 99999.4 ").replace("feed_mm_min: 200 ", "feed_mm_min: 12.5 "))
     assert "S99999 M03" in d["program"] and "F12.5" in d["program"] and "e+" not in d["program"]
     spec.write_text(EX1.read_text().replace("spindle_rpm: 450 ", "spindle_rpm: 1234567 "))
     r = runner.invoke(cli, ["gcode", str(spec)])

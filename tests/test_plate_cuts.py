@@ -18,6 +18,7 @@ import pytest
 
 from camtool.fitting.path import distance_to_polyline
 from camtool.verify.backplot import elements, parse, run_rs274
+from conftest import run_job
 
 A, B = 60.0, 35.0  # the ellipse
 R = 5.0  # cutter radius
@@ -72,15 +73,12 @@ CASES = [(cut, comp) for cut in ("outside", "inside", "groove") for comp in ("g4
 
 @pytest.mark.slow
 @pytest.mark.parametrize("cut,comp", CASES, ids=[f"{a}-{b}" for a, b in CASES])
-def test_cutter_on_the_named_side(runner, cli, tmp_path, cut, comp):
+def test_cutter_on_the_named_side(cut, comp):
     if comp != "none" and shutil.which("rs274") is None:
         pytest.skip("rs274 (linuxcnc-uspace) not installed")
-    spec = tmp_path / "s.yaml"
-    spec.write_text(spec_text(cut, comp))
-    r = runner.invoke(cli, ["gcode", str(spec), "--json"])
-    assert r.exit_code == 0, r.output
-    d = json.loads(r.stdout)
-    prog = d["program"]
+    job = run_job("gcode", spec_text(cut, comp))
+    assert not job.failures, job.failures
+    d, prog = job.to_dict(), job.program
     words = re.findall(r"G4[12]", prog)
     if comp == "none":
         assert words == []
@@ -116,12 +114,11 @@ def test_cutter_on_the_named_side(runner, cli, tmp_path, cut, comp):
 
 
 @pytest.mark.slow
-def test_groove_one_subprogram_two_registers(runner, cli, tmp_path):
+def test_groove_one_subprogram_two_registers():
     """11.2.3 (4) item 1: one program for both walls of a groove, called with two offset
     registers (M98/M99); the registers hold half the groove less the cutter radius."""
-    spec = tmp_path / "s.yaml"
-    spec.write_text(spec_text("groove", "g41"))
-    d = json.loads(runner.invoke(cli, ["gcode", str(spec), "--json"]).stdout)
+    job = run_job("gcode", spec_text("groove", "g41"))  # one of the cases above
+    d = {**job.to_dict(), "program": job.program}
     assert d["registers"] == {"D1": pytest.approx(HALF - R), "D2": pytest.approx(HALF - R)}
     calls = re.findall(r"M98 P(\d+)", d["program"])
     assert len(calls) == 2 * d["passes"] and set(calls) == {"0002"}  # program_number 1: the contour is O0002

@@ -5,9 +5,16 @@ frozen result whose `failures` say whether the required checks pass (exit 0 or 3
 from __future__ import annotations
 
 import os
+from pathlib import Path
+from typing import TYPE_CHECKING
 
 from .results import LifeResult, ProfileResult, SizeResult, jsonable
 from .source import SpecLike, about, open_spec
+
+if TYPE_CHECKING:
+    from ..life.analysis import LifeAnalysis
+    from ..life.load import PressureAngle
+    from ..spec.model import Spec
 
 
 def _computed(spec: SpecLike, base_dir, compute):
@@ -34,13 +41,18 @@ def life(spec: SpecLike, base_dir: str | os.PathLike[str] | None = None) -> Life
                       document=jsonable(analysis.as_dict()), analysis=analysis)
 
 
-def life_of_spec(spec, base_dir):
+def life_of_spec(spec: Spec, base_dir: Path | None) -> LifeAnalysis:
     """`life_analysis` with the pressure history of the spec's own cam (geometry), when a
     follower's load history needs it."""
     from ..geometry.design import pressure_history
     from ..life.analysis import life_analysis
+    from ..spec.model import ParallelCam
 
-    return life_analysis(spec, base_dir, lambda: pressure_history(spec.cam))
+    def history() -> PressureAngle | None:
+        cam = spec.cam
+        return pressure_history(cam) if isinstance(cam, ParallelCam) else None
+
+    return life_analysis(spec, base_dir, history)
 
 
 def profile(spec: SpecLike, base_dir: str | os.PathLike[str] | None = None) -> ProfileResult:

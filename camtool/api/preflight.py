@@ -11,9 +11,10 @@ from __future__ import annotations
 from pathlib import Path
 
 from ..errors import BadInput, CheckFailed
+from ..spec.model import Spec
 
 
-def preflight(spec, base_dir: Path | None = None) -> list[str]:
+def preflight(spec: Spec, base_dir: Path | None = None) -> list[str]:
     """The bad-input messages the commands would give for this spec (empty when none)."""
     found: list[str] = []
 

@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+from typing import Any
+
 import click
 
 from .options import emit_json, json_option
@@ -19,7 +21,7 @@ def _spec_files(paths: tuple[str, ...]) -> list:
 @click.command()
 @click.argument("specs", nargs=-1, required=True, type=click.Path(path_type=str))
 @json_option
-def check(specs, as_json):
+def check(specs: tuple[str, ...], as_json: bool) -> None:
     """Validate one or more SPEC files (or folders of *.yaml): the schema, and every rule that
     size, life, profile and gcode enforce as bad input (catalogue, timing, cam geometry,
     contour, machining plan), without their heavy work.
@@ -41,7 +43,7 @@ def check(specs, as_json):
 
     results = []
     for path in _spec_files(specs):
-        entry = {"spec": str(path), "valid": True, "name": None, "sections": [], "problems": []}
+        entry: dict[str, Any] = {"spec": str(path), "valid": True, "name": None, "sections": [], "problems": []}
         try:
             spec = load_spec(path)
             entry["name"] = spec.name

@@ -30,7 +30,8 @@ def _unit(value):
               help="Barrel cams: write the node table (Table 11-1) here.")
 @json_option
 @force_option
-def gcode(spec, output, dialect, arc_format, integer_units, table_csv, as_json, force):
+def gcode(spec: str, output: str | None, dialect: str | None, arc_format: str, integer_units: float | None,
+          table_csv: str | None, as_json: bool, force: bool) -> None:
     """Write the NC program that mills a plate cam (book 11.2) or a barrel cam's groove (11.1), and verify it.
 
     With a machining.barrel section it mills a barrel cam's groove on X and a rotary
@@ -60,7 +61,9 @@ def gcode(spec, output, dialect, arc_format, integer_units, table_csv, as_json, 
     from ..nc.barrel import BarrelJob
 
     summary = _barrel_summary if isinstance(result.job, BarrelJob) else _plate_summary
-    contents = {"--table": result.node_table_csv} if table_csv else {}
+    contents: dict[str, bytes | str] = {}
+    if table_csv and result.node_table_csv is not None:  # the job refuses a table it cannot make
+        contents["--table"] = result.node_table_csv
     emit_program(result, outputs, contents, as_json, lambda out, headline: summary(result, out, headline))
 
 

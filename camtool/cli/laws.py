@@ -36,7 +36,7 @@ def _record(law, chars) -> dict:
               help="Draw S, v, a, j of LAW to a figure (.png, .jpg, .svg or .pdf).")
 @json_option
 @force_option
-def laws(law_name, params, plot_path, as_json, force):
+def laws(law_name: str | None, params: tuple[str, ...], plot_path: str | None, as_json: bool, force: bool) -> None:
     """List the motion laws with their characteristic values, or show one LAW.
 
     Values are computed from each law's definition: Cv = max v, Am = max/min a,

@@ -56,7 +56,7 @@ def _report(job, out) -> None:
 @click.command()
 @spec_argument
 @json_option
-def life(spec, as_json):
+def life(spec: str, as_json: bool) -> None:
     """Life of cam followers, bearings and the indexer (book chapter 4).
 
     Reads the life section of SPEC; a cam follower whose equivalent_load_N is omitted takes

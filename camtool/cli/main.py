@@ -11,6 +11,8 @@ import os
 import signal
 import sys
 import traceback
+from collections.abc import Sequence
+from typing import Any
 
 import click
 
@@ -36,7 +38,8 @@ COMMANDS = {
 class CamtoolGroup(click.Group):
     """Loads commands on demand and turns camtool errors into one-line messages."""
 
-    def main(self, args=None, prog_name=None, complete_var=None, standalone_mode=True, **extra):
+    def main(self, args: Sequence[str] | None = None, prog_name: str | None = None,  # type: ignore[override]
+             complete_var: str | None = None, standalone_mode: bool = True, **extra: Any) -> int:
         """click's main, with usage errors on one line (exit 2) like every other bad input."""
         try:
             rv = super().main(args, prog_name, complete_var, standalone_mode=False, **extra)
@@ -57,16 +60,16 @@ class CamtoolGroup(click.Group):
             sys.exit(code)
         return code
 
-    def list_commands(self, ctx):
+    def list_commands(self, ctx: click.Context) -> list[str]:
         return sorted(COMMANDS)
 
-    def get_command(self, ctx, name):
+    def get_command(self, ctx: click.Context, name: str) -> click.Command | None:
         if name not in COMMANDS:
             return None
         module, attr = COMMANDS[name]
         return getattr(importlib.import_module(module), attr)
 
-    def invoke(self, ctx):
+    def invoke(self, ctx: click.Context) -> Any:
         previous = signal.signal(signal.SIGTERM, _terminate) if _main_thread() else None
         from .. import progress
 
@@ -143,7 +146,7 @@ def one_line(text: str) -> str:
 
 @click.group(cls=CamtoolGroup, context_settings={"help_option_names": ["-h", "--help"]})
 @click.version_option(__version__, "--version", prog_name="camtool")
-def cli():
+def cli() -> None:
     """camtool: size, design and program cam-driven precision indexers.
 
     Every command reads one YAML design spec (see specs/ and `camtool schema`), computes in SI
@@ -160,7 +163,7 @@ def cli():
     """
 
 
-def main(argv=None) -> None:
+def main(argv: Sequence[str] | None = None) -> None:
     """Console-script entry point."""
     sys.exit(cli.main(args=argv, prog_name="camtool", standalone_mode=True))
 

@@ -9,8 +9,16 @@ from __future__ import annotations
 import json
 import math
 import sys
+from collections.abc import Callable
+from typing import TYPE_CHECKING, Any
 
 import click
+
+if TYPE_CHECKING:
+    from rich.console import Console
+
+    from ..api.results import GcodeResult, JobResult
+    from ..atomic import Outputs
 
 json_option = click.option(
     "--json", "as_json", is_flag=True, help="Print one JSON object on stdout (units in the key names)."
@@ -19,7 +27,7 @@ force_option = click.option("--force", is_flag=True, help="Overwrite existing ou
 spec_argument = click.argument("spec", type=click.Path(dir_okay=False, path_type=str))
 
 
-def finish(result, report, as_json: bool, err: bool = False) -> None:
+def finish(result: JobResult, report: Callable[[Any, Console], None], as_json: bool, err: bool = False) -> None:
     """The end of a command over one job's result: its JSON document or `report(result, console)`
     for people (on stderr when an output took stdout), then exit 3 naming each failure."""
     from ..errors import EXIT_CHECK_FAILED
@@ -35,7 +43,7 @@ def finish(result, report, as_json: bool, err: bool = False) -> None:
         raise click.exceptions.Exit(EXIT_CHECK_FAILED)
 
 
-def emit_json(obj) -> None:
+def emit_json(obj: Any) -> None:
     """Print `obj` as JSON on stdout."""
     from ..api.results import jsonable
 
@@ -49,7 +57,8 @@ def rs274_line(rs: dict) -> str:
     return "rs274: accepted" if rs["accepted"] else f"rs274: REJECTED: {rs['message']}"
 
 
-def emit_program(result, outputs, contents: dict, as_json: bool, summary) -> None:
+def emit_program(result: GcodeResult, outputs: Outputs, contents: dict[str, bytes | str], as_json: bool,
+                 summary: Callable[[Console, str], None]) -> None:
     """The end of `camtool gcode`: write `contents` (the program under "-o", the node table...)
     unless a check failed; then the JSON (with the program when no file holds it), the program on
     stdout when it has no file, or `summary(console, headline)` for people; exit 3 on failures.
@@ -59,7 +68,7 @@ def emit_program(result, outputs, contents: dict, as_json: bool, summary) -> Non
     program, failures = result.program, result.failures
     to_file = "-o" in outputs and outputs.targets["-o"].path is not None
     if not failures:
-        outputs.write({"-o": program, **contents} if "-o" in outputs else contents)
+        outputs.write({"-o": program, **contents} if "-o" in outputs else dict(contents))
     if as_json:
         emit_json(result.to_dict() if to_file else {**result.to_dict(), "program": program})
     elif not outputs.uses_stdout and not to_file and not failures:
@@ -75,7 +84,7 @@ def emit_program(result, outputs, contents: dict, as_json: bool, summary) -> Non
         raise click.exceptions.Exit(EXIT_CHECK_FAILED)
 
 
-def console(stderr: bool = False):
+def console(stderr: bool = False) -> Console:
     """A rich console on stdout (imported lazily), or on stderr when an output took stdout."""
     import shutil
 
@@ -89,7 +98,7 @@ def console(stderr: bool = False):
     return _Console(highlight=False, width=shutil.get_terminal_size((150, 24)).columns, stderr=stderr)
 
 
-def fmt(value: float, digits: int = 4) -> str:
+def fmt(value: float | None, digits: int = 4) -> str:
     """A number for a table: 'inf' for unbounded values, else `digits` significant digits."""
     if value is None:
         return "-"
@@ -98,7 +107,7 @@ def fmt(value: float, digits: int = 4) -> str:
     return f"{value:.{digits}g}"
 
 
-def fixed(value, decimals: int) -> str:
+def fixed(value: float | None, decimals: int) -> str:
     """A JSON number with `decimals` places, or "-" where the document has none (JSON's null: a
     value that was not finite, such as the deviation of a wall the program never reached)."""
     return "-" if value is None else f"{value:.{decimals}f}"

@@ -72,7 +72,8 @@ def _report(job, out) -> None:
 @click.option("--allow-infeasible", is_flag=True, help="Exit 0 and write outputs even when a check fails.")
 @json_option
 @force_option
-def profile(spec, dxf_path, csv_path, plot_path, allow_infeasible, as_json, force):
+def profile(spec: str, dxf_path: str | None, csv_path: str | None, plot_path: str | None, allow_infeasible: bool,
+            as_json: bool, force: bool) -> None:
     """Synthesise the two conjugate plates of a parallel indexer (book 3.3.1, chapter 8).
 
     Reads the cam section of SPEC; checks pressure angles, Eq 3-5/3-6/3-7, curvature and
@@ -99,7 +100,7 @@ def profile(spec, dxf_path, csv_path, plot_path, allow_infeasible, as_json, forc
     result = profile_job(spec)
     if result.passed or allow_infeasible:
         contents = {"--dxf": result.dxf if dxf_path else None, "--csv": result.csv if csv_path else None,
-                    "--plot": result.figure(figure_fmt) if plot_path else None}
+                    "--plot": result.figure(figure_fmt) if figure_fmt else None}
         outputs.write({k: v for k, v in contents.items() if v is not None})
     if as_json:
         emit_json(result.to_dict())

@@ -8,7 +8,7 @@ from .options import emit_json
 
 
 @click.command()
-def schema():
+def schema() -> None:
     """Print the JSON Schema of the design spec on stdout.
 
     Point your editor's YAML language server at it to get completion and validation,

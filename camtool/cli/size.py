@@ -84,7 +84,7 @@ def _print_report(job, out) -> None:
 @click.command()
 @spec_argument
 @json_option
-def size(spec, as_json):
+def size(spec: str, as_json: bool) -> None:
     """Size an indexer: torques, input torque, power and catalogue size (book chapter 5).
 
     Reads the sections indexer, timing, load, life_h and catalogue of SPEC. Everything is

@@ -5,6 +5,8 @@ new small writer and nothing else.
 
 from __future__ import annotations
 
+from typing import Any, TypeVar
+
 from ..nc.blocks import Program
 
 
@@ -35,14 +37,17 @@ class Dialect:
 
 
 DIALECTS: dict[str, type[Dialect]] = {}
+D = TypeVar("D", bound=Dialect)
 
 
-def register(cls):
+def register(cls: type[D]) -> type[D]:
+    """Class decorator: make the dialect available to `get_dialect` under its name."""
     DIALECTS[cls.name] = cls
     return cls
 
 
-def get_dialect(name: str, **options) -> Dialect:
+def get_dialect(name: str, **options: Any) -> Dialect:
+    """A writer of the named dialect, made with `options` (its unit, arc format...)."""
     if name not in DIALECTS:
         raise ValueError(f"unknown dialect {name!r}; use one of: {', '.join(sorted(DIALECTS))}")
     return DIALECTS[name](**options)

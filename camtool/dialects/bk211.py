@@ -31,8 +31,8 @@ MAX_BLOCKS = 999
 class BK211(Dialect):
     name = "bk211"
 
-    def __init__(self, unit: float = 0.01, feed_codes: dict | None = None, arc_format=None, integer_unit=None,
-                 rotary_unit: float | None = None):
+    def __init__(self, unit: float = 0.01, feed_codes: dict[str, int] | None = None, arc_format: str | None = None,
+                 integer_unit: float | None = None, rotary_unit: float | None = None):
         self.unit = integer_unit or unit
         self.units = (self.unit, rotary_unit or self.unit, self.unit)
         self.codes = {"rapid": 7, "plunge": 6, "cut": 1, **(feed_codes or {})}

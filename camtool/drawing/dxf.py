@@ -8,14 +8,21 @@ the origin and the follower centre at (c, 0).
 from __future__ import annotations
 
 import io
+from collections.abc import Mapping, Sequence
 from pathlib import Path
+from typing import TYPE_CHECKING
+
+if TYPE_CHECKING:
+    import numpy as np
 
 LAYERS = {
     "CAM1": 1, "CAM2": 5, "ROLLERS1": 3, "ROLLERS2": 4, "PITCH1": 8, "PITCH2": 9, "CENTRES": 7,
 }
 
 
-def parallel_dxf(contours_mm, pitch_mm, rollers_mm, roller_radius_mm: float, center_distance_mm: float) -> bytes:
+def parallel_dxf(contours_mm: Mapping[int, np.ndarray], pitch_mm: Mapping[int, Sequence[np.ndarray]],
+                 rollers_mm: Mapping[int, Sequence[tuple[float, float]]], roller_radius_mm: float,
+                 center_distance_mm: float) -> bytes:
     """The drawing as the bytes of a DXF file.
 
     contours_mm: {1: (N, 2) points, 2: ...} closed contours; pitch_mm: {1: [(M, 2) ...], 2: ...}

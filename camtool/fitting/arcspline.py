@@ -34,11 +34,14 @@ from __future__ import annotations
 
 import copy
 import math
+from collections.abc import Iterable
 
 import numpy as np
+from numpy.typing import ArrayLike
 
 from .. import progress
-from .biarc import _Curve, _corner_tangents, _merge_lines, _stops, arc_from_tangent, fit_biarcs
+from .biarc import SampledCurve, arc_from_tangent, corner_tangents, fit_biarcs, merge_lines, stretch_ends
+from .path import Element
 from .weld import weld_joints
 
 #: the optimiser aims below this share of the tolerance, so the check on the dense samples passes
@@ -47,48 +50,48 @@ _AIM = 0.97
 _GRID = 10
 
 
-class _Stretch:
+class Stretch:
     """A smooth stretch of the curve between samples a and b, with the grid the optimiser sees."""
 
-    def __init__(self, curve: _Curve, S, a: int, b: int):
+    def __init__(self, curve: SampledCurve, S: np.ndarray, a: int, b: int):
         self.curve, self.S, self.a, self.b = curve, S, a, b
         self.grid(300)
         self._s = np.ascontiguousarray(S[a : b + 1])
         self._x = np.ascontiguousarray(curve.p[a : b + 1, 0])
         self._y = np.ascontiguousarray(curve.p[a : b + 1, 1])
 
-    def _use(self, idx):
+    def _use(self, idx: np.ndarray) -> None:
         self.idx = idx
         self.Q, self.SQ = self.curve.p[idx], self.S[idx]
 
-    def grid(self, samples: int):
+    def grid(self, samples: int) -> None:
         """Let the optimiser see `samples` points of the stretch, evenly spread in arc length."""
         a, b = self.a, self.b
         idx = np.searchsorted(self.S[a : b + 1], np.linspace(self.S[a], self.S[b], samples)) + a
         self._use(np.unique(np.clip(idx, a, b)))
 
-    def include(self, idx):
+    def include(self, idx: np.ndarray) -> None:
         """Add the samples `idx` to the grid (where a chain was found to deviate most)."""
         self._use(np.union1d(self.idx, idx))
 
-    def worst_samples(self, s, theta0):
+    def worst_samples(self, s: np.ndarray, theta0: float | None) -> np.ndarray:
         """For each arc of the chain, the dense sample that deviates most from it."""
         dense = copy.copy(self)
         dense._use(np.arange(self.a, self.b + 1))
         n = len(s) - 1
-        d = _Chain(dense, n, theta0, None).evaluate(np.array([*s[1:-1], 0.0]))[0]
+        d = ArcChain(dense, n, theta0, None).evaluate(np.array([*s[1:-1], 0.0]))[0]
         arc = np.clip(np.searchsorted(s, dense.SQ, side="right") - 1, 0, n - 1)
         order = np.lexsort((-np.abs(d), arc))
         return dense.idx[order[np.r_[True, arc[order][1:] != arc[order][:-1]]]]
 
-    def joints(self, s):
+    def joints(self, s: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """Points of the (polyline) curve at arc lengths s, and its unit directions there."""
         J = np.stack([np.interp(s, self._s, self._x), np.interp(s, self._s, self._y)], -1)
         k = np.clip(np.searchsorted(self._s, s, side="right") - 1, 0, len(self._s) - 2)
         d = np.stack([self._x[k + 1] - self._x[k], self._y[k + 1] - self._y[k]], -1)
         return J, d / np.linalg.norm(d, axis=1)[:, None]
 
-    def density(self):
+    def density(self) -> np.ndarray:
         """|k'|^(1/3) along the grid (the error model's measure of how short arcs must be)."""
         t = self.curve.t[self.idx]
         theta = np.unwrap(np.arctan2(t[:, 1], t[:, 0]))
@@ -100,13 +103,13 @@ class _Stretch:
         return rho + 0.05 * max(float(rho.mean()), 1e-12)
 
 
-def _measure(st: _Stretch):
+def _measure(st: Stretch) -> np.ndarray:
     """The running integral of |k'|^(1/3) ds over the grid."""
     rho = st.density()
     return np.concatenate([[0.0], np.cumsum(0.5 * (rho[1:] + rho[:-1]) * np.diff(st.SQ))])
 
 
-def _equidistributed(st: _Stretch, n: int):
+def equidistributed(st: Stretch, n: int) -> np.ndarray:
     """Joint arc lengths that split the integral of |k'|^(1/3) ds into n equal parts."""
     cum = _measure(st)
     return np.interp(np.linspace(0.0, cum[-1], n + 1), cum, st.SQ)
@@ -116,24 +119,25 @@ def _angle(t):
     return math.atan2(t[1], t[0])
 
 
-class _Chain:
+class ArcChain:
     """n arcs over a stretch as an optimisation problem in z = [s_1 .. s_(n-1), theta_0, e]:
     the inner joints' arc lengths, the first tangent's angle (only when it is free) and the bound
     e on the deviation. Values and exact derivatives, the last z's kept."""
 
-    def __init__(self, st: _Stretch, n: int, theta_start, end):
+    def __init__(self, st: Stretch, n: int, theta_start: float | None, end: str | float | None):
         self.st, self.n = st, n
         self.free = theta_start is None
         self.theta_start = theta_start
         self.end = end  # None, "closure" or a fixed angle
         self.nv = n - 1 + self.free + 1
-        self._key = None
+        self._key: bytes | None = None
+        self._value: tuple = ()
 
-    def unpack(self, z):
+    def unpack(self, z: np.ndarray) -> tuple[np.ndarray, float | None]:
         s = np.concatenate([[self.st.SQ[0]], z[: self.n - 1], [self.st.SQ[-1]]])
         return s, (z[self.n - 1] if self.free else self.theta_start)
 
-    def evaluate(self, z):
+    def evaluate(self, z: np.ndarray) -> tuple:
         """(d, D, theta, Theta): the grid's signed deviations and their Jacobian, the tangent
         angles at the joints and theirs; None where two joints meet."""
         key = z.tobytes()
@@ -201,7 +205,7 @@ class _Chain:
         return d, D, th, Th
 
 
-def _optimise(st: _Stretch, s_init, theta_start, end, th_init=None, aim=None):
+def _optimise(st: Stretch, s_init, theta_start, end, th_init=None, aim=None):
     """Joints and first tangent angle of n = len(s_init) - 1 arcs of least largest deviation.
 
     theta_start: the fixed first tangent angle, or None (free); end: None (free), "closure" (the
@@ -214,7 +218,7 @@ def _optimise(st: _Stretch, s_init, theta_start, end, th_init=None, aim=None):
     n = len(s_init) - 1
     if end is not None and n - 1 + (theta_start is None) < 1:
         return None  # nothing left to move to meet the end tangent
-    ch = _Chain(st, n, theta_start, end)
+    ch = ArcChain(st, n, theta_start, end)
     nv, e_col = ch.nv, ch.nv - 1
     gap = 1e-3 * (st.SQ[-1] - st.SQ[0]) / n
     th0 = theta_start if theta_start is not None else th_init if th_init is not None else _angle(st.curve.t[st.a])
@@ -301,7 +305,7 @@ def _optimise(st: _Stretch, s_init, theta_start, end, th_init=None, aim=None):
     return s, th0, float(per_arc.max()), per_arc
 
 
-def _elements(st: _Stretch, s, theta0, tol, max_radius):
+def _elements(st: Stretch, s, theta0, tol, max_radius):
     """The chain's lines and arcs, verified two-sided against the dense samples; None if any
     leaves the tolerance. The joints lie on the sampled curve, between samples."""
     curve, S = st.curve, st.S
@@ -327,7 +331,7 @@ def _elements(st: _Stretch, s, theta0, tol, max_radius):
     return out
 
 
-def _fit_stretch(st: _Stretch, tol, theta_start, end, max_radius):
+def _fit_stretch(st: Stretch, tol, theta_start, end, max_radius):
     """The fewest arcs found for the stretch, or None if no chain passes."""
     n_min = 2 if end is not None else 1
 
@@ -366,7 +370,7 @@ def _fit_stretch(st: _Stretch, tol, theta_start, end, max_radius):
         els, s, th0, per_arc = found
         worst = np.maximum(per_arc[:-1], per_arc[1:])
         starts = [(np.delete(s, j), th0) for j in np.argsort(worst)[:2] + 1]
-        starts.append((_equidistributed(st, n - 1), None))
+        starts.append((equidistributed(st, n - 1), None))
         for init, th in starts:
             fewer, _ = solve(init, th)
             if fewer is not None:
@@ -377,19 +381,20 @@ def _fit_stretch(st: _Stretch, tol, theta_start, end, max_radius):
     return found[0]
 
 
-def fit_arc_spline(points, tangents, tolerance: float, max_radius: float = 1e4, breaks=(), closed: bool = False):
+def fit_arc_spline(points: ArrayLike, tangents: ArrayLike, tolerance: float, max_radius: float = 1e4,
+                   breaks: Iterable[int] = (), closed: bool = False) -> list[Element]:
     """The G1 chain of fewest single arcs (lines where flat) within the tolerance of a densely
     sampled curve; parameters as `biarc.fit_biarcs`. Each smooth stretch between corners is
     fitted on its own; where it meets a neighbour without a corner (the start of a closed curve)
     its end tangent is held, so the whole chain stays G1 there; list 0 in `breaks` if a closed
     curve has a corner where it closes. A stretch where no optimised chain passes keeps its
     biarcs."""
-    curve = _Curve(points, tangents)
+    curve = SampledCurve(points, tangents)
     N = len(curve.p)
     S = np.concatenate([[0.0], np.cumsum(np.linalg.norm(np.diff(curve.p, axis=0), axis=1))])
-    stops = _stops(N, breaks)
-    t_first, t_last = _corner_tangents(curve, stops)
-    out = []
+    stops = stretch_ends(N, breaks)
+    t_first, t_last = corner_tangents(curve, stops)
+    out: list[Element] = []
     spans = list(zip(stops[:-1], stops[1:]))
     seam = closed and not {0, N - 1} & {int(b) for b in breaks}  # a closed curve, smooth where it closes
     for a, b in spans:
@@ -402,9 +407,9 @@ def fit_arc_spline(points, tangents, tolerance: float, max_radius: float = 1e4, 
             end = _angle(curve.t[b])
         else:
             end = None
-        fitted = _fit_stretch(_Stretch(curve, S, a, b), tolerance, theta_start, end, max_radius) if b - a > 2 else None
+        fitted = _fit_stretch(Stretch(curve, S, a, b), tolerance, theta_start, end, max_radius) if b - a > 2 else None
         if fitted is None:
             tangents_ab = np.array([t_first(a), *curve.t[a + 1 : b], t_last(b)])
             fitted = fit_biarcs(curve.p[a : b + 1], tangents_ab, tolerance, max_radius)
         out.extend(fitted)
-    return _merge_lines(out)
+    return merge_lines(out)

@@ -12,17 +12,19 @@ An arc whose radius exceeds `max_radius` is written as a line (and checked as on
 from __future__ import annotations
 
 import math
+from collections.abc import Callable, Iterable
 
 import numpy as np
+from numpy.typing import ArrayLike
 
 from .. import progress
 from ..search import last_true
-from .path import Arc, Line
+from .path import Arc, Element, Line
 
 _J = np.array([[0.0, -1.0], [1.0, 0.0]])
 
 
-def arc_from_tangent(p, t, q, max_radius: float):
+def arc_from_tangent(p: ArrayLike, t: ArrayLike, q: ArrayLike, max_radius: float) -> Element | None:
     """The arc from p, leaving along unit tangent t, to q; a Line if it is (nearly) straight."""
     p, t, q = np.asarray(p, float), np.asarray(t, float), np.asarray(q, float)
     c = q - p
@@ -37,7 +39,7 @@ def arc_from_tangent(p, t, q, max_radius: float):
     return Arc(tuple(p), tuple(q), tuple(centre), k > 0)
 
 
-def biarc(p0, t0, p1, t1, max_radius: float):
+def biarc(p0: ArrayLike, t0: ArrayLike, p1: ArrayLike, t1: ArrayLike, max_radius: float) -> list[Element]:
     """The equal-tangent-length biarc from (p0, t0) to (p1, t1): a list of 1 or 2 elements."""
     p0, t0, p1, t1 = (np.asarray(v, float) for v in (p0, t0, p1, t1))
     d = p1 - p0
@@ -69,17 +71,17 @@ def biarc(p0, t0, p1, t1, max_radius: float):
     return out
 
 
-class _Curve:
+class SampledCurve:
     """A densely sampled curve with its tangents, and distances to it."""
 
-    def __init__(self, pts, tangents):
+    def __init__(self, pts: ArrayLike, tangents: ArrayLike):
         from scipy.spatial import cKDTree
 
         self.p = np.asarray(pts, float)
         self.t = np.asarray(tangents, float)
         self.tree = cKDTree(self.p)
 
-    def distance(self, q, lo: int, hi: int) -> np.ndarray:
+    def distance(self, q: np.ndarray, lo: int, hi: int) -> np.ndarray:
         """Distance from q to the stretch of the polyline between samples lo and hi."""
         seg_a, seg_b = self.p[lo:hi], self.p[lo + 1 : hi + 1]
         if len(seg_a) == 0:
@@ -103,7 +105,7 @@ class _Curve:
         return best
 
 
-def _deviation(curve: _Curve, elements, lo: int, hi: int, step: float) -> float:
+def _deviation(curve: SampledCurve, elements, lo: int, hi: int, step: float) -> float:
     """Two-sided largest distance between the elements and the curve's stretch lo..hi."""
     pts = curve.p[lo : hi + 1]
     d1 = np.full(len(pts), np.inf)
@@ -116,7 +118,7 @@ def _deviation(curve: _Curve, elements, lo: int, hi: int, step: float) -> float:
     return float(max(d1.max(), d2.max()))
 
 
-def longest(build, i: int, b: int):
+def longest(build: Callable[[int], list | None], i: int, b: int) -> tuple[list | None, int]:
     """The farthest j in (i, b] for which build(j) returns elements within the tolerance (None
     when it does not): (elements, j), or (None, i) if not even i + 1 fits (`search.last_true`)."""
     made: dict[int, list | None] = {}
@@ -129,7 +131,8 @@ def longest(build, i: int, b: int):
     return made.get(j), j
 
 
-def _corner_tangents(curve, stops):
+def corner_tangents(curve: SampledCurve,
+                    stops: list[int]) -> tuple[Callable[[int], np.ndarray], Callable[[int], np.ndarray]]:
     """Tangent functions that, at corners, use the one-sided tangent of the side being fitted."""
     n = len(curve.p)
     corner = set(stops[1:-1])
@@ -151,11 +154,13 @@ def _corner_tangents(curve, stops):
     return t_start, t_end
 
 
-def _stops(n, breaks):
+def stretch_ends(n: int, breaks: Iterable[int]) -> list[int]:
+    """The sample indices that bound the stretches fitted on their own: both ends and each corner."""
     return sorted({0, n - 1, *[int(b) for b in breaks if 0 < b < n - 1]})
 
 
-def fit_biarcs(points, tangents, tolerance: float, max_radius: float = 1e4, breaks=(), closed: bool = False):
+def fit_biarcs(points: ArrayLike, tangents: ArrayLike, tolerance: float, max_radius: float = 1e4,
+               breaks: Iterable[int] = (), closed: bool = False) -> list[Element]:
     """Fit a G1 chain of biarcs (lines where flat) to a densely sampled curve.
 
     Parameters
@@ -169,10 +174,10 @@ def fit_biarcs(points, tangents, tolerance: float, max_radius: float = 1e4, brea
 
     Returns the list of Line/Arc elements, from the first sample to the last.
     """
-    curve = _Curve(points, tangents)
-    stops = _stops(len(curve.p), breaks)
-    t_start, t_end = _corner_tangents(curve, stops)
-    out = []
+    curve = SampledCurve(points, tangents)
+    stops = stretch_ends(len(curve.p), breaks)
+    t_start, t_end = corner_tangents(curve, stops)
+    out: list[Element] = []
     for a, b in zip(stops[:-1], stops[1:]):
         i = a
         while i < b:
@@ -186,15 +191,15 @@ def fit_biarcs(points, tangents, tolerance: float, max_radius: float = 1e4, brea
                 good, j = biarc(curve.p[i], t_start(i), curve.p[i + 1], t_end(i + 1), max_radius), i + 1
             out.extend(good)
             i = j
-    return _merge_lines(out)
+    return merge_lines(out)
 
 
-def _merge_lines(elements):
+def merge_lines(elements: Iterable[Element]) -> list[Element]:
     """Consecutive collinear lines become one."""
-    out = []
+    out: list[Element] = []
     for e in elements:
         if out and isinstance(e, Line) and isinstance(out[-1], Line):
-            a, b, c = np.asarray(out[-1].start), np.asarray(out[-1].end), np.asarray(e.end)
+            a, b, c = (np.asarray(q, dtype=float) for q in (out[-1].start, out[-1].end, e.end))
             u, v = b - a, c - b
             if abs(u[0] * v[1] - u[1] * v[0]) <= 1e-12 * max(1.0, float(u @ u + v @ v)) and float(u @ v) > 0:
                 out[-1] = Line(out[-1].start, e.end)
@@ -203,7 +208,7 @@ def _merge_lines(elements):
     return out
 
 
-def tangents_of(points, closed: bool = False) -> np.ndarray:
+def tangents_of(points: ArrayLike, closed: bool = False) -> np.ndarray:
     """Unit tangents of a sampled curve by central differences (one-sided at open ends)."""
     p = np.asarray(points, float)
     if closed:

@@ -10,6 +10,7 @@ import math
 from dataclasses import dataclass
 
 import numpy as np
+from numpy.typing import ArrayLike
 
 
 @dataclass(frozen=True)
@@ -31,11 +32,11 @@ class Fillet:
     t2: tuple[float, float]
 
 
-def _v(p) -> np.ndarray:
+def _v(p: ArrayLike) -> np.ndarray:
     return np.asarray(p, dtype=float)
 
 
-def common_tangents(c1, r1: float, c2, r2: float, internal: bool = False) -> list[Tangent]:
+def common_tangents(c1: ArrayLike, r1: float, c2: ArrayLike, r2: float, internal: bool = False) -> list[Tangent]:
     """The two external (or, with `internal`, the two crossing) tangents of two circles.
 
     With n the unit normal of the tangent line, the signed distances of the centres to it are
@@ -62,7 +63,7 @@ def common_tangents(c1, r1: float, c2, r2: float, internal: bool = False) -> lis
     return out
 
 
-def circle_intersections(c1, d1: float, c2, d2: float) -> list[np.ndarray]:
+def circle_intersections(c1: ArrayLike, d1: float, c2: ArrayLike, d2: float) -> list[np.ndarray]:
     """Where the circles (c1, d1) and (c2, d2) meet: two points, one where they touch, none."""
     c1, c2 = _v(c1), _v(c2)
     D = c2 - c1
@@ -77,7 +78,8 @@ def circle_intersections(c1, d1: float, c2, d2: float) -> list[np.ndarray]:
     return [p + h * perp, p - h * perp] if h > 0 else [p]
 
 
-def fillet_circle_circle(c1, r1: float, c2, r2: float, radius: float, inside1: bool, inside2: bool) -> list[Fillet]:
+def fillet_circle_circle(c1: ArrayLike, r1: float, c2: ArrayLike, r2: float, radius: float, inside1: bool,
+                         inside2: bool) -> list[Fillet]:
     """Circles of `radius` tangent to both circles: inside circle i (touching it from within,
     centre at |r_i - R| from c_i) or outside it (centre at r_i + R). Both branches.
 
@@ -97,14 +99,15 @@ def fillet_circle_circle(c1, r1: float, c2, r2: float, radius: float, inside1: b
     return out
 
 
-def line_circle_intersections(p, direction, c, r: float) -> list[np.ndarray]:
+def line_circle_intersections(p: ArrayLike, direction: ArrayLike, c: ArrayLike, r: float) -> list[np.ndarray]:
     """Where the line through p along `direction` meets the circle (c, r), in the direction's
     order: two points, one where it touches, none."""
     p, c = _v(p), _v(c)
-    length = float(np.hypot(*direction))
+    d = _v(direction)
+    length = float(np.hypot(*d))
     if length == 0:
         return []
-    u = _v(direction) / length
+    u = d / length
     w = p - c
     b = float(np.dot(w, u))
     disc = b * b - (float(np.dot(w, w)) - r * r)
@@ -113,11 +116,13 @@ def line_circle_intersections(p, direction, c, r: float) -> list[np.ndarray]:
     return [p + s * u for s in sorted({-b + math.sqrt(disc), -b - math.sqrt(disc)})]
 
 
-def fillet_line_circle(p, direction, c, r: float, radius: float, inside: bool) -> list[Fillet]:
+def fillet_line_circle(p: ArrayLike, direction: ArrayLike, c: ArrayLike, r: float, radius: float,
+                       inside: bool) -> list[Fillet]:
     """Circles of `radius` tangent to the line through p along `direction` and to the circle
     (c, r), inside or outside it; both sides of the line, all branches (11.2.2)."""
     p, c = _v(p), _v(c)
-    u = _v(direction) / np.hypot(*direction)
+    d = _v(direction)
+    u = d / np.hypot(*d)
     n = np.array([-u[1], u[0]])
     dc = abs(r - radius) if inside else r + radius
     out = []

@@ -11,6 +11,7 @@ interpolant is the same from both sides of every point.
 from __future__ import annotations
 
 import numpy as np
+from numpy.typing import ArrayLike
 
 from ..errors import BadInput
 
@@ -23,7 +24,7 @@ def _quad(p0, p1, p2, s0, s1, s2, s):
     return l0[:, None] * p0 + l1[:, None] * p1 + l2[:, None] * p2
 
 
-def interpolate(points, u, closed: bool = True):
+def interpolate(points: ArrayLike, u: ArrayLike, closed: bool = True) -> np.ndarray:
     """Points of the interpolant at fractional indices u (u = i + f, f in [0, 1))."""
     P = np.asarray(points, float)
     n = len(P)
@@ -47,7 +48,7 @@ def interpolate(points, u, closed: bool = True):
 MAX_DENSE_POINTS = 2_000_000
 
 
-def densify(points, tolerance: float, closed: bool = True, max_rounds: int = 30):
+def densify(points: ArrayLike, tolerance: float, closed: bool = True, max_rounds: int = 30) -> np.ndarray:
     """Insert interpolated points until every chord lies within `tolerance` of the interpolant."""
     P = np.asarray(points, float)
     if closed and np.allclose(P[0], P[-1]):

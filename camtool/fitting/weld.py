@@ -11,9 +11,10 @@ polyline but not tangentially.
 from __future__ import annotations
 
 import numpy as np
+from numpy.typing import ArrayLike
 
 from .biarc import longest
-from .path import Arc, Line
+from .path import Arc, Element, Line
 
 
 def _circle(a, b, c):
@@ -38,21 +39,24 @@ def _fits(P, i: int, j: int, tol: float) -> bool:
     return bool(np.abs(r - np.hypot(*(a - centre))).max() <= tol)
 
 
-def weld_joints(points, tol: float) -> np.ndarray:
+def weld_joints(points: ArrayLike, tol: float) -> np.ndarray:
     """Indices of the polyline points where the welded arcs meet, first and last included."""
     P = np.asarray(points, float)
     joints, i, n = [0], 0, len(P)
     while i < n - 1:
-        _, j = longest(lambda j, i=i: [True] if _fits(P, i, j, tol) else None, i, n - 1)
+        def fits(j: int, i: int = i) -> list | None:
+            return [True] if _fits(P, i, j, tol) else None
+
+        _, j = longest(fits, i, n - 1)
         i = max(j, i + 1)
         joints.append(i)
     return np.array(joints)
 
 
-def weld_arcs(points, tol: float):
+def weld_arcs(points: ArrayLike, tol: float) -> list[Element]:
     """The welded path: arcs (chords where the points are collinear) from point to point."""
     P = np.asarray(points, float)
-    out: list[Line | Arc] = []
+    out: list[Element] = []
     joints = weld_joints(P, tol)
     for i, j in zip(joints[:-1], joints[1:]):
         centre = _circle(P[i], P[(i + j) // 2], P[j]) if j > i + 1 else None

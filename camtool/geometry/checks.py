@@ -16,6 +16,7 @@ from .. import progress
 from ..errors import checked
 from ..search import last_true
 from ..motion.characteristics import time_at_displacement
+from ..motion.laws import MotionLaw
 from .contact import contacts, dwell_pressure_angle, governing_pressure_angle
 from .parallel import ParallelGeometry, Plate, RollerPath, path_points, synthesise
 
@@ -50,7 +51,7 @@ def recommended_l_over_c(stops: int, rollers_per_index: int, law_name: str) -> t
     return table.get(stops, {}).get(law_name)
 
 
-def theta_h_min_outer(law, stops: int, rollers_per_index: int, l_over_c: float) -> float:
+def theta_h_min_outer(law: MotionLaw, stops: int, rollers_per_index: int, l_over_c: float) -> float:
     """Outer-diameter condition (Eq 3-5) [rad]: the paths of the leaving and the arriving roller
     of a plate must cross,
 
@@ -71,7 +72,7 @@ def theta_h_min_outer(law, stops: int, rollers_per_index: int, l_over_c: float) 
     return 2.0 / T1 * math.atan(l_over_c * math.sin(b) / (1.0 - l_over_c * math.cos(b)))
 
 
-def theta_h_min_undercut(law, stops: int, rollers_per_index: int, l_over_c: float) -> float:
+def theta_h_min_undercut(law: MotionLaw, stops: int, rollers_per_index: int, l_over_c: float) -> float:
     """Anti-undercut condition (Eq 3-6) [rad]: theta_h,min = l/(c - l) tau_h v.
 
     v is taken where the roller that passes the line of centres (closest to the cam centre,
@@ -83,7 +84,8 @@ def theta_h_min_undercut(law, stops: int, rollers_per_index: int, l_over_c: floa
     return l_over_c / (1.0 - l_over_c) * tau_h * v
 
 
-def largest_feasible_l_over_c(law, stops: int, rollers_per_index: int, index_angle_rad: float) -> float | None:
+def largest_feasible_l_over_c(law: MotionLaw, stops: int, rollers_per_index: int,
+                              index_angle_rad: float) -> float | None:
     """The largest l/c for which both Eq 3-5 and Eq 3-6 admit the index angle."""
     from scipy.optimize import brentq
 
@@ -226,7 +228,7 @@ def is_feasible(g: ParallelGeometry) -> bool:
     return not problems(g, synthesise(g), first_only=True)[0]
 
 
-def check(g: ParallelGeometry, plates: tuple[Plate, Plate], contours, search: bool = True) -> Report:
+def check(g: ParallelGeometry, plates: tuple[Plate, Plate], contours: list[np.ndarray], search: bool = True) -> Report:
     """Run every check on the synthesised plates; `contours` are their sampled points. With
     `search`, an infeasible design gets the nearest feasible index angle and pitch radius."""
     law, n, Gm = g.law, g.stops, g.rollers_per_index

@@ -13,7 +13,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .parallel import ParallelGeometry, Piece, Plate, _rot, offset_points, roller_centre
+from .parallel import ParallelGeometry, Piece, Plate, offset_points, roller_centre
+from .plane import rotations
 
 
 @dataclass
@@ -41,7 +42,7 @@ def _piece_contacts(g: ParallelGeometry, piece: Piece, n: int):
         alpha = p.index * g.cycle_angle_rad + g.index_angle_rad * t
         tau = p.tau0 + g.output_angle_rad * g.law(t).S
         cyc = t
-    u = np.einsum("...ij,...j->...i", _rot(-alpha), normal)  # to the fixed frame
+    u = np.einsum("...ij,...j->...i", rotations(-alpha), normal)  # to the fixed frame
     B = roller_centre(tau, g.center_distance_m, g.pitch_radius_m)
     arm = B - np.array([g.center_distance_m, 0.0])
     travel = np.stack([np.sin(tau), -np.cos(tau)], -1)  # d B / d tau, unit

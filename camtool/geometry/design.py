@@ -7,14 +7,19 @@ from dataclasses import dataclass, field
 from typing import TYPE_CHECKING
 
 import numpy as np
+from numpy.typing import ArrayLike
 
 from .. import progress
 from ..errors import BadInput
+from ..life.load import PressureAngle
 from ..motion.laws import law_of
 from . import checks
 from .parallel import ParallelGeometry, contour_points, path_points, roller_centre, synthesise
 
 if TYPE_CHECKING:  # the simulation is a higher layer; only its report's type is named here
+    from pathlib import Path
+
+    from ..spec.model import Cam, ParallelCam, Spec
     from ..verify.conjugacy import ConjugacyReport
 
 
@@ -47,7 +52,7 @@ class ParallelDesign:
     def feasible(self) -> bool:
         return not self.failures
 
-    def drawn(self, pts):
+    def drawn(self, pts: ArrayLike) -> np.ndarray:
         """Points in mm as drawn (mirrored for a counter-clockwise cam)."""
         out = np.asarray(pts, dtype=float) * 1000.0
         return out * np.array([1.0, -1.0]) if self.mirror else out
@@ -93,7 +98,7 @@ class ParallelDesign:
         }
 
 
-def geometry_from_spec(cam) -> ParallelGeometry:
+def geometry_from_spec(cam: Cam) -> ParallelGeometry:
     """The parallel geometry of a cam section (its fit is checked by the spec model)."""
     if cam.kind != "parallel":
         raise BadInput(f"cam.kind: {cam.kind} cams are not synthesised yet; camtool profile handles parallel cams")
@@ -103,7 +108,7 @@ def geometry_from_spec(cam) -> ParallelGeometry:
     )
 
 
-def design_parallel(spec, base_dir=None) -> ParallelDesign:
+def design_parallel(spec: Spec, base_dir: Path | None = None) -> ParallelDesign:
     """Synthesise and check the plates of the spec's cam section; the simulation that verifies
     them (verify.conjugacy.simulate_design) is the caller's next step."""
     cam = spec.require("cam", command="profile")
@@ -126,7 +131,7 @@ def design_parallel(spec, base_dir=None) -> ParallelDesign:
                           conjugacy=None, plates=plates)
 
 
-def pressure_history(cam):
+def pressure_history(cam: ParallelCam) -> PressureAngle | None:
     """The follower's pressure angle phi(T, torque, indexing) [rad] of a parallel cam section
     over the cycle: during the index that of the governing flank of the torque's sense (3.3.1
     (3)), in the dwell Eq 3-7; None when the plates do not close (no cam to run)."""
@@ -139,14 +144,14 @@ def pressure_history(cam):
     Tg, pos, neg = governing_pressure_angle(contacts(g, plates))
     dwell = dwell_pressure_angle(cam.stops, cam.rollers_per_index, g.center_distance_m, g.pitch_radius_m)
 
-    def phi(T, torque, indexing):
+    def phi(T: np.ndarray, torque: np.ndarray, indexing: np.ndarray) -> np.ndarray:
         during = np.where(torque >= 0, np.interp(T, Tg, pos), np.interp(T, Tg, neg))
         return np.where(indexing, during, dwell)
 
     return phi
 
 
-def profile_table(result: ParallelDesign):
+def profile_table(result: ParallelDesign) -> list[tuple[int, float, float]]:
     """Rows (plate, x_mm, y_mm) of the drawn contours, for CSV."""
     rows = []
     for plate, pts in result.contours.items():

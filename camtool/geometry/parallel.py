@@ -26,17 +26,13 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from ..arrays import Floats
+
 from ..errors import BadInput
 from ..motion.laws import MotionLaw
-from .plane import is_ccw, three_point_curvature
+from .plane import is_ccw, rotations, three_point_curvature
 
 J = np.array([[0.0, -1.0], [1.0, 0.0]])  # rotation by +90 deg
-
-
-def _rot(alpha):
-    """Stack of 2x2 rotation matrices for an array of angles."""
-    c, s = np.cos(alpha), np.sin(alpha)
-    return np.stack([np.stack([c, -s], -1), np.stack([s, c], -1)], -2)
 
 
 def start_angles(stops: int, rollers_per_index: int) -> np.ndarray:
@@ -46,7 +42,7 @@ def start_angles(stops: int, rollers_per_index: int) -> np.ndarray:
     return tau_h / rollers_per_index * (1.5 - Gn)
 
 
-def roller_centre(tau, c: float, l: float):
+def roller_centre(tau: Floats, c: float, l: float) -> np.ndarray:
     """Roller centre in the fixed frame for follower angles tau: (c - l cos tau, -l sin tau)."""
     tau = np.asanyarray(tau, dtype=float)
     return np.stack([c - l * np.cos(tau), -l * np.sin(tau)], -1)
@@ -94,7 +90,7 @@ class RollerPath:
     t1: float
 
 
-def path_points(g: ParallelGeometry, p: RollerPath, t):
+def path_points(g: ParallelGeometry, p: RollerPath, t: Floats) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """Roller centre X, dX/dt, d2X/dt2 in the cam frame at parameters t (vectorised)."""
     t = np.asanyarray(t, dtype=float)
     c, l = g.center_distance_m, g.pitch_radius_m
@@ -116,7 +112,7 @@ def path_points(g: ParallelGeometry, p: RollerPath, t):
     B_tautau = np.stack([l * np.cos(tau), l * np.sin(tau)], -1)
     dB = B_tau * dtau[..., None]
     d2B = B_tautau * (dtau**2)[..., None] + B_tau * d2tau[..., None]
-    R = _rot(alpha)
+    R = rotations(alpha)
     X = np.einsum("...ij,...j->...i", R, B)
     RdB = np.einsum("...ij,...j->...i", R, dB)
     dX = dalpha * (X @ J.T) + RdB
@@ -124,7 +120,7 @@ def path_points(g: ParallelGeometry, p: RollerPath, t):
     return X, dX, d2X
 
 
-def offset_points(g: ParallelGeometry, p: RollerPath, t):
+def offset_points(g: ParallelGeometry, p: RollerPath, t: Floats) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """Contact point on the cam (the roller centre moved by r along the left normal),
     the unit normal pointing from the cam into the roller, and the path's signed curvature
     (positive when it turns towards the cam body)."""
@@ -390,7 +386,7 @@ def synthesise(g: ParallelGeometry) -> tuple[Plate, Plate]:
 PIECE_SURVEY_POINTS = 2001
 
 
-def sample_piece(g: ParallelGeometry, piece: Piece, chord_tolerance_m: float, min_points: int = 8):
+def sample_piece(g: ParallelGeometry, piece: Piece, chord_tolerance_m: float, min_points: int = 8) -> np.ndarray:
     """Parameters along a piece such that the chord sag stays below the tolerance.
 
     The sag of a chord of length s on a curve of radius rho is s^2 / (8 rho); the step is set
@@ -428,7 +424,8 @@ def _even_params(g: ParallelGeometry, piece: Piece, n: int):
     return np.interp(np.linspace(0.0, s[-1], n), s, t)
 
 
-def contour_points(g: ParallelGeometry, plate: Plate, chord_tolerance_m: float | None, count: int | None = None):
+def contour_points(g: ParallelGeometry, plate: Plate, chord_tolerance_m: float | None,
+                   count: int | None = None) -> tuple[np.ndarray, np.ndarray]:
     """The closed working contour of a plate as points (counter-clockwise, not repeated at the
     end), with the piece index of each point: sampled to a chord tolerance, or `count` points
     spread evenly by arc length."""

@@ -5,6 +5,8 @@ from __future__ import annotations
 
 import numpy as np
 
+from ..arrays import Floats
+
 #: A vertex is a corner when it turns this many times more than both neighbours (a tip where
 #: two rollers' paths meet, or a corner of a drawn contour), whatever the sampling.
 SPIKE_RATIO = 3.0
@@ -16,6 +18,12 @@ def is_ccw(points: np.ndarray) -> bool:
 
     P = np.asarray(points, float)
     return bool(shapely.is_ccw(shapely.linearrings(np.vstack([P, P[:1]]))))
+
+
+def rotations(alpha: Floats) -> np.ndarray:
+    """The 2x2 matrices that turn by the angles alpha [rad] counter-clockwise: shape (..., 2, 2)."""
+    c, s = np.cos(alpha), np.sin(alpha)
+    return np.stack([np.stack([c, -s], -1), np.stack([s, c], -1)], -2)
 
 
 def turn_angles_deg(points: np.ndarray) -> np.ndarray:

@@ -4,15 +4,21 @@ system lives, the Hertz check and the indexer life (book chapter 4)."""
 from __future__ import annotations
 
 import math
+from collections.abc import Callable, Iterable
 from dataclasses import dataclass, field
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 import numpy as np
 
 from ..errors import BadInput, checked
 from . import factors as fx
 from . import hertz, indexer, rating
-from .load import LoadHistory, book_two_level, cycle_history, equivalent_load
+from .load import LoadHistory, PressureAngle, book_two_level, cycle_history, equivalent_load
+
+if TYPE_CHECKING:
+    from ..sizing.selection import Sizing
+    from ..spec.model import Spec
 
 
 @dataclass(kw_only=True)
@@ -100,7 +106,7 @@ class LifeAnalysis:
         }
 
 
-def required_rating_N(component: ComponentLife, other_lives_h, required_life_h: float) -> float | None:
+def required_rating_N(component: ComponentLife, other_lives_h: Iterable[float], required_life_h: float) -> float | None:
     """The data-sheet dynamic rating [N] at which `component` brings the system life (Eq 4-6,
     1/L = sum 1/L_i) to `required_life_h` with the other parts as they are, or None when the
     others alone already fall short. Its life scales as C^p (Eq 4-1)."""
@@ -130,16 +136,18 @@ def _clearance(life, warnings) -> float:
     return fx.A4_REDUCER
 
 
-def follower_load_history(spec, sizing, a4, pressure_history) -> LoadHistory:
+def follower_load_history(spec: Spec, sizing: Sizing, a4: float,
+                          pressure_history: Callable[[], PressureAngle | None] | None) -> LoadHistory:
     """The follower load over one cycle from the sizing result (needs life.follower), with the
     pressure angle given, or over the cycle from `pressure_history()` (the synthesised cam)."""
-    life = spec.life
+    life, indexer = spec.require("life", "indexer", command="life")
     if life.follower is None:
         raise BadInput("life.follower: needed to derive follower loads; give pressure_angle_deg and pitch_radius_mm, "
                        "or add a cam section")
     l_mm = life.follower.pitch_radius_mm or getattr(spec.cam, "roller_pitch_radius_mm", None)
     if l_mm is None:
         raise BadInput("life.follower.pitch_radius_mm: required without a cam section (roller pitch radius l)")
+    phi: float | PressureAngle | None
     if life.follower.pressure_angle_deg is not None:
         phi = math.radians(life.follower.pressure_angle_deg)
     else:
@@ -151,7 +159,7 @@ def follower_load_history(spec, sizing, a4, pressure_history) -> LoadHistory:
                            "life.follower.pressure_angle_deg")
     cyc, t = sizing.cycle, sizing.torques
     # an oscillator strokes out and back in one turn: two equal halves (example 6's t2 = t4)
-    halves = 2.0 if spec.indexer.kind == "oscillator" else 1.0
+    halves = 2.0 if indexer.kind == "oscillator" else 1.0
     index_fraction = cyc.index_angle_rad * halves / (2.0 * math.pi)
     return cycle_history(
         sizing.law, index_fraction, cyc.output_angle_rad, cyc.index_time_s,
@@ -161,7 +169,8 @@ def follower_load_history(spec, sizing, a4, pressure_history) -> LoadHistory:
     )
 
 
-def life_analysis(spec, base_dir: Path | None = None, pressure_history=None) -> LifeAnalysis:
+def life_analysis(spec: Spec, base_dir: Path | None = None,
+                  pressure_history: Callable[[], PressureAngle | None] | None = None) -> LifeAnalysis:
     """Lives of the spec's components, their system life, Hertz pressure and indexer life.
     `pressure_history()`, when given, returns the follower's pressure angle phi(T, torque,
     indexing) over the cycle from the spec's cam (geometry.design.pressure_history), or None for

@@ -8,8 +8,11 @@ print (temperature, hardness) are given here with their sources; docs/life.md li
 from __future__ import annotations
 
 import math
+from collections.abc import Iterable
 
 import numpy as np
+
+from ..arrays import Floats
 
 # a1, reliability (4.4.3) ------------------------------------------------------------------
 
@@ -17,7 +20,7 @@ import numpy as np
 WEIBULL_SLOPE = 1.5
 
 
-def reliability_factor(reliability_pct, standard: str = "iso281_2007"):
+def reliability_factor(reliability_pct: Floats, standard: str = "iso281_2007") -> Floats:
     """Life adjustment factor a1 for a reliability of 90 ... 99.95 % (4.4.3).
 
     Both editions of ISO 281 derive a1 from a Weibull distribution of slope 1.5:
@@ -64,7 +67,7 @@ MIN_VISCOSITY_CST = {
 A3_MAX = 3.0
 
 
-def lubrication_factor(viscosity_cSt, kind: str = "roller"):
+def lubrication_factor(viscosity_cSt: Floats, kind: str = "roller") -> Floats:
     """a3 = sqrt(nu_T / nu_O), at most 3 (Eq 4-21).
 
     nu_T is the oil's viscosity at operating temperature, nu_O the least viscosity for the
@@ -75,7 +78,7 @@ def lubrication_factor(viscosity_cSt, kind: str = "roller"):
     return np.minimum(np.sqrt(nu / MIN_VISCOSITY_CST[kind]), A3_MAX)
 
 
-def viscosity_at(temperature_C, nu40_cSt: float, nu100_cSt: float):
+def viscosity_at(temperature_C: Floats, nu40_cSt: float, nu100_cSt: float) -> Floats:
     """Kinematic viscosity [cSt] at `temperature_C` from the values at 40 and 100 deg C.
 
     ASTM D341 (Walther): log10(log10(nu + 0.7)) = A - B log10(T), T in kelvin.
@@ -98,7 +101,7 @@ TEMPERATURE_TABLE_C = (150.0, 175.0, 200.0, 250.0, 300.0)
 TEMPERATURE_FACTORS = (1.00, 0.95, 0.90, 0.75, 0.60)
 
 
-def temperature_factor(temperature_C):
+def temperature_factor(temperature_C: Floats) -> Floats:
     """f_t: 1 up to 150 deg C, then linear between the table points (Eq 4-10); the book:
     no effect below 100 deg C. Above 300 deg C bearing steel is not rated (ValueError)."""
     T = np.asanyarray(temperature_C, dtype=float)
@@ -111,7 +114,7 @@ def temperature_factor(temperature_C):
 HARDNESS_REFERENCE_HRC = 58.0
 
 
-def hardness_factor(hardness_HRC):
+def hardness_factor(hardness_HRC: Floats) -> Floats:
     """f_H = (HRC/58)^3.6 below HRC 58, else 1 (Eq 4-11).
 
     The book takes HRC 60 as its base but prints no table; the reduction used is that of
@@ -124,7 +127,7 @@ def hardness_factor(hardness_HRC):
 # a4, clearance (4.4.6) ----------------------------------------------------------------------
 
 
-def clearance_factor(measured_accel_ratio):
+def clearance_factor(measured_accel_ratio: Floats) -> Floats:
     """a4 = 1/3 + 2/3 B/A (Eq 4-25): B the measured peak acceleration of the output,
     A the peak of the cam law. a4 multiplies the inertia torques in Eq 4-16."""
     r = np.asanyarray(measured_accel_ratio, dtype=float)
@@ -135,17 +138,17 @@ def clearance_factor(measured_accel_ratio):
 A4_REDUCER = 1.2
 
 
-def inertia_load_ratio(T_i, T_oi, T_f, T_s):
+def inertia_load_ratio(T_i: float, T_oi: float, T_f: float, T_s: float) -> float:
     """epsilon = (T_i + T_oi - T_f) / T_s [-] (Eq 4-26; the book prints it in %)."""
     return (T_i + T_oi - T_f) / T_s
 
 
-def output_backlash_deg(input_backlash_deg, Cv, stops: int, index_angle_deg):
+def output_backlash_deg(input_backlash_deg: float, Cv: float, stops: int, index_angle_deg: float) -> float:
     """B_a = B_i v_max 360 / (S theta) [deg] (Eq 4-27): input-side play seen at the output."""
     return input_backlash_deg * Cv * 360.0 / (stops * index_angle_deg)
 
 
-def input_backlash_deg(stages, center_distance_mm: float) -> float:
+def input_backlash_deg(stages: Iterable[tuple[float, float]], center_distance_mm: float) -> float:
     """B_i, total play of the input train [deg] (Eq 4-28), as printed:
 
         B_i = cbrt( 100/D * K1 (sum B1 + K2 (sum B2 + ... Kn (sum Bn))) )

@@ -11,16 +11,18 @@ from __future__ import annotations
 from ..sizing.life_factor import RATED_LIFE_H, ROLLER_EXPONENT
 
 
-def load_torque(T_i, T_oi, T_f, T_w, a4=1.0):
+def load_torque(T_i: float, T_oi: float, T_f: float, T_w: float, a4: float = 1.0) -> float:
     """Denominator of Eq 4-16 [N*m]: a4 (T_i + T_oi) + T_f + |T_w|."""
     return a4 * (T_i + T_oi) + T_f + abs(T_w)
 
 
-def indexer_life_h(rated_torque_Nm, load_torque_Nm, adjust=1.0, rated_life_h=RATED_LIFE_H, p=ROLLER_EXPONENT):
+def indexer_life_h(rated_torque_Nm: float, load_torque_Nm: float, adjust: float = 1.0,
+                   rated_life_h: float = RATED_LIFE_H, p: float = ROLLER_EXPONENT) -> float:
     """L_h = L_s a (T_op / T)^p (Eq 4-16, with a = a1 a2 a3 of Eq 4-18)."""
     return rated_life_h * adjust * (rated_torque_Nm / load_torque_Nm) ** p
 
 
-def required_rated_torque(load_torque_Nm, life_h, adjust=1.0, rated_life_h=RATED_LIFE_H, p=ROLLER_EXPONENT):
+def required_rated_torque(load_torque_Nm: float, life_h: float, adjust: float = 1.0,
+                          rated_life_h: float = RATED_LIFE_H, p: float = ROLLER_EXPONENT) -> float:
     """The inverse of Eq 4-16: the rated torque a size needs for `life_h` [N*m]."""
     return load_torque_Nm * (life_h / (rated_life_h * adjust)) ** (1.0 / p)

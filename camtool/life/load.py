@@ -8,9 +8,18 @@ The equivalent load weights Q^p by cam angle, as Eq 4-13 does.
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from dataclasses import dataclass
 
 import numpy as np
+
+from ..arrays import Floats
+
+from ..motion.piecewise import MotionCurve
+
+#: phi(T, torque, indexing) [rad]: the follower's pressure angle over the cycle, from the cam
+#: that carries the torque (the flank of its sense while indexing).
+PressureAngle = Callable[[np.ndarray, np.ndarray, np.ndarray], np.ndarray]
 
 
 @dataclass(frozen=True)
@@ -28,7 +37,8 @@ class LoadHistory:
         return float(np.max(self.roller_load_N[: n + 1]))
 
 
-def output_torque(law, T, output_angle_rad, index_time_s, inertia_kgm2, M_F, M_L, a4=1.0):
+def output_torque(law: MotionCurve, T: Floats, output_angle_rad: float, index_time_s: float, inertia_kgm2: float,
+                  M_F: float, M_L: float, a4: float = 1.0) -> np.ndarray:
     """Output torque during the index at dimensionless times T [N*m]:
     a4 J tau_h a(T)/t1^2 + M_F sign(v) + M_L (Eq 5-8..5-11 along the index, Eq 4-16's a4)."""
     k = law(T)
@@ -37,9 +47,9 @@ def output_torque(law, T, output_angle_rad, index_time_s, inertia_kgm2, M_F, M_L
 
 
 def cycle_history(
-    law, index_fraction, output_angle_rad, index_time_s, inertia_kgm2, M_F, M_L, M_P,
-    pitch_radius_m, pressure_angle_rad, rollers_in_contact=1, a4=1.0, cycle_angle_rad=2.0 * np.pi,
-    samples=4001,
+    law: MotionCurve, index_fraction: float, output_angle_rad: float, index_time_s: float, inertia_kgm2: float,
+    M_F: float, M_L: float, M_P: float, pitch_radius_m: float, pressure_angle_rad: float | PressureAngle,
+    rollers_in_contact: int = 1, a4: float = 1.0, cycle_angle_rad: float = 2.0 * np.pi, samples: int = 4001,
 ) -> LoadHistory:
     """Sample one cycle (`cycle_angle_rad` of cam, half a turn for 6- and 8-stop cams):
     the index over the first `index_fraction` of it, then the dwell. `pressure_angle_rad` is

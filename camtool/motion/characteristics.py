@@ -15,6 +15,7 @@ from dataclasses import asdict, dataclass
 import numpy as np
 
 from .laws import MotionLaw
+from .piecewise import MotionCurve
 
 _SAMPLES_PER_SEGMENT = 2049
 _JUMP_TOL = 1e-9
@@ -136,7 +137,7 @@ def characteristics(law: MotionLaw) -> Characteristics:
     )
 
 
-def time_at_displacement(law, s: float) -> float:
+def time_at_displacement(law: MotionCurve, s: float) -> float:
     """T in [0, 1] where the law (or its curve: anything called on a T array that returns
     Kinematics) reaches the displacement S = s, the inverse S^-1 (Table 3-2's T25, T50, T75)."""
     from scipy.optimize import brentq

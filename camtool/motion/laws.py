@@ -16,7 +16,10 @@ from typing import Callable, Mapping
 
 import numpy as np
 
+from ..arrays import Floats
+
 from ..spec.laws import LawTerms, bind
+from ..spec.model import MotionSpec
 from .piecewise import (
     Kinematics,
     PiecewiseCurve,
@@ -48,7 +51,7 @@ class MotionLaw:
         args = ", ".join(f"{k}={v:.4g}" for k, v in self.params.items())
         return f"{self.name}({args})"
 
-    def __call__(self, T) -> Kinematics:
+    def __call__(self, T: Floats) -> Kinematics:
         return self.curve(T)
 
 
@@ -183,7 +186,7 @@ SHAPES: dict[str, Callable[..., PiecewiseCurve]] = {
     "poly4567": poly4567,
 }
 
-def get_law(name: str, /, **params) -> MotionLaw:
+def get_law(name: str, /, **params: float | str) -> MotionLaw:
     """Look a law up by name (or alias) and bind its parameters; unset ones take defaults.
 
     Raises ValueError with a message that names the offending law or parameter.
@@ -192,6 +195,6 @@ def get_law(name: str, /, **params) -> MotionLaw:
     return MotionLaw(terms, bound, SHAPES[terms.name](**bound))
 
 
-def law_of(motion) -> MotionLaw:
+def law_of(motion: MotionSpec) -> MotionLaw:
     """The law a spec's motion section names (`spec.model.MotionSpec`), bound."""
     return get_law(motion.law, **motion.parameters())

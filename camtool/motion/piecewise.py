@@ -15,11 +15,15 @@ All evaluation is vectorised over arrays of T.
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from dataclasses import dataclass, field
+from functools import cached_property
 from typing import Any, NamedTuple
 
 import numpy as np
-from numpy.polynomial import Polynomial
+from numpy.polynomial import polynomial as P
+
+from ..arrays import Floats
 
 
 class Kinematics(NamedTuple):
@@ -30,6 +34,10 @@ class Kinematics(NamedTuple):
     v: Any
     a: Any
     j: Any
+
+
+#: Anything that evaluates S, v, a, j at dimensionless times T: a bound law or its curve.
+MotionCurve = Callable[[Floats], Kinematics]
 
 
 @dataclass(frozen=True)
@@ -50,30 +58,34 @@ class Segment:
     poly: tuple[float, ...] = ()
     sines: tuple[Sine, ...] = ()
 
-    def _p(self) -> Polynomial:
-        return Polynomial(self.poly or (0.0,))
+    @cached_property
+    def _coefficients(self) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+        """The polynomial part's coefficients: acceleration, jerk, and the first and second
+        integrals (from u = 0), made once: the synthesis evaluates a law thousands of times."""
+        c = np.asarray(self.poly or (0.0,), dtype=float)
+        return c, P.polyder(c), P.polyint(c), P.polyint(c, 2)
 
-    def accel(self, u):
-        a = self._p()(u)
+    def accel(self, u: Floats) -> np.ndarray:
+        a = P.polyval(u, self._coefficients[0])
         for s in self.sines:
             a = a + s.amplitude * np.sin(s.omega * u + s.phase)
         return a
 
-    def jerk(self, u):
-        j = self._p().deriv()(u)
+    def jerk(self, u: Floats) -> np.ndarray:
+        j = P.polyval(u, self._coefficients[1])
         for s in self.sines:
             j = j + s.amplitude * s.omega * np.cos(s.omega * u + s.phase)
         return j
 
-    def velocity(self, u, v0: float):
-        v = v0 + self._p().integ()(u)
+    def velocity(self, u: Floats, v0: float) -> np.ndarray:
+        v = v0 + P.polyval(u, self._coefficients[2])
         for s in self.sines:
             c = s.amplitude / s.omega
             v = v + c * (np.cos(s.phase) - np.cos(s.omega * u + s.phase))
         return v
 
-    def displacement(self, u, S0: float, v0: float):
-        S = S0 + v0 * u + self._p().integ(2)(u)
+    def displacement(self, u: Floats, S0: float, v0: float) -> np.ndarray:
+        S = S0 + v0 * u + P.polyval(u, self._coefficients[3])
         for s in self.sines:
             c = s.amplitude / s.omega
             S = S + c * (u * np.cos(s.phase) - (np.sin(s.omega * u + s.phase) - np.sin(s.phase)) / s.omega)
@@ -121,7 +133,7 @@ class PiecewiseCurve:
         """Segment boundaries, including T = 0 and T = 1."""
         return np.array([s.t0 for s in self.segments] + [self.segments[-1].t1])
 
-    def __call__(self, T) -> Kinematics:
+    def __call__(self, T: Floats) -> Kinematics:
         T = np.asanyarray(T, dtype=float)
         S0, v0, scale = self._state
         S = np.zeros_like(T)

@@ -24,7 +24,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 from ..motion.laws import MotionLaw
-from ..spec.model import BarrelGroove
+from ..spec.model import BarrelGroove, BarrelMachining
 from .blocks import Block, Comment, CompOff, Coolant, Feed, Program, Rapid, Spindle, StretchedFeed
 from ..errors import BadInput, CheckFailed, checked
 from .barrel_nodes import NodeTable, groove_table
@@ -43,7 +43,7 @@ class BarrelJob:
     width_max_mm: float
 
 
-def build_barrel_job(name: str, m, law) -> BarrelJob:
+def build_barrel_job(name: str, m: BarrelMachining, law: MotionLaw) -> BarrelJob:
     """The program for the groove of `m.barrel` with the machining section `m`."""
     cyl = m.barrel
     try:

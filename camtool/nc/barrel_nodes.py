@@ -21,11 +21,16 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from ..arrays import Floats
+
+from ..motion.laws import MotionLaw
+from ..spec.model import BarrelGroove, GuideArcs
+
 COLUMNS = ("node", "phi_deg", "lift_mm", "dy_mm", "y_lin_mm", "y_corr_mm", "x_mm", "y_mm", "table_deg",
            "x_pulses", "table_pulses", "dx_pulses", "dtable_pulses")
 
 
-def node_table_csv(rows) -> str:
+def node_table_csv(rows: list[dict]) -> str:
     """Table 11-1 as CSV: lift, dy, y_lin and y_corr as magnitudes, as the book prints them."""
     import csv
     import io
@@ -54,7 +59,7 @@ def chord_step_deg(radius_mm: float, deviation_mm: float) -> float:
     return math.degrees(2.0 * math.acos((radius_mm - deviation_mm) / radius_mm))
 
 
-def arc_correction(lift_mm, total_lift_mm: float, pitch_radius_mm: float, rollers: int):
+def arc_correction(lift_mm: Floats, total_lift_mm: float, pitch_radius_mm: float, rollers: int) -> np.ndarray:
     """dy [mm] at lift S (Eq 11-1): the roller's arc against the straight developed path."""
     S = np.abs(np.asanyarray(lift_mm, dtype=float))
     return np.sqrt(pitch_radius_mm**2 - (total_lift_mm / 2.0 - S) ** 2) - pitch_radius_mm * math.cos(math.pi / rollers)
@@ -78,7 +83,7 @@ def mm_per_deg(diameter_mm: float) -> float:
     return math.pi * diameter_mm / 360.0
 
 
-def _corrected(cyl, law, phi_deg):
+def _corrected(cyl: BarrelGroove, law: MotionLaw, phi_deg: Floats) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """Lift S, arc correction dy (Eq 11-1) and developed length y_lin [mm] at cam angles phi."""
     phi = np.asarray(phi_deg, float)
     S = cyl.lift_mm * law(phi / cyl.lift_angle_deg).S
@@ -86,13 +91,13 @@ def _corrected(cyl, law, phi_deg):
     return S, dy, mm_per_deg(cyl.cam_diameter_mm) * phi
 
 
-def developed_curve(cyl, law, phi_deg):
+def developed_curve(cyl: BarrelGroove, law: MotionLaw, phi_deg: Floats) -> tuple[np.ndarray, np.ndarray]:
     """The corrected cam curve in the developed plane [mm]: (lift S, y_lin + dy)."""
     S, dy, y_lin = _corrected(cyl, law, phi_deg)
     return S, y_lin + dy
 
 
-def cam_angles_deg(cyl, law) -> np.ndarray:
+def cam_angles_deg(cyl: BarrelGroove, law: MotionLaw) -> np.ndarray:
     """Cam angles of the nodes: every step_deg (node_step: angle, the book's 1 deg), or (chord)
     each chord as long as it stays within chord_tolerance_mm of the corrected curve."""
     if cyl.node_step == "angle":
@@ -112,8 +117,8 @@ def cam_angles_deg(cyl, law) -> np.ndarray:
     return fine[out]
 
 
-def cam_curve_nodes(cyl, law, x_start_mm: float = 0.0, table_start_deg: float = 0.0, direction: float = -1.0,
-                    prefix: str = "D") -> NodeTable:
+def cam_curve_nodes(cyl: BarrelGroove, law: MotionLaw, x_start_mm: float = 0.0, table_start_deg: float = 0.0,
+                    direction: float = -1.0, prefix: str = "D") -> NodeTable:
     """Nodes of the corrected cam curve (Table 11-1, D1 ... F), at `cam_angles_deg`.
 
     cyl: the spec's machining.barrel (lift_mm, lift_angle_deg, rollers, roller_pitch_radius_mm,
@@ -143,7 +148,8 @@ def cam_curve_nodes(cyl, law, x_start_mm: float = 0.0, table_start_deg: float = 
     return NodeTable(rows)
 
 
-def width_gain(phi_deg, offset_mm: float, cyl, law, groove_bottom_diameter_mm: float):
+def width_gain(phi_deg: Floats, offset_mm: float, cyl: BarrelGroove, law: MotionLaw,
+               groove_bottom_diameter_mm: float) -> np.ndarray:
     """Groove widening at cam angle phi when the path is shifted by `offset_mm` along X (Eq 11-3,
     11-4): delta cos(alpha), tan(alpha) = (dS/dphi) / (pi D_k / 360).
 
@@ -156,7 +162,7 @@ def width_gain(phi_deg, offset_mm: float, cyl, law, groove_bottom_diameter_mm: f
     return offset_mm * np.cos(np.arctan(tan_alpha))
 
 
-def arc_width_gain(theta_deg, offset_mm: float):
+def arc_width_gain(theta_deg: Floats, offset_mm: float) -> np.ndarray:
     """Widening of an arc groove shifted by `offset_mm` along X: delta |cos(theta)| (11.1.7 item 4)."""
     return offset_mm * np.abs(np.cos(np.radians(theta_deg)))
 
@@ -177,7 +183,8 @@ def _n_left(psi):
     return np.array([-math.sin(psi), math.cos(psi)])
 
 
-def guide_nodes(ga, cam_diameter_mm: float, chord_tolerance_mm: float):
+def guide_nodes(ga: GuideArcs, cam_diameter_mm: float,
+                chord_tolerance_mm: float) -> tuple[list[GuideNode], tuple[float, float]] | tuple[None, None]:
     """The entry guide nodes A1 ... C of the S curve (11.1.6 (2), Fig 11-9), and its two sweeps
     [deg]; (None, None) if the arcs cannot make it.
 
@@ -239,7 +246,7 @@ def guide_nodes(ga, cam_diameter_mm: float, chord_tolerance_mm: float):
     return nodes, (math.degrees(t1), math.degrees(t2))
 
 
-def groove_table(cyl, law) -> NodeTable:
+def groove_table(cyl: BarrelGroove, law: MotionLaw) -> NodeTable:
     """Every node of the groove path (Table 11-1): the entry guide arcs A, B to C, the straight
     dwell groove to D1, the corrected cam curve D1 ... F, the second dwell groove to G1, and the
     exit arcs G, H to I, which mirror the entry through the cam's middle.
@@ -253,9 +260,10 @@ def groove_table(cyl, law) -> NodeTable:
     ga = cyl.guide_arcs
     entry = [GuideNode("C", 0.0, 0.0, 180.0)]  # without guide arcs the path starts at the dwell groove
     if ga is not None:
-        entry, _ = guide_nodes(ga, cyl.cam_diameter_mm, cyl.chord_tolerance_mm)
-        if entry is None:
+        guide, _ = guide_nodes(ga, cyl.cam_diameter_mm, cyl.chord_tolerance_mm)
+        if guide is None:
             raise ValueError("the guide arcs cannot reach axial_mm within angle_deg; use larger radii or a larger angle")
+        entry = guide
     entry_deg = ga.angle_deg if ga is not None else 0.0
     table_d1 = -entry_deg - cyl.dwell_deg
     rows = []

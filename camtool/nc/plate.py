@@ -9,9 +9,12 @@ contour is first offset by the cutter radius and the tool-centre path is fitted.
 from __future__ import annotations
 
 import math
+from collections.abc import Iterable, Sequence
 from dataclasses import dataclass, field
+from typing import TYPE_CHECKING
 
 import numpy as np
+from numpy.typing import ArrayLike
 
 from .blocks import ArcMove, CallSub, Comment, CompOff, CompOn, Coolant, Feed, Program, Rapid, Spindle
 from .. import progress
@@ -20,9 +23,16 @@ from ..errors import BadInput, CheckFailed, checked
 from ..fitting.arcspline import fit_arc_spline
 from ..fitting.biarc import fit_biarcs, tangents_of
 from ..fitting.path import (
-    Arc, Line, compensated_path, distance_to_polylines, end_tangent, halves, reversed_element, start_tangent,
+    Arc, Element, Line, Point, compensated_path, distance_to_polylines, end_tangent, halves, reversed_element,
+    start_tangent,
 )
 from ..geometry.plane import closed_curvature, is_ccw, spikes, turn_angles_deg
+from ..spec.model import ArcTo, LineTo
+
+if TYPE_CHECKING:
+    from pathlib import Path
+
+    from ..spec.model import PlateMachining, Spec
 
 CLEARANCE_Z_MM = 5.0
 #: Longest contour, in tolerances, that a job fits: the fit and its verification grow with the
@@ -50,7 +60,7 @@ class Contour:
     exact: list | None = None  # the contour as lines and arcs, when it is made of them
 
     @staticmethod
-    def from_points(pts, corner_deg: float = 20.0, corners=None) -> "Contour":
+    def from_points(pts: ArrayLike, corner_deg: float = 20.0, corners: Iterable[int] | None = None) -> Contour:
         """A contour from points. Corners are given, or found where the polyline turns by more
         than `corner_deg` and by more than three times as much as at both neighbours."""
         P = np.asarray(pts, float)
@@ -69,13 +79,21 @@ class Contour:
         return Contour(P, tangents_of(P, closed=True), [int(c) for c in corners])
 
 
-def contour_from_elements(start, elements) -> Contour:
+#: Points per element with which a contour of lines and arcs is sampled to find its orientation
+#: (the sense of an arc's bulge is decided by them; the area's sign follows).
+ORIENTATION_SAMPLES = 9
+#: Spacing [mm] of the points of a contour of lines and arcs (its corners and curvature are read
+#: from them; the fit runs on the exact elements).
+ELEMENT_SAMPLE_MM = 0.01
+
+
+def contour_from_elements(start: Sequence[float], elements: Sequence[LineTo | ArcTo]) -> Contour:
     """A contour of lines and arcs from the spec (start point, then `to` / `center` + `dir`)."""
     exact: list[Line | Arc] = []
     p = tuple(map(float, start))
     for e in elements:
         q = tuple(map(float, e.to))
-        if hasattr(e, "center"):
+        if isinstance(e, ArcTo):
             r0, r1 = math.dist(p, e.center), math.dist(q, e.center)
             if abs(r0 - r1) > 1e-4 + 1e-7 * r0:
                 raise BadInput(f"machining.contour.elements: arc to {q} is not centred on {tuple(e.center)} "
@@ -86,10 +104,11 @@ def contour_from_elements(start, elements) -> Contour:
         p = q
     if math.dist(p, tuple(start)) > 1e-6:
         raise BadInput("machining.contour.elements: the contour does not close on its start point")
-    if not is_ccw(np.concatenate([e.sample(max(8, int(e.length / 0.01)))[:-1] for e in exact])):
+    # the orientation needs only a few points per element; the contour, its points every 0.01 mm
+    if not is_ccw(np.concatenate([e.sample(ORIENTATION_SAMPLES)[:-1] for e in exact])):
         exact = [reversed_element(e) for e in reversed(exact)]
     exact = _seam_on_smooth(exact)
-    pts = np.concatenate([e.sample(max(8, int(e.length / 0.01)))[:-1] for e in exact])
+    pts = np.concatenate([e.sample(max(8, int(e.length / ELEMENT_SAMPLE_MM)))[:-1] for e in exact])
     c = Contour.from_points(pts)
     c.exact = exact
     return c
@@ -106,7 +125,7 @@ def _seam_on_smooth(exact: list) -> list:
     return [second, *exact[k + 1:], *exact[:k], first]
 
 
-def spec_contour(spec, m, base_dir=None) -> "Contour":
+def spec_contour(spec: Spec, m: PlateMachining, base_dir: Path | None = None) -> Contour:
     """The contour the spec's machining section names, in mm: a plate of its parallel cam
     (source: cam1 | cam2), a list curve (points, densified to its parabolic interpolant) or lines
     and arcs; BadInput (exit 2) when it cannot be made."""
@@ -129,10 +148,11 @@ def spec_contour(spec, m, base_dir=None) -> "Contour":
 
         # the list curve's true shape is its parabolic interpolant (appendix 1), sampled finely
         return Contour.from_points(densify(c.points, m.tolerance_mm * 0.02))
+    assert c.start is not None and c.elements is not None  # ContourSection holds one of the three
     return contour_from_elements(c.start, c.elements)
 
 
-def piece_corners(pts, piece, min_turn_deg: float = 0.5):
+def piece_corners(pts: np.ndarray, piece: np.ndarray, min_turn_deg: float = 0.5) -> list[int]:
     """Junctions of the contour's pieces where the direction jumps (the tips where two rollers'
     paths meet); tangent junctions (onto the dwell arcs) are not corners."""
     turn = turn_angles_deg(pts)
@@ -208,7 +228,7 @@ def _without_loops(pts: np.ndarray) -> np.ndarray:
     return np.asarray(main.exterior.coords)[:-1]
 
 
-def offset_exact(exact, distance: float):
+def offset_exact(exact: Sequence[Element], distance: float) -> list[Element] | None:
     """A ccw contour of lines and arcs offset by `distance` to its right (outwards; negative:
     inwards), or None where an arc would vanish or the joints are not tangent."""
     out: list[Line | Arc] = []
@@ -261,15 +281,15 @@ class Wall:
     path_true: np.ndarray  # the true curve the programmed path follows (closed, ccw)
 
     @property
-    def start(self):
+    def start(self) -> Point:
         return self.elements[0].start
 
     @property
-    def entry(self):
+    def entry(self) -> Point:
         return self.lead_in[0].start
 
     @property
-    def exit(self):
+    def exit(self) -> Point:
         return self.lead_out[-1].end
 
 
@@ -338,7 +358,7 @@ def _rotate(c: Contour, k: int) -> Contour:
     return Contour(P, T, sorted((i - k) % n for i in c.corners), c.exact)
 
 
-def refuse_tight_concave_arcs(elements, offset: float, fit: str, side: str = "right"):
+def refuse_tight_concave_arcs(elements: Iterable[Element], offset: float, fit: str, side: str = "right") -> None:
     """The fitted path must stay millable under cutter compensation: no arc that bends round the
     cutter (on `side` of the path as it runs) with a radius as small as the offset."""
     for e in elements:
@@ -402,7 +422,7 @@ class Material:
     region: object
     walls: list
 
-    def clearance(self, points, within: float = math.inf) -> float:
+    def clearance(self, points: ArrayLike, within: float = math.inf) -> float:
         """Smallest distance [mm] from tool-centre points to the material (0 inside it); inf
         where every point is farther than `within` (a clearance of interest is below it)."""
         import shapely
@@ -500,7 +520,7 @@ class PlatePlan:
     material: "Material"
     clockwise: bool  # the direction of travel about the ccw reference
 
-    def directed(self, elements) -> list:
+    def directed(self, elements: Sequence[Element]) -> list[Element]:
         """A ccw path turned into the direction of travel."""
         return [reversed_element(e) for e in reversed(elements)] if self.clockwise else list(elements)
 
@@ -511,7 +531,7 @@ class PlatePlan:
         return "left" if left else "right"
 
 
-def plan_plate_job(contour: Contour, m, resolution: float = 1e-4) -> PlatePlan:
+def plan_plate_job(contour: Contour, m: PlateMachining, resolution: float = 1e-4) -> PlatePlan:
     """Check the machining section `m` against `contour` (mm) and settle the walls, the depths,
     the fit's share of the tolerance and the direction of travel. `resolution` is the dialect's
     least increment, which the rounding of the words takes from the tolerance."""
@@ -584,7 +604,8 @@ def _wall(plan: "PlatePlan", m, target, register: int | None, shared, arcs: bool
                 tool_true.points, wall.points, contour.points if side else tool_true.points)
 
 
-def build_plate_job(name: str, contour: Contour, m, arcs: bool = True, resolution: float = 1e-4) -> PlateJob:
+def build_plate_job(name: str, contour: Contour, m: PlateMachining, arcs: bool = True,
+                    resolution: float = 1e-4) -> PlateJob:
     """The program for milling `contour` (mm) with the machining section `m` (`plan_plate_job`);
     `arcs=False` (a control that moves in straight increments only) takes straight leads.
 

@@ -3,10 +3,13 @@ matplotlib)."""
 
 from __future__ import annotations
 
+import os
+from typing import Any
+
 from ..errors import BadInput
 
 
-def pyplot():
+def pyplot() -> Any:
     """matplotlib.pyplot with the file-only Agg backend, or a clear message if it is missing."""
     try:
         import matplotlib
@@ -22,7 +25,7 @@ def pyplot():
 FORMATS = {".png": "png", ".jpg": "jpeg", ".jpeg": "jpeg", ".svg": "svg", ".pdf": "pdf"}
 
 
-def figure_format(path) -> str:
+def figure_format(path: str | os.PathLike[str]) -> str:
     """The format a figure file's suffix asks for, once matplotlib is known to be there; an
     unknown suffix or a missing matplotlib is bad input (exit 2), found before any work."""
     from pathlib import Path
@@ -34,7 +37,7 @@ def figure_format(path) -> str:
     return FORMATS.get(suffix, "png")
 
 
-def render(fig, fmt: str) -> bytes:
+def render(fig: Any, fmt: str) -> bytes:
     """The figure as a file's bytes in format `fmt` (`figure_format`), and the figure closed."""
     import io
 

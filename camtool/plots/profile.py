@@ -4,10 +4,11 @@ from __future__ import annotations
 
 import numpy as np
 
+from ..geometry.design import ParallelDesign
 from . import pyplot, render
 
 
-def plot_parallel(result, fmt: str = "png") -> bytes:
+def plot_parallel(result: ParallelDesign, fmt: str = "png") -> bytes:
     """Both plates with their rollers and the governing pressure angle, as a figure file's bytes."""
     plt = pyplot()
     g = result.geometry

@@ -8,8 +8,13 @@ difference from camtool (docs/errata.md, docs/sizing.md).
 
 from __future__ import annotations
 
+from typing import TYPE_CHECKING
+
 from ..spec import model as m
 from .inertia import body_inertia
+
+if TYPE_CHECKING:
+    from .selection import Sizing
 
 _REASONS = {
     "M_J": "the book's constant 0.628 = 2*pi/10 gives daN*m, printed as N*m (Eq 5-8)",
@@ -25,7 +30,7 @@ _HALF_TURN = (
 _RING = "; the book computes a ring with (D^2 - d^2)/8 (5.12 example 2), Table 5-2 gives (D^2 + d^2)/8"
 
 
-def book_inertia(load) -> tuple[float, bool]:
+def book_inertia(load: m.Load) -> tuple[float, bool]:
     """J_T as the book's example 2 computes it: a ring with m (D^2 - d^2)/8."""
     total, ring = 0.0, False
     for body in load.bodies:
@@ -38,14 +43,14 @@ def book_inertia(load) -> tuple[float, bool]:
     return total, ring
 
 
-def book_method(spec, result, Ja: float | None) -> dict:
+def book_method(spec: m.Spec, result: Sizing, Ja: float | None) -> dict:
     """The book's printed-style M_J, M_D, M_V, M_e [book units] and P [kW] for this spec.
 
     Cv, Ca and k are those the spec's reference prints, else camtool's rounded to 2 decimals;
     J_T is the printed one when the reference gives it (the book rounds it before use), else
     the book's way of computing it.
     """
-    indexer, load = spec.indexer, spec.load
+    indexer, load = spec.require("indexer", "load", command="size")
     cyc, co, tqs = result.cycle, result.coefficients, result.torques
     given = spec.reference.coefficients if spec.reference is not None else None
     Cv, Ca, k = (
@@ -80,14 +85,15 @@ def book_method(spec, result, Ja: float | None) -> dict:
     }
 
 
-def comparison(spec, result, Ja: float | None) -> dict:
+def comparison(spec: m.Spec, result: Sizing, Ja: float | None) -> dict:
     """The `book_comparison` block: camtool's value, the book method's, the printed one, why."""
     book = book_method(spec, result, Ja)
     ref = spec.reference
     printed = ref.printed.model_dump() if ref is not None else {}
     t = result.torques
     ours = {"M_J": t.inertia, "M_D": t.dynamic, "M_V": t.design, "M_e": t.input_peak, "P_kW": result.power_W / 1000}
-    half_turn = spec.indexer.kind != "oscillator" and result.cycle.cam_angle_rad < result.cycle.index_angle_rad
+    indexer = spec.require("indexer", command="size")
+    half_turn = indexer.kind != "oscillator" and result.cycle.cam_angle_rad < result.cycle.index_angle_rad
     quantities = {}
     for key, value in ours.items():
         reason = _REASONS[key]

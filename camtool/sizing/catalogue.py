@@ -9,16 +9,17 @@ from __future__ import annotations
 import re
 from importlib import resources
 from pathlib import Path
-from typing import Literal
+from typing import Annotated, Literal
 
 import numpy as np
 from pydantic import Field, ValidationError, field_validator, model_validator
 
 from ..errors import BadInput
-from ..spec.model import MotionSpec, Section, span
+from ..spec.model import Indexer, MotionSpec, Section
 
 BUILTIN = ("cf3",)
-Positive = span(0, 1e9)  # a catalogue's torques, rates, distances and inertias: finite and positive
+# a catalogue's torques, rates, distances and inertias: finite and positive
+Positive = Annotated[float, Field(gt=0, le=1e9)]
 
 
 class RatingTable(Section):
@@ -91,7 +92,7 @@ class Designation(Section):
 PLACEHOLDERS = {"indexer": ("series", "size", "stops", "angle"), "oscillator": ("series", "size", "stroke", "angle")}
 
 
-def fill(template: str, **values) -> str:
+def fill(template: str, **values: object) -> str:
     """`template` with each {name} replaced by its value (no format mini-language, no attributes)."""
     return re.sub(r"\{(\w+)\}", lambda m: str(values.get(m.group(1), m.group(0))), template)
 
@@ -130,7 +131,7 @@ class Catalogue(Section):
             f"indexer.size: {name!r} is not in catalogue {self.series}; sizes: {', '.join(s.size for s in self.sizes)}"
         )
 
-    def configuration(self, indexer) -> Configuration:
+    def configuration(self, indexer: Indexer) -> Configuration:
         """The configuration offering `indexer` (kind, stops or stroke, index angle), or BadInput."""
         kind = indexer.kind
         mine = [c for c in self.configurations if c.kind == kind]
@@ -149,6 +150,7 @@ class Catalogue(Section):
                 f"indexer.{field}: {value:g} not offered by catalogue {self.series} "
                 f"({offered}: {', '.join(f'{v:g}' for v in have)})"
             )
+        assert angle is not None  # the Indexer model requires the angle of its kind
         for c in matching:
             if any(abs(a - angle) < 1e-9 for a in c.input_angles_deg):
                 return c
@@ -177,7 +179,8 @@ class Catalogue(Section):
         torque = size.rated_torque_Nm * (r.reference_rate_per_min / rate_per_min) ** r.rate_exponent
         return float(min(torque, size.static_torque_Nm))
 
-    def designation_of(self, size: CatalogueSize, indexer) -> str:
+    def designation_of(self, size: CatalogueSize, indexer: Indexer) -> str:
+        """The order designation of `size` for `indexer`, from the catalogue's template."""
         if indexer.kind == "oscillator":
             return fill(self.designation.oscillator, series=self.series, size=size.size,
                         stroke=f"{indexer.stroke_deg:g}", angle=f"{indexer.rise_angle_deg:g}")

@@ -90,7 +90,7 @@ def _single(body) -> float:
     raise TypeError(f"no inertia formula for {type(body).__name__}")
 
 
-def body_inertia(body, ratio: float) -> float:
+def body_inertia(body: m.Body, ratio: float) -> float:
     """Inertia of `body` (times its count) referred to the indexer output [kg*m^2].
 
     A body on the driven side turns i times as fast as the output, so its inertia is

@@ -6,6 +6,8 @@ from __future__ import annotations
 
 import numpy as np
 
+from ..arrays import Floats
+
 #: Rated life of a catalogue indexer (B10), book 3.5: 8000 h at 50 index/min.
 RATED_LIFE_H = 8000.0
 #: Life exponent of line (roller) contact, Eq 4-1: L10 = (C/P)^p.
@@ -13,7 +15,7 @@ ROLLER_EXPONENT = 10.0 / 3.0
 BALL_EXPONENT = 3.0
 
 
-def life_factor(life_h, rated_life_h: float = RATED_LIFE_H, p: float = ROLLER_EXPONENT):
+def life_factor(life_h: Floats, rated_life_h: float = RATED_LIFE_H, p: float = ROLLER_EXPONENT) -> Floats:
     """Torque factor Cd for a required life (Table 5-1).
 
     With L proportional to (C/P)^p (Eq 4-1), carrying a load P for L hours loads the

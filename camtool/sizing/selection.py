@@ -18,6 +18,7 @@ from .book import comparison
 from .catalogue import Catalogue, CatalogueSize, Configuration, load_catalogue
 from .inertia import body_inertia
 from .timing import Cycle, indexer_cycle, oscillator_cycle
+from ..spec.model import Spec
 
 #: Largest recommended ratio of fixture centre distance to indexer centre distance (Eq 5-15).
 FIXTURE_RATIO_LIMIT = 4.0
@@ -75,9 +76,9 @@ class Sizing:
     catalogue_series: str  # the catalogue's name
     warnings: list[str] = field(default_factory=list)
     book_comparison: dict | None = None
-    law: MotionLaw | None = None  # the law used (not serialised)
+    law: MotionLaw  # the law used (not serialised)
     output_inertia_kgm2: float = 0.0  # Ja of the chosen size (Table 5-3), 0 without a size
-    catalogue: Catalogue | None = None  # what it was sized from (not serialised)
+    catalogue: Catalogue  # what it was sized from (not serialised)
 
     @property
     def failures(self) -> list[str]:
@@ -133,7 +134,7 @@ class Sizing:
         }
 
 
-def coefficients(law, cycle: Cycle, config: Configuration | None) -> Coefficients:
+def coefficients(law: MotionLaw, cycle: Cycle, config: Configuration | None) -> Coefficients:
     """Cv, Ca, k from the motion law and the geometry; a catalogue configuration may override.
 
     k = max|v a|/Am * tau_h/theta_c (`torques.input_torque_coefficient`), with max|v a| taken
@@ -176,7 +177,7 @@ def _select(catalogue: Catalogue, M_V: float, M_P: float, rate: float) -> Catalo
     return None
 
 
-def size_indexer(spec, base_dir: Path | None = None) -> Sizing:
+def size_indexer(spec: Spec, base_dir: Path | None = None) -> Sizing:
     """Size the indexer of `spec` (sections indexer, timing, load, life_h; catalogue optional)."""
     indexer, timing, load = spec.require("indexer", "timing", "load", command="size")
     if not load.bodies:

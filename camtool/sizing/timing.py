@@ -11,6 +11,7 @@ import math
 from dataclasses import dataclass, field
 
 from ..errors import BadInput
+from ..spec.model import Timing
 
 #: Relative disagreement between the timing and the index angle that is refused (issue: 2 %).
 TIMING_TOLERANCE = 0.02
@@ -55,7 +56,7 @@ def _check(name: str, given: float, implied: float, what: str, warnings: list[st
         warnings.append(f"timing.{name} = {given:g} is {err:.1%} off the {implied:.4g} implied by {what}; using the latter")
 
 
-def indexer_cycle(stops: int, index_angle_deg: float, timing) -> Cycle:
+def indexer_cycle(stops: int, index_angle_deg: float, timing: Timing) -> Cycle:
     """Resolve the cycle of an indexer with `stops` stations (Eq 5-1..5-5).
 
     The index angle and one of t1, n_u or n_e fix the cycle; any further timing value is
@@ -78,6 +79,7 @@ def indexer_cycle(stops: int, index_angle_deg: float, timing) -> Cycle:
         if timing.input_speed_rpm is not None:
             _check("input_speed_rpm", timing.input_speed_rpm, n_u * turns, "index_rate_per_min", warnings)
     else:
+        assert timing.input_speed_rpm is not None  # Timing holds one of t1, n_e and n_u
         n_u = timing.input_speed_rpm / turns
         t1 = beta / (6.0 * n_u)
     t2 = timing.dwell_time_s
@@ -99,7 +101,7 @@ def indexer_cycle(stops: int, index_angle_deg: float, timing) -> Cycle:
     )
 
 
-def oscillator_cycle(stroke_deg: float, rise_angle_deg: float, timing) -> Cycle:
+def oscillator_cycle(stroke_deg: float, rise_angle_deg: float, timing: Timing) -> Cycle:
     """Cycle of an oscillator: a stroke H over `rise_angle_deg` of cam (5.12 example 6).
 
     The rise angle and one of t1 or n_e fix the cycle (t1 = rise / (6 n_e)); the rating

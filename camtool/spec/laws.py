@@ -8,6 +8,7 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 from fractions import Fraction
+from typing import Any
 
 @dataclass(frozen=True)
 class Param:
@@ -21,7 +22,7 @@ class Param:
     high_inclusive: bool = False
     doc: str = ""
 
-    def check(self, value) -> float:
+    def check(self, value: Any) -> float:
         try:
             if isinstance(value, str):
                 text = value.replace(" ", "")

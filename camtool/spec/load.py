@@ -119,7 +119,7 @@ def _check_shape(text: str, source: str) -> None:
                                "write the values out")
 
 
-def parse_yaml(text: str, source: str):
+def parse_yaml(text: str, source: str) -> tuple[Any, yaml.Node | None]:
     """Parse YAML text into (data, node tree). Malformed YAML raises BadInput with the line."""
     if len(text) > MAX_FILE_BYTES:
         raise BadInput(f"{source}: {len(text)} characters; a spec or catalogue holds at most {MAX_FILE_BYTES}")
@@ -188,18 +188,22 @@ def _line_of(node, path: tuple) -> int | None:
 
 #: Keys that earlier specs used, by the path of their section ("*" matches any list item):
 #: the new key and why. An old key is bad input that names the new one.
-SPEC_RENAMES = {
+#: Old keys: {(the path of the sections holding it, '*' for each list item, the key): (its new
+#: name, why)}.
+Renames = Mapping[tuple[tuple[str, ...], str], tuple[str, str]]
+
+SPEC_RENAMES: Renames = {
     ((), "catalog"): ("catalogue", "one spelling"),
     (("indexer",), "index_angle_deg"): (
         "input_angle_deg", "beta, the input angle of one index, apart from cam.index_angle_deg, theta_h"),
     (("machining",), "cylinder"): ("barrel", "the book's name of the family"),
 }
-CATALOGUE_RENAMES = {
+CATALOGUE_RENAMES: Renames = {
     (("configurations", "*"), "index_angles_deg"): ("input_angles_deg", "beta, as indexer.input_angle_deg"),
 }
 
 
-def renamed_keys(data, node, renames: dict) -> list[SpecProblem]:
+def renamed_keys(data: Any, node: yaml.Node | None, renames: Renames) -> list[SpecProblem]:
     """A problem for each old key of `renames` in the parsed document `data`."""
     out = []
 
@@ -342,7 +346,7 @@ def _message(err: Mapping[str, Any], candidates: list[type[BaseModel]]) -> str:
     return err["msg"][0].lower() + err["msg"][1:]
 
 
-def problems_from(exc: ValidationError, node, root: type[BaseModel] = Spec) -> list[SpecProblem]:
+def problems_from(exc: ValidationError, node: yaml.Node | None, root: type[BaseModel] = Spec) -> list[SpecProblem]:
     """One problem per validation error of a document validated against `root`."""
     out = []
     for err in exc.errors():
@@ -360,7 +364,7 @@ def problems_from(exc: ValidationError, node, root: type[BaseModel] = Spec) -> l
 # Entry points ---------------------------------------------------------------------------------
 
 
-def validate(data, source: str = "spec", node=None) -> Spec:
+def validate(data: Any, source: str = "spec", node: yaml.Node | None = None) -> Spec:
     """Validate parsed YAML data into a Spec, or raise SpecInvalid listing every problem."""
     if data is None:
         raise SpecInvalid(source, [SpecProblem("", "empty spec; start with `name: ...` (see specs/)")])

@@ -27,33 +27,25 @@ def _fraction(value):
     return value
 
 
-def span(lo: float, hi: float, *, lo_open: bool = True) -> Any:
-    """A float field limited to (lo, hi] ([lo, hi] with lo_open=False): every physical field has
-    a finite range a real machine can have, so no absurd value reaches the numerics."""
-    return Annotated[float, Field(gt=lo, le=hi) if lo_open else Field(ge=lo, le=hi)]
-
-
-def whole(lo: int, hi: int) -> Any:
-    """A whole-number field limited to [lo, hi]."""
-    return Annotated[int, Field(ge=lo, le=hi)]
-
-
-# The ranges, by quantity (the message names the unit from the field's suffix).
-BodyLength = span(0, 100)  # m: a load's dimensions
-BodyOffset = span(0, 100, lo_open=False)  # m
-Mass = span(0, 1e6)  # kg
-Inertia = span(0, 1e7)  # kg m^2
-Force = span(-1e8, 1e8, lo_open=False)  # N
-ForceMagnitude = span(0, 1e8, lo_open=False)  # N
-Load_N = span(0, 1e9)  # N: bearing loads and ratings
-MachineLength = span(0, 10_000)  # mm: a cam, a cutter, a depth
-MachineOffset = span(0, 10_000, lo_open=False)  # mm
-CamLength = span(0, 5_000)  # mm: centre distance and the turret
-Coordinate = span(-10_000, 10_000, lo_open=False)  # mm: contour points
-Speed = span(0, 100_000)  # r/min
-Rate = span(0, 100_000)  # per minute
-Count = whole(1, 10_000)
+# Every physical field has a finite range a real machine can have, so that no absurd value reaches
+# the numerics: Field(gt=lo, le=hi) is (lo, hi], ge=lo is [lo, hi]. The ranges, by quantity (the
+# message names the unit from the field's suffix):
+BodyLength = Annotated[float, Field(gt=0, le=100)]  # m: a load's dimensions
+BodyOffset = Annotated[float, Field(ge=0, le=100)]  # m
+Mass = Annotated[float, Field(gt=0, le=1e6)]  # kg
+Inertia = Annotated[float, Field(gt=0, le=1e7)]  # kg m^2
+Force = Annotated[float, Field(ge=-1e8, le=1e8)]  # N
+ForceMagnitude = Annotated[float, Field(ge=0, le=1e8)]  # N
+Load_N = Annotated[float, Field(gt=0, le=1e9)]  # N: bearing loads and ratings
+MachineLength = Annotated[float, Field(gt=0, le=10_000)]  # mm: a cam, a cutter, a depth
+MachineOffset = Annotated[float, Field(ge=0, le=10_000)]  # mm
+CamLength = Annotated[float, Field(gt=0, le=5_000)]  # mm: centre distance and the turret
+Coordinate = Annotated[float, Field(ge=-10_000, le=10_000)]  # mm: contour points
+Speed = Annotated[float, Field(gt=0, le=100_000)]  # r/min
+Rate = Annotated[float, Field(gt=0, le=100_000)]  # per minute
+Count = Annotated[int, Field(ge=1, le=10_000)]
 Point2 = tuple[Coordinate, Coordinate]
+WidthDeviation = Annotated[float, Field(ge=-10, le=10)]  # mm: a tolerance band's limit
 _FRACTION_SCHEMA = {
     "anyOf": [
         {"type": "number", "minimum": 1e-3, "maximum": 1e3},
@@ -163,8 +155,8 @@ class Timing(Section):
     input: Literal["continuous", "start_stop"] = Field(
         "continuous", description="continuous: the input turns steadily; start_stop: the motor stops in the dwell (5.2)"
     )
-    index_time_s: span(1e-3, 1e5) | None = Field(None, description="t1, 0.001 s to 100000 s")
-    dwell_time_s: span(0, 1e6, lo_open=False) | None = Field(None, description="t2")
+    index_time_s: Annotated[float, Field(gt=1e-3, le=1e5)] | None = Field(None, description="t1, 0.001 s to 100000 s")
+    dwell_time_s: Annotated[float, Field(ge=0, le=1e6)] | None = Field(None, description="t2")
     input_speed_rpm: Speed | None = Field(None, description="n_e, continuous input speed")
     index_rate_per_min: Rate | None = Field(None, description="n_n, indexes per minute")
 
@@ -355,10 +347,12 @@ class ParallelCam(_CamCommon):
     roller_pitch_radius_mm: CamLength = Field(description="l, radius of the roller centres on the turret (mm)")
     roller_radius_mm: CamLength = Field(description="r, roller radius (mm)")
     roller_width_mm: CamLength | None = Field(None, description="roller width (mm), the cam's contact length")
-    chord_tolerance_mm: span(1e-5, 1.0, lo_open=False) | None = Field(
+    chord_tolerance_mm: Annotated[float, Field(ge=1e-5, le=1.0)] | None = Field(
         0.001, description="largest chord sag of the sampled contour, 0.00001 mm to 1 mm"
     )
-    points: whole(16, 200_000) | None = Field(None, description="or points per plate, even by arc length")
+    points: Annotated[int, Field(ge=16, le=200_000)] | None = Field(
+        None, description="or points per plate, even by arc length"
+    )
 
     @model_validator(mode="after")
     def _geometry(self):
@@ -473,10 +467,12 @@ class ContourSection(Section):
 class Backlash(Section):
     """Backlash take-up distance per axis (book 11.1.7 items 1-2)."""
 
-    x: span(0, 100, lo_open=False) | None = Field(None, description="take-up distance of the X axis (mm)")
-    y: span(0, 100, lo_open=False) | None = Field(None, description="take-up distance of the Y axis (mm)")
-    z: span(0, 100, lo_open=False) | None = Field(None, description="take-up distance of the Z axis (mm)")
-    rotary_deg: span(0, 360, lo_open=False) | None = Field(None, description="take-up angle of the rotary table (deg)")
+    x: Annotated[float, Field(ge=0, le=100)] | None = Field(None, description="take-up distance of the X axis (mm)")
+    y: Annotated[float, Field(ge=0, le=100)] | None = Field(None, description="take-up distance of the Y axis (mm)")
+    z: Annotated[float, Field(ge=0, le=100)] | None = Field(None, description="take-up distance of the Z axis (mm)")
+    rotary_deg: Annotated[float, Field(ge=0, le=360)] | None = Field(
+        None, description="take-up angle of the rotary table (deg)"
+    )
 
 
 class GuideArcs(Section):
@@ -498,25 +494,29 @@ class BarrelGroove(Section):
         default_factory=lambda: MotionSpec(law="simple_harmonic"), description="the motion law of the cam curve "
         " (book 3.1)"
     )
-    rollers: whole(2, 360) = Field(description="z, rollers of the turret")
+    rollers: Annotated[int, Field(ge=2, le=360)] = Field(description="z, rollers of the turret")
     roller_pitch_radius_mm: MachineLength = Field(description="R0, radius of the roller centres on the turret (mm)")
     cam_diameter_mm: MachineLength = Field(description="diameter at which the groove is developed (mm)")
     groove_width_mm: MachineLength = Field(description="nominal groove width (mm)")
     groove_depth_mm: MachineLength = Field(description="groove depth (mm)")
-    groove_tolerance_mm: tuple[span(-10, 10, lo_open=False), span(-10, 10, lo_open=False)] | None = Field(
+    groove_tolerance_mm: tuple[WidthDeviation, WidthDeviation] | None = Field(
         None, description="lower and upper deviation of the width (mm), e.g. 22F8: [0.020, 0.053]"
     )
-    step_deg: span(0.01, 30, lo_open=False) = Field(1.0, description="cam angle between nodes (deg), 0.01 to 30")
-    linear_unit_mm: span(1e-4, 1, lo_open=False) = Field(0.01, description="least increment of X and Z (mm)")
-    rotary_pulses_per_deg: span(0, 10_000) = Field(80.0, description="pulses of the rotary table per degree")
-    chord_tolerance_mm: span(1e-4, 10, lo_open=False) = Field(
+    step_deg: Annotated[float, Field(ge=0.01, le=30)] = Field(
+        1.0, description="cam angle between nodes (deg), 0.01 to 30"
+    )
+    linear_unit_mm: Annotated[float, Field(ge=1e-4, le=1)] = Field(0.01, description="least increment of X and Z (mm)")
+    rotary_pulses_per_deg: Annotated[float, Field(gt=0, le=10_000)] = Field(
+        80.0, description="pulses of the rotary table per degree"
+    )
+    chord_tolerance_mm: Annotated[float, Field(ge=1e-4, le=10)] = Field(
         0.02, description="largest chord deviation of the guide arcs (mm)"
     )
     node_step: Literal["angle", "chord"] = Field(
         "angle", description="angle: a node every step_deg; chord: as few as chord_tolerance_mm allows"
     )
     track_x_mm: Coordinate = Field(0.0, description="X of the first dwell groove's centre line (mm); book: -21.50")
-    dwell_deg: span(0, 3600, lo_open=False) = Field(
+    dwell_deg: Annotated[float, Field(ge=0, le=3600)] = Field(
         0.0, description="table angle of each straight dwell groove (deg); book: 292"
     )
     approach_mm: MachineLength = Field(20.0, description="X feed onto the first node after the take-up (mm); book: 20")
@@ -542,7 +542,7 @@ class PlateMachining(_MachiningCommon):
     """A plate cam's contour milled with the cutter beside it (book 11.2)."""
 
     union_tag: ClassVar[str] = "plate"
-    tolerance_mm: span(1e-4, 10, lo_open=False) = Field(0.01, description="0.0001 mm to 10 mm")
+    tolerance_mm: Annotated[float, Field(ge=1e-4, le=10)] = Field(0.01, description="0.0001 mm to 10 mm")
     fit: Literal["arc_spline", "biarc", "lines"] = Field(
         "arc_spline",
         description="arc_spline: the fewest G1 arcs; biarc; lines: chords (fit: lines needs compensation: none)",
@@ -595,7 +595,7 @@ class BarrelMachining(_MachiningCommon):
 
     union_tag: ClassVar[str] = "barrel"
     barrel: BarrelGroove = Field(description="the groove and the machine's steps (Table 11-1)")
-    cutter_radius_offset_mm: span(0, 10, lo_open=False) = Field(
+    cutter_radius_offset_mm: Annotated[float, Field(ge=0, le=10)] = Field(
         0.0, description="delta of the micro compensation (11.1.7 item 4), mm"
     )
 
@@ -631,11 +631,13 @@ BearingKind = Literal["roller", "ball", "spherical_roller", "tapered_roller", "s
 class RatingGeometry(Section):
     """Inputs of the dynamic load rating of a roller bearing or cam follower (Eq 4-9)."""
 
-    f_c: span(0, 1000) = Field(description="geometry and material coefficient, from ISO 281's table")
-    rows: whole(1, 10) = Field(1, description="i, rows of rollers")
-    rolling_elements: whole(1, 1000) = Field(description="Z, rollers per row")
-    effective_length_mm: span(0, 1000) = Field(description="L_a, roller length less chamfers")
-    diameter_mm: span(0, 1000) = Field(description="D_a, roller diameter")
+    f_c: Annotated[float, Field(gt=0, le=1000)] = Field(
+        description="geometry and material coefficient, from ISO 281's table"
+    )
+    rows: Annotated[int, Field(ge=1, le=10)] = Field(1, description="i, rows of rollers")
+    rolling_elements: Annotated[int, Field(ge=1, le=1000)] = Field(description="Z, rollers per row")
+    effective_length_mm: Annotated[float, Field(gt=0, le=1000)] = Field(description="L_a, roller length less chamfers")
+    diameter_mm: Annotated[float, Field(gt=0, le=1000)] = Field(description="D_a, roller diameter")
     contact_angle_deg: Annotated[float, Field(ge=0, lt=90)] = Field(0.0, description="alpha, contact angle (deg)")
 
 
@@ -661,8 +663,8 @@ class LifeComponent(Section):
 class Oil(Section):
     """Oil by its ISO VG data; its viscosity at operating temperature follows ASTM D341."""
 
-    viscosity_40C_cSt: span(2, 1e5, lo_open=False) = Field(description="2 cSt up: ASTM D341's range")
-    viscosity_100C_cSt: span(2, 1e5, lo_open=False) = Field(description="2 cSt up: ASTM D341's range")
+    viscosity_40C_cSt: Annotated[float, Field(ge=2, le=1e5)] = Field(description="2 cSt up: ASTM D341's range")
+    viscosity_100C_cSt: Annotated[float, Field(ge=2, le=1e5)] = Field(description="2 cSt up: ASTM D341's range")
 
     @model_validator(mode="after")
     def _thinner_when_hot(self):
@@ -672,15 +674,19 @@ class Oil(Section):
 
 
 class BacklashStage(Section):
-    backlash_deg: span(0, 90, lo_open=False) = Field(description="sum of the play of this stage")
-    speed_ratio: span(0, 1e4) = Field(description="K, speed of this stage / speed of the indexer input")
+    backlash_deg: Annotated[float, Field(ge=0, le=90)] = Field(description="sum of the play of this stage")
+    speed_ratio: Annotated[float, Field(gt=0, le=1e4)] = Field(
+        description="K, speed of this stage / speed of the indexer input"
+    )
 
 
 class Clearance(Section):
     """The clearance factor a4 (4.4.6): given, from a measured acceleration, or the book's 1.2."""
 
-    a4: span(1, 10, lo_open=False) | None = Field(None, description="the clearance factor given directly, 1 to 10")
-    measured_accel_ratio: span(1, 100, lo_open=False) | None = Field(
+    a4: Annotated[float, Field(ge=1, le=10)] | None = Field(
+        None, description="the clearance factor given directly, 1 to 10"
+    )
+    measured_accel_ratio: Annotated[float, Field(ge=1, le=100)] | None = Field(
         None, description="B/A, measured peak output acceleration over the cam law's (Eq 4-25)"
     )
     input_stages: list[BacklashStage] | None = Field(None, max_length=100, description="input train play (Eq 4-28)")
@@ -699,21 +705,27 @@ class FollowerLoad(Section):
     pressure_angle_deg: Annotated[float, Field(ge=0, lt=80)] | None = Field(
         None, description="one pressure angle for the whole cycle; omit to take the history of the cam section"
     )
-    rollers_in_contact: whole(1, 100) = Field(1, description="rollers that share the load")
+    rollers_in_contact: Annotated[int, Field(ge=1, le=100)] = Field(1, description="rollers that share the load")
 
 
 class Contact(Section):
     """Roller against cam for the Hertz check (Eq 4-7)."""
 
-    roller_radius_mm: span(0, 1000) | None = Field(None, description="default cam.roller_radius_mm")
-    cam_radius_mm: span(-10_000, 10_000, lo_open=False) | None = Field(
+    roller_radius_mm: Annotated[float, Field(gt=0, le=1000)] | None = Field(
+        None, description="default cam.roller_radius_mm"
+    )
+    cam_radius_mm: Annotated[float, Field(ge=-10_000, le=10_000)] | None = Field(
         None, description="cam curvature radius at the contact: convex > 0, concave < 0, omit for flat"
     )
-    length_mm: span(0, 1000) | None = Field(None, description="contact length; default cam.roller_width_mm")
+    length_mm: Annotated[float, Field(gt=0, le=1000)] | None = Field(
+        None, description="contact length; default cam.roller_width_mm"
+    )
     load_N: Load_N | None = Field(None, description="default: the peak roller load of the cycle")
-    E_GPa: span(0, 1000) = Field(212.0, description="elastic modulus of cam and roller; the book's steel, 212 kN/mm^2")
+    E_GPa: Annotated[float, Field(gt=0, le=1000)] = Field(
+        212.0, description="elastic modulus of cam and roller; the book's steel, 212 kN/mm^2"
+    )
     poisson: Annotated[float, Field(ge=0, lt=0.5)] = Field(0.3, description="Poisson ratio of cam and roller steel")
-    allowable_MPa: span(0, 1e5) = Field(
+    allowable_MPa: Annotated[float, Field(gt=0, le=1e5)] = Field(
         4000.0, description="allowable peak Hertz pressure; 4000 MPa is the reference stress of ISO 76 for "
         "hardened (HRC 58-64) roller steel"
     )
@@ -738,7 +750,7 @@ class Life(Section):
     material: Literal["air_melted", "vacuum_degassed", "vacuum_melted"] = Field(
         "air_melted", description="bearing steel making (a2, 4.4.4)"
     )
-    oil_viscosity_cSt: span(0.1, 1e5, lo_open=False) | None = Field(
+    oil_viscosity_cSt: Annotated[float, Field(ge=0.1, le=1e5)] | None = Field(
         None, description="nu_T at operating temperature (a3)"
     )
     oil: Oil | None = Field(None, description="or the oil's 40/100 C data with operating_temperature_C")
@@ -766,22 +778,22 @@ class Life(Section):
 class Printed(Section):
     """Values as a source prints them, in its own (possibly mixed) units."""
 
-    J_T: span(-1e12, 1e12, lo_open=False) | None = Field(
+    J_T: Annotated[float, Field(ge=-1e12, le=1e12)] | None = Field(
         None, description="total inertia as printed (the book rounds it before use)"
     )
-    M_J: span(-1e12, 1e12, lo_open=False) | None = Field(None, description="inertia torque as printed")
-    M_D: span(-1e12, 1e12, lo_open=False) | None = Field(None, description="dynamic torque as printed")
-    M_V: span(-1e12, 1e12, lo_open=False) | None = Field(None, description="design torque as printed")
-    M_e: span(-1e12, 1e12, lo_open=False) | None = Field(None, description="input peak torque as printed")
-    P_kW: span(-1e12, 1e12, lo_open=False) | None = Field(None, description="power as printed (kW)")
+    M_J: Annotated[float, Field(ge=-1e12, le=1e12)] | None = Field(None, description="inertia torque as printed")
+    M_D: Annotated[float, Field(ge=-1e12, le=1e12)] | None = Field(None, description="dynamic torque as printed")
+    M_V: Annotated[float, Field(ge=-1e12, le=1e12)] | None = Field(None, description="design torque as printed")
+    M_e: Annotated[float, Field(ge=-1e12, le=1e12)] | None = Field(None, description="input peak torque as printed")
+    P_kW: Annotated[float, Field(ge=-1e12, le=1e12)] | None = Field(None, description="power as printed (kW)")
 
 
 class PrintedCoefficients(Section):
     """Catalogue coefficients as a source prints them (5.12: "from the catalogue: Cv, Ca, k")."""
 
-    Cv: span(0, 100) | None = Field(None, description="Cv as printed")
-    Ca: span(0, 1000) | None = Field(None, description="Ca as printed")
-    k: span(0, 100) | None = Field(None, description="k as printed")
+    Cv: Annotated[float, Field(gt=0, le=100)] | None = Field(None, description="Cv as printed")
+    Ca: Annotated[float, Field(gt=0, le=1000)] | None = Field(None, description="Ca as printed")
+    k: Annotated[float, Field(gt=0, le=100)] | None = Field(None, description="k as printed")
 
 
 class Reference(Section):
@@ -806,7 +818,9 @@ class Spec(Section):
     indexer: Indexer | None = Field(None, description="what the indexer must do (5.1)")
     timing: Timing | None = Field(None, description="the cycle (Eq 5-1..5-5)")
     load: Load | None = Field(None, description="what the output drives (5.3-5.8)")
-    life_h: span(0, 1e7) | None = Field(None, description="required life L in hours (Table 5-1)")
+    life_h: Annotated[float, Field(gt=0, le=1e7)] | None = Field(
+        None, description="required life L in hours (Table 5-1)"
+    )
     catalogue: str | None = Field(None, description="built-in catalogue name, or a path to a catalogue YAML")
     cam: Cam | None = Field(None, description="the cam, by kind (parallel; barrel and roller_gear to come)")
     machining: Machining | None = Field(
@@ -815,7 +829,7 @@ class Spec(Section):
     life: Life | None = Field(None, description="life of the followers, bearings and indexer (chapter 4)")
     reference: Reference | None = Field(None, description="a source's printed values, for the book comparison")
 
-    def require(self, *sections: str, command: str):
+    def require(self, *sections: str, command: str) -> Any:
         """Return the named sections, or raise BadInput naming the first that is missing."""
         from ..errors import BadInput
 

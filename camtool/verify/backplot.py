@@ -13,12 +13,18 @@ import re
 import shutil
 import subprocess
 import tempfile
+from collections.abc import Iterable, Mapping, Sequence
 from dataclasses import dataclass, field
+from typing import Union
 from pathlib import Path
 
 import numpy as np
+from numpy.typing import ArrayLike
 
-from ..fitting.path import Arc, Line, distance_to_polyline
+from ..fitting.path import Arc, Element, Line, distance_to_polyline
+
+#: The cutters of a program: the diameter [mm] of tool 1, or {offset register: diameter [mm]}.
+Tools = Union[float, Mapping[int, float]]
 
 _WORD = re.compile(r"([A-Z])([-+]?\d*\.?\d*)")
 
@@ -180,20 +186,21 @@ def _center_from_r(p, q, r, ccw):
     return (mx - s * h * dy / d, my + s * h * dx / d)
 
 
-def elements(moves, z=None):
+def elements(moves: Iterable[Move], z: float | None = None) -> list[Element]:
     """Line/Arc elements of the XY feed moves (at depth z, if given)."""
-    out = []
+    out: list[Element] = []
     for m in moves:
         if m.kind == "rapid" or (z is not None and abs(m.end[2] - z) > 1e-9) or m.start[:2] == m.end[:2]:
             continue
         if m.kind == "line":
             out.append(Line(m.start[:2], m.end[:2]))
         else:
+            assert m.center is not None  # every arc move has its centre
             out.append(Arc(m.start[:2], m.end[:2], m.center, m.ccw))
     return out
 
 
-def _rs274(text: str, tools) -> tuple[bool, str, str]:
+def _rs274(text: str, tools: Tools) -> tuple[bool, str, str]:
     """LinuxCNC's standalone interpreter on the program: (accepted, message, canonical output).
     `tools` is the diameter [mm] of tool 1, or {tool number: diameter [mm]}: the offset
     registers D1, D2 ... of the program, whose radius the control offsets by.
@@ -203,7 +210,7 @@ def _rs274(text: str, tools) -> tuple[bool, str, str]:
     exe = shutil.which("rs274")
     if exe is None:
         raise FileNotFoundError("rs274")
-    table = tools if isinstance(tools, dict) else {1: tools}
+    table = dict(tools) if isinstance(tools, Mapping) else {1: float(tools)}
     with tempfile.TemporaryDirectory() as tmp:
         prog = Path(tmp) / "prog.ngc"
         prog.write_text(text)
@@ -219,7 +226,7 @@ def _rs274(text: str, tools) -> tuple[bool, str, str]:
     return ok, message, out
 
 
-def run_rs274(text: str, tools) -> tuple[bool, str, list]:
+def run_rs274(text: str, tools: Tools) -> tuple[bool, str, list[Move]]:
     """Run rs274 on the program (`tools` as for `_rs274`): (accepted, message, tool-centre moves
     from the canonical output)."""
     ok, message, out = _rs274(text, tools)
@@ -255,7 +262,7 @@ def _canon_moves(out: str) -> list[Move]:
     return moves
 
 
-def deviation(path_elements, true_points, step: float, closed: bool = True) -> float:
+def deviation(path_elements: Sequence[Element], true_points: ArrayLike, step: float, closed: bool = True) -> float:
     """Two-sided largest distance between a path and a densely sampled true curve (a closed
     polyline unless `closed` is false)."""
     from ..fitting.path import distance_to_path, sample_path

@@ -18,8 +18,11 @@ import math
 from dataclasses import dataclass
 
 import numpy as np
+from numpy.typing import ArrayLike
 
+from ..geometry.design import ParallelDesign
 from ..geometry.plane import spikes, turn_angles_deg
+from ..motion.laws import MotionLaw
 
 
 @dataclass
@@ -118,8 +121,8 @@ def _turret(stops: int, rollers_per_index: int):
     return pitch * (0.5 - j), np.where(j % 2 == 0, 1, 2)
 
 
-def simulate(contour1, contour2, stops, rollers_per_index, center_distance, pitch_radius, roller_radius,
-             law, index_angle_rad, steps_per_index: int = 721, dwell_steps: int = 181,
+def simulate(contour1: ArrayLike, contour2: ArrayLike, stops: int, rollers_per_index: int, center_distance: float,
+             pitch_radius: float, roller_radius: float, law: MotionLaw, index_angle_rad: float, steps_per_index: int = 721, dwell_steps: int = 181,
              contact_tol: float | None = None) -> ConjugacyReport:
     """Turn the cams one revolution and measure conjugacy and clearance (lengths in one unit)."""
     c, l, r = center_distance, pitch_radius, roller_radius
@@ -180,7 +183,7 @@ def simulate(contour1, contour2, stops, rollers_per_index, center_distance, pitc
     )
 
 
-def simulate_design(design) -> ConjugacyReport | None:
+def simulate_design(design: ParallelDesign) -> ConjugacyReport | None:
     """`simulate` over a designed pair of plates (geometry.design.ParallelDesign) from their
     contours; None when a plate is not closed, so that there is no mechanism to run."""
     if not all(p.closed for p in design.plates):

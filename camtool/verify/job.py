@@ -4,12 +4,16 @@ from __future__ import annotations
 
 import math
 import shutil
+from collections.abc import Sequence
+from typing import Any
 
 import numpy as np
 
 from .. import progress
 from ..errors import checked
 from ..fitting.path import Arc, Line, compensated_path, distance_to_polyline, offset_path, path_length, sample_path
+from ..nc.barrel import BarrelJob
+from ..nc.plate import PlateJob
 from .backplot import deviation, elements, parse, parse_bk211, rs274_positions, run_rs274
 
 
@@ -96,7 +100,8 @@ def _uncut(tool, wall_true, radius: float) -> tuple[float, tuple[float, float]]:
     return max(0.0, float(d[i])), (float(wall_true[i][0]), float(wall_true[i][1]))
 
 
-def verify_plate(text, job, integer_unit, tolerance, dialect: str = "fanuc", unit: float = 0.01):
+def verify_plate(text: str, job: PlateJob, integer_unit: float | None, tolerance: float, dialect: str = "fanuc",
+                 unit: float = 0.01) -> dict:
     """Measurements of the program against the true walls: for each wall, the two-sided deviation
     of the tool centre from the true tool-centre curve and its distance to the wall (read back by
     camtool's parser and, for FANUC decimal words, by rs274), and the gouge: how far the cutter
@@ -111,7 +116,7 @@ def verify_plate(text, job, integer_unit, tolerance, dialect: str = "fanuc", uni
     for w in job.walls:
         mv, cursor = _wall_moves(moves, w.start, cursor, near)
         path = elements(mv)
-        row = {"wall": w.name, "side": None, "register": None, "offset_mm": 0.0, "max_deviation_mm": math.inf,
+        row: dict[str, Any] = {"wall": w.name, "side": None, "register": None, "offset_mm": 0.0, "max_deviation_mm": math.inf,
                "programmed_deviation_mm": math.inf, "wall_distance_mm": None, "uncut_mm": math.inf, "uncut_at": None}
         if path:
             side = mv[0].comp if mv[0].comp != "off" else None
@@ -164,9 +169,8 @@ def plate_failures(report: dict, tolerance: float) -> list[str]:
     out = []
     rs = report["rs274"]
     readings = [("", report["walls"], "max_deviation_mm", report["gouge_mm"])]
-    if rs.get("accepted") is False:
-        out.append(f"rs274 rejects the program: {rs['message']}")
-    elif rs.get("accepted"):
+    out.extend(rs274_rejection(rs))
+    if rs.get("accepted"):
         readings.append(("rs274's reading: ", rs["walls"], "tool_centre_deviation_mm", rs["gouge_mm"]))
     for w in report["walls"]:
         if checked(w.get("uncut_mm", 0.0), f"{w['wall']}'s uncut stock", allow_inf=True) > tolerance:
@@ -196,12 +200,16 @@ def barrel_failures(report: dict) -> list[str]:
         out.append(f"the cut deviates {report['max_deviation_mm']:.4f} mm from the groove path, more than the chord "
                    f"tolerance and the rounding allow ({bound:.4f} mm); use a smaller step_deg or node_step: chord")
     rs = report["rs274"]
-    if rs.get("accepted") is False:
-        out.append(f"rs274 rejects the program: {rs['message']}")
-    elif rs.get("accepted") and not (rs["nodes_reached"] and rs["returns_home"]):
+    out.extend(rs274_rejection(rs))
+    if rs.get("accepted") and not (rs["nodes_reached"] and rs["returns_home"]):
         out.append("rs274 reads the program differently: " + ("its cut misses nodes of the table"
                    if not rs["nodes_reached"] else "the tool does not return to the origin"))
     return out
+
+
+def rs274_rejection(rs: dict) -> list[str]:
+    """The failure of a program rs274 has rejected (none when it accepted it or did not run)."""
+    return [f"rs274 rejects the program: {rs['message']}"] if rs.get("accepted") is False else []
 
 
 def rs274_skip_reason(dialect: str, integer_words: bool) -> str | None:
@@ -243,7 +251,7 @@ def _rs274_report(text, job, z, tolerance, unit, step) -> dict:
     return entry
 
 
-def verify_barrel(text, job, dialect: str, units, tool_diameter_mm: float, integer_words: bool = False) -> dict:
+def verify_barrel(text: str, job: BarrelJob, dialect: str, units: Sequence[float], tool_diameter_mm: float, integer_words: bool = False) -> dict:
     """Closure of every axis, the nodes the cut passes through, the deviation from the groove
     path, and (FANUC with decimal words) rs274's reading."""
     # the program's own reading, in counts of each axis's step (X, the table, Z)
