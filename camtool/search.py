@@ -1,9 +1,12 @@
-"""The one search for the end of a run: how far a monotone test keeps passing (the longest span
-a fit holds, the first design that is feasible), by galloping then bisection."""
+"""The searches: for the end of a run, how far a monotone test keeps passing (the longest span a
+fit holds, the first design that is feasible), by galloping then bisection; and the roots of a
+function over many brackets at once, by bisection."""
 
 from __future__ import annotations
 
 from typing import Callable
+
+import numpy as np
 
 
 def last_true(ok: Callable[[int], bool], lo: int, hi: int, first_step: int = 1) -> int:
@@ -27,3 +30,20 @@ def last_true(ok: Callable[[int], bool], lo: int, hi: int, first_step: int = 1) 
         else:
             bad = mid
     return good
+
+
+def bisect_roots(f: Callable[[np.ndarray], np.ndarray], lo: np.ndarray, hi: np.ndarray,
+                 tol: float) -> np.ndarray:
+    """Roots of f in [lo, hi], elementwise, by bisection of all the brackets at once (f takes and
+    gives arrays of lo's shape): nan where f(lo) and f(hi) have the same sign (no root there)."""
+    lo, hi = np.array(lo, dtype=float), np.array(hi, dtype=float)
+    f_lo = f(lo)
+    ok = np.sign(f_lo) * np.sign(f(hi)) <= 0
+    steps = int(np.ceil(np.log2(max(float(np.max(hi - lo, initial=0.0)), tol) / tol)))
+    for _ in range(steps):
+        mid = 0.5 * (lo + hi)
+        f_mid = f(mid)
+        left = np.sign(f_mid) == np.sign(f_lo)
+        lo, f_lo = np.where(left, mid, lo), np.where(left, f_mid, f_lo)
+        hi = np.where(left, hi, mid)
+    return np.where(ok, 0.5 * (lo + hi), np.nan)

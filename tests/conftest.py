@@ -24,6 +24,22 @@ def ran_rs274(rs: dict) -> dict:
     return rs
 
 
+def librecad_renders(dxf: Path) -> None:
+    """LibreCAD (Debian librecad) opens the drawing and prints it to a PDF headless, as a user's
+    CAD would; without LibreCAD installed the test is skipped, visibly, at this point."""
+    import shutil
+    import subprocess
+
+    exe = shutil.which("librecad")
+    if exe is None:
+        pytest.skip("LibreCAD (Debian librecad) not installed")
+    pdf = dxf.with_suffix(".pdf")
+    r = subprocess.run([exe, "dxf2pdf", "-a", dxf.name], cwd=dxf.parent, capture_output=True, text=True, timeout=120,
+                       env={**__import__("os").environ, "QT_QPA_PLATFORM": "offscreen"})
+    assert r.returncode == 0 and pdf.is_file() and pdf.read_bytes()[:5] == b"%PDF-", r.stdout + r.stderr
+    assert pdf.stat().st_size > 2000  # a page with the drawing on it, not an empty one
+
+
 @functools.cache
 def _job(job: str, spec: str, is_path: bool, options: tuple):
     from camtool import api

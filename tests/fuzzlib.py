@@ -33,6 +33,7 @@ BASES = {
     "parallel-4stop-plate1.yaml": ["gcode", "profile"],
     "book-11.2-example1.yaml": ["gcode", "check"],
     "book-11.1-barrel-cam.yaml": ["gcode", "check"],
+    "barrel-6stop.yaml": ["profile", "check"],
 }
 
 WEIRD_VALUES = [

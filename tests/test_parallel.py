@@ -13,7 +13,7 @@ from camtool.geometry.contact import contacts, dwell_pressure_angle, governing_p
 from camtool.geometry.parallel import ParallelGeometry, contour_points, synthesise
 from camtool.motion import get_law
 from camtool.verify.conjugacy import simulate
-from conftest import SPECS, printed
+from conftest import SPECS, librecad_renders, printed
 
 SPEC = SPECS / "parallel-4stop.yaml"
 
@@ -194,6 +194,7 @@ def test_cli_outputs(runner, cli, tmp_path):
     assert {e.dxf.layer for e in msp.query("CIRCLE")} == {"ROLLERS1", "ROLLERS2"}
     assert {e.dxf.layer for e in msp.query("LWPOLYLINE")} >= {"PITCH1", "PITCH2"}
     assert png.read_bytes()[:4] == b"\x89PNG"
+    librecad_renders(dxf)
 
 
 @pytest.mark.slow

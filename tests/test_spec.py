@@ -135,8 +135,11 @@ def test_require_names_missing_section():
 
 def test_machining_contour_sources():
     base = "name: m\nmachining:\n  cutter_diameter_mm: 16\n  contour: {%s}\n"
-    data, _ = parse_yaml(base % "source: cam1", "t")
+    cam = SPECS.joinpath("parallel-4stop.yaml").read_text().split("\ncam:\n", 1)[1]
+    data, _ = parse_yaml(base % "source: cam1" + "cam:\n" + cam, "t")
     assert validate(data).machining.contour.source == "cam1"
+    # a plate of the spec's cam needs a parallel cam
+    assert "cam1 is a plate of a parallel cam" in problems(base % "source: cam1")[0]
     msgs = problems(base % "source: cam1, points: [[0, 0], [1, 0], [1, 1]]")
     assert "give exactly one of source, points or elements" in msgs[0]
     data, _ = parse_yaml(base % "start: [0, 0], elements: [{to: [1, 0]}, {to: [0, 0], center: [0.5, 0], dir: cw}]", "t")
@@ -214,17 +217,19 @@ def test_old_barrel_key_names_the_new_one(runner, cli, tmp_path):
 
 
 def test_cam_and_machining_branch_by_kind():
-    """cam is a union on kind (parallel; barrel and roller_gear are slots); machining is a plate job
+    """cam is a union on kind (parallel, barrel; roller_gear is a slot); machining is a plate job
     or a barrel cam's groove, each with only its own fields."""
     from camtool.spec.model import BarrelCam, BarrelMachining, ParallelCam, PlateMachining
 
     assert isinstance(load_spec(SPECS / "parallel-4stop.yaml").cam, ParallelCam)
     assert isinstance(load_spec(SPECS / "book-11.2-example1.yaml").machining, PlateMachining)
     assert isinstance(load_spec(SPECS / "book-11.1-barrel-cam.yaml").machining, BarrelMachining)
-    s = validate({"name": "b", "cam": {"kind": "barrel", "stops": 8, "index_angle_deg": 120}})
-    assert isinstance(s.cam, BarrelCam) and not hasattr(s.cam, "roller_pitch_radius_mm")
-    with pytest.raises(BadInput, match=r"cam\.center_distance_mm: unknown key"):
-        validate({"name": "b", "cam": {"kind": "barrel", "stops": 8, "index_angle_deg": 120, "center_distance_mm": 1}})
+    assert isinstance(load_spec(SPECS / "barrel-6stop.yaml").cam, BarrelCam)
+    s = validate({"name": "r", "cam": {"kind": "roller_gear", "stops": 8, "index_angle_deg": 120}})
+    assert not hasattr(s.cam, "roller_pitch_radius_mm") and not hasattr(s.cam, "cam_rotation")
+    with pytest.raises(BadInput, match=r"cam\.rollers_per_index: unknown key"):
+        barrel = load_spec(SPECS / "barrel-6stop.yaml").cam.model_dump()
+        validate({"name": "b", "cam": {**barrel, "rollers_per_index": 2}})
     with pytest.raises(BadInput, match=r"machining\.fit: unknown key"):
         data = load_spec(SPECS / "book-11.1-barrel-cam.yaml").model_dump(exclude_none=True)
         data["machining"]["fit"] = "biarc"

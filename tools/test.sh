@@ -1,17 +1,22 @@
 #!/usr/bin/env bash
 # The project's test command (README "Quick start", run by .ci/run on a fresh machine):
-# installs camtool with its test and plot extras and LinuxCNC's rs274 interpreter (Debian package
-# linuxcnc-uspace, which the G-code tests run every program through), then runs the whole suite.
+# installs camtool with its test and plot extras and the Debian packages below, then runs the
+# whole suite.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-if ! command -v rs274 >/dev/null 2>&1; then
+# Debian packages of the real clients the tests run what camtool writes through: LinuxCNC's
+# rs274 (linuxcnc-uspace) reads every G-code program, LibreCAD (librecad) renders every drawing.
+missing=()
+command -v rs274 >/dev/null 2>&1 || missing+=(linuxcnc-uspace)
+command -v librecad >/dev/null 2>&1 || missing+=(librecad)
+if [ ${#missing[@]} -gt 0 ]; then
   if [ "$(id -u)" = 0 ] && command -v apt-get >/dev/null 2>&1; then
-    echo "installing linuxcnc-uspace (rs274) ..."
+    echo "installing ${missing[*]} ..."
     { apt-get update -qq >/dev/null &&
-      DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends linuxcnc-uspace >/dev/null; } ||
-      echo "could not install linuxcnc-uspace: the rs274 tests will be skipped" >&2
+      DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null; } ||
+      echo "could not install ${missing[*]}: the tests that need them will be skipped" >&2
   else
-    echo "rs274 not found and cannot install linuxcnc-uspace here: the rs274 tests will be skipped" >&2
+    echo "${missing[*]} not found and cannot be installed here: the tests that need them will be skipped" >&2
   fi
 fi
 python3 -m pip install --quiet --disable-pip-version-check --root-user-action=ignore -e '.[test,plot]'

@@ -8,7 +8,7 @@ import os
 from pathlib import Path
 from typing import TYPE_CHECKING
 
-from .results import LifeResult, ProfileResult, SizeResult, jsonable
+from .results import BarrelProfileResult, LifeResult, ProfileResult, SizeResult, jsonable
 from .source import SpecLike, about, open_spec
 
 if TYPE_CHECKING:
@@ -55,15 +55,27 @@ def life_of_spec(spec: Spec, base_dir: Path | None) -> LifeAnalysis:
     return life_analysis(spec, base_dir, history)
 
 
-def profile(spec: SpecLike, base_dir: str | os.PathLike[str] | None = None) -> ProfileResult:
-    """Synthesise, check and verify by simulation the plates of the cam section (3.3.1)."""
+def profile(spec: SpecLike, base_dir: str | os.PathLike[str] | None = None) -> ProfileResult | BarrelProfileResult:
+    """Synthesise, check and verify by simulation the plates of the cam section (3.3.1), or
+    check the groove of a barrel cam (3.3.2-3.3.4)."""
     import dataclasses
 
     from .. import progress
     from ..geometry.design import design_parallel
     from ..verify.conjugacy import simulate_design
 
-    design = _computed(spec, base_dir, design_parallel)
+    src = open_spec(spec, base_dir)
+    with about(src.label):
+        cam = src.spec.require("cam", command="profile")
+        if cam.kind == "barrel":
+            from ..geometry.barrel_design import design_barrel
+
+            with progress.task("checking the barrel groove"):
+                barrel = design_barrel(cam)
+            d = barrel.as_dict()
+            return BarrelProfileResult(failures=tuple(barrel.failures), warnings=tuple(d["warnings"]),
+                                       document=jsonable(d), design=barrel)
+        design = design_parallel(src.spec, src.base_dir)
     with progress.task("simulating the mechanism"):
         design = dataclasses.replace(design, conjugacy=simulate_design(design))
     d = design.as_dict()

@@ -92,6 +92,40 @@ class ProfileResult(JobResult):
 
 
 @dataclass(frozen=True, kw_only=True)
+class BarrelProfileResult(JobResult):
+    """`profile` of a barrel cam: its groove checked (3.3.2-3.3.4). The developed drawing, the
+    machining coordinates and the figure are made when first asked for."""
+
+    design: Any  # geometry.barrel_design.BarrelDesign
+
+    @cached_property
+    def dxf(self) -> bytes:
+        """The developed groove at the effective radius (R2010, mm): centre line and flanks."""
+        from ..drawing.dxf import developed_groove_dxf
+        from ..geometry.barrel_design import developed_groove
+
+        g = self.design.geometry
+        return developed_groove_dxf(developed_groove(g), g.effective_radius_m * 1000.0)
+
+    @cached_property
+    def csv(self) -> str:
+        """The theta-tau and theta-x-y machining coordinates of the main grooves (Eq 3-13, 3-14)."""
+        from ..geometry.barrel_design import machining_table
+
+        cols = ("groove", "theta_deg", "tau_deg", "tau_p_deg", "x_mm", "y_mm")
+        rows = machining_table(self.design.geometry)
+        lines = [",".join(cols)] + [
+            f"{r['groove']}," + ",".join(f"{r[c]:.6f}" for c in cols[1:]) for r in rows]
+        return "\n".join(lines) + "\n"
+
+    def figure(self, fmt: str = "png") -> bytes:
+        """Pressure angles over the index and along the roller (png, jpg, svg or pdf)."""
+        from ..plots.profile import plot_barrel
+
+        return plot_barrel(self.design, fmt)
+
+
+@dataclass(frozen=True, kw_only=True)
 class GcodeResult(JobResult):
     """`gcode`: the NC program of a plate cam (11.2) or a barrel cam's groove (11.1), read back
     and measured; a program with failures must not go to a machine."""

@@ -98,6 +98,18 @@ def console(stderr: bool = False) -> Console:
     return _Console(highlight=False, width=shutil.get_terminal_size((150, 24)).columns, stderr=stderr)
 
 
+def key_value_table(title: str, rows: list[tuple[str, str]]) -> Any:
+    """A rich table of (what, value) rows for people, the values right-aligned."""
+    from rich.table import Table
+
+    t = Table(title=title, show_header=False)
+    t.add_column(justify="left")
+    t.add_column(justify="right")
+    for k, v in rows:
+        t.add_row(k, v)
+    return t
+
+
 def fmt(value: float | None, digits: int = 4) -> str:
     """A number for a table: 'inf' for unbounded values, else `digits` significant digits."""
     if value is None:

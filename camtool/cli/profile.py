@@ -1,10 +1,47 @@
-"""`camtool profile`: synthesise, check and verify the plate cams of a parallel indexer."""
+"""`camtool profile`: synthesise, check and verify the plate cams of a parallel indexer, or the
+groove of a barrel cam."""
 
 from __future__ import annotations
 
 import click
 
-from .options import console, emit_json, fmt, force_option, json_option, spec_argument
+from .options import console, emit_json, fmt, force_option, json_option, key_value_table, spec_argument
+
+
+def _barrel_report(job, out) -> None:
+    from rich.table import Table
+
+    d = job.design.as_dict()
+    out.print(f"barrel cam: n = {d['stops']}, Gm = {d['threads']}, θh = {d['index_angle_deg']:g}°, {d['hand']} hand, "
+              f"kp = {d['kp']:.4f}, law {d['motion_law']}")
+    psi, r_for = d["max_pressure_angle_deg"], d["effective_radius_for_limit_mm"]
+    rows = [
+        ("largest pressure angle, main groove (exact, Eq 3-23)", f"{psi['exact']:.2f}°"),
+        ("  planar approximation at R_c (Eq 3-10)", f"{psi['approximate']:.2f}°"),
+        ("  straight-line follower (Eq 3-12)", f"{psi['straight_follower']:.2f}°"),
+        ("pressure angle limit", f"{d['pressure_angle_limit_deg']:g}°"),
+        ("R_c for the limit: Fig 3-21 / roller's inner end",
+         f"{r_for['approximate']:.2f} / {r_for['exact']:.2f} mm" if r_for else "-"),
+        ("outer radius, groove depth", f"{d['outer_radius_mm']:.3f}, {d['groove_depth_mm']:.3f} mm"),
+        ("smallest flank radius in the roller's section", f"{d['min_flank_curvature_radius_mm']:.3f} mm"),
+        ("undercut", "YES" if d["undercut"] else "no"),
+    ]
+    out.print(key_value_table("Design checks", rows))
+    g = Table(title="Grooves (Eq 3-9): where each roller meets the cam")
+    for col in ("groove", "τ0", "max ψ exact", "at T, l3", "max ψ Eq 3-10", "min flank radius", "undercut"):
+        g.add_column(col, justify="right")
+    for r in d["grooves"]:
+        at = r["max_pressure_angle_at"]
+        g.add_row(f"{r['groove']}{' (main)' if r['main'] else ''}", f"{r['tau_0_deg']:.2f}°",
+                  f"{fmt(r['max_pressure_angle_deg']['exact'])}°",
+                  f"{at['T']:.3f}, {at['l3_mm']:.2f} mm" if at else "-",
+                  f"{fmt(r['max_pressure_angle_deg']['approximate'])}°", f"{fmt(r['min_flank_curvature_radius_mm'])} mm",
+                  "YES" if r["undercut"] else "no")
+    out.print(g)
+    for p in d["failures"]:
+        out.print(f"[red]infeasible[/red]: {p}")
+    for w in d["warnings"]:
+        out.print(f"[yellow]warning[/yellow]: {w}")
 
 
 def _report(job, out) -> None:
@@ -12,15 +49,17 @@ def _report(job, out) -> None:
 
     from rich.table import Table
 
+    from ..api.results import BarrelProfileResult
+
+    if isinstance(job, BarrelProfileResult):
+        _barrel_report(job, out)
+        return
     d = job.design.as_dict()  # the numbers as computed (an unbounded radius is inf, not JSON's null)
     g = job.design.geometry
     out.print(
         f"parallel cam: n = {g.stops}, Gm = {g.rollers_per_index}, θh = {math.degrees(g.index_angle_rad):g}°, "
         f"l/c = {d['l_over_c']:.4f}, law {g.law.label()}"
     )
-    t = Table(title="Design checks", show_header=False)
-    t.add_column()
-    t.add_column(justify="right")
     band = d["recommended_l_over_c"]
     rows = [
         ("largest pressure angle (governing flank)",
@@ -37,9 +76,7 @@ def _report(job, out) -> None:
         ("conjugacy error (simulated)", f"{fmt(d['conjugacy_error_deg'])}°"),
         ("smallest clearance of free rollers", f"{fmt(d['min_clearance_mm'])} mm"),
     ]
-    for k, v in rows:
-        t.add_row(k, v)
-    out.print(t)
+    out.print(key_value_table("Design checks", rows))
     f = Table(title="Flanks: which roller carries which torque")
     for col in ("plate", "roller", "torque", "T from", "T to", "max pressure angle"):
         f.add_column(col, justify="right")
@@ -65,25 +102,31 @@ def _report(job, out) -> None:
 
 @click.command()
 @spec_argument
-@click.option("--dxf", "dxf_path", type=click.Path(dir_okay=False), help="Write a DXF drawing (mm, R2010).")
-@click.option("--csv", "csv_path", type=click.Path(dir_okay=False), help="Write the contour points (mm).")
+@click.option("--dxf", "dxf_path", type=click.Path(dir_okay=False),
+              help="Write a DXF drawing (mm, R2010): the plates, or a barrel cam's developed groove.")
+@click.option("--csv", "csv_path", type=click.Path(dir_okay=False),
+              help="Write the contour points (mm), or a barrel cam's machining coordinates (Eq 3-13, 3-14).")
 @click.option("--plot", "plot_path", type=click.Path(dir_okay=False),
-              help="Draw plates and pressure angle to a figure (.png, .jpg, .svg or .pdf).")
+              help="Draw the cam and its pressure angles to a figure (.png, .jpg, .svg or .pdf).")
 @click.option("--allow-infeasible", is_flag=True, help="Exit 0 and write outputs even when a check fails.")
 @json_option
 @force_option
 def profile(spec: str, dxf_path: str | None, csv_path: str | None, plot_path: str | None, allow_infeasible: bool,
             as_json: bool, force: bool) -> None:
-    """Synthesise the two conjugate plates of a parallel indexer (book 3.3.1, chapter 8).
+    """Synthesise the two conjugate plates of a parallel indexer (book 3.3.1, chapter 8), or
+    check the groove of a barrel cam (3.3.2-3.3.4).
 
-    Reads the cam section of SPEC; checks pressure angles, Eq 3-5/3-6/3-7, curvature and
-    undercut, Table 3-3 and continuous transmission; and verifies conjugacy by simulating the
-    mechanism through a whole turn. Exits 3 for an infeasible design unless --allow-infeasible.
+    Reads the cam section of SPEC. A parallel cam: checks pressure angles, Eq 3-5/3-6/3-7,
+    curvature and undercut, Table 3-3 and continuous transmission, and verifies conjugacy by
+    simulating the mechanism through a whole turn. A barrel cam: the pressure angle of every
+    groove by the planar approximation and exactly along the roller, the flanks' curvature and
+    undercut (docs/barrel.md). Exits 3 for an infeasible design unless --allow-infeasible.
 
     \b
     Example:
       camtool profile specs/parallel-4stop.yaml --dxf cam.dxf
       camtool profile specs/parallel-4stop.yaml --json --csv cam.csv --plot cam.png
+      camtool profile specs/barrel-6stop.yaml --dxf groove.dxf --csv groove.csv
     """
     from ..api import profile as profile_job
     from ..atomic import Outputs

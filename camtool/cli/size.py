@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import click
 
-from .options import finish, json_option, spec_argument
+from .options import finish, json_option, key_value_table, spec_argument
 
 
 def _print_report(job, out) -> None:
@@ -14,9 +14,6 @@ def _print_report(job, out) -> None:
     d = result.as_dict()  # the numbers as computed (inf stays inf)
     c = result.cycle
     co = result.coefficients
-    head = Table(title="Cycle and cam", show_header=False)
-    head.add_column(justify="left")
-    head.add_column(justify="right")
     rows = [
         ("input angle of one index β", f"{d['input_angle_deg']:.1f}°  (cam {d['cam_angle_per_index_deg']:.1f}° per index)"),
         ("output angle per index τh", f"{d['output_angle_per_index_deg']:.2f}°"),
@@ -27,9 +24,7 @@ def _print_report(job, out) -> None:
         ("ω_max / α_max", f"{result.omega_max_rad_s:.4g} rad/s / {result.alpha_max_rad_s2:.4g} rad/s²"),
         ("life factor Cd", f"{result.life_factor:.4f}"),
     ]
-    for k, v in rows:
-        head.add_row(k, v)
-    out.print(head)
+    out.print(key_value_table("Cycle and cam", rows))
 
     inertia = Table(title=f"Inertia at the output, J_T = {result.inertia_kgm2:.5g} kg·m²")
     for col in ("body", "shape", "count", "side", "J kg·m²"):

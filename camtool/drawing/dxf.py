@@ -51,6 +51,40 @@ def parallel_dxf(contours_mm: Mapping[int, np.ndarray], pitch_mm: Mapping[int, S
     return stream.getvalue().encode(doc.output_encoding)
 
 
+#: Layers of the developed barrel groove, by curve.
+BARREL_LAYERS = {"centre": ("CENTRE", 7), "pressing": ("FLANK_PRESSING", 1), "releasing": ("FLANK_RELEASING", 5)}
+
+
+def developed_groove_dxf(curves_mm: Mapping[str, Sequence[np.ndarray]], effective_radius_mm: float) -> bytes:
+    """The developed (unrolled) groove of a barrel cam as the bytes of a DXF file (R2010, mm):
+    u = R_c times the angle about the cam axis horizontally, x along the cam axis vertically.
+    Layers CENTRE (the roller centre line), FLANK_PRESSING and FLANK_RELEASING (the contact
+    lines of the flanks at R_c), and OUTLINE (one turn of the cam at R_c)."""
+    import math
+
+    import ezdxf
+
+    doc = ezdxf.new("R2010", setup=True)
+    doc.header["$INSUNITS"] = 4
+    doc.header["$MEASUREMENT"] = 1
+    for name, color in BARREL_LAYERS.values():
+        doc.layers.add(name, color=color)
+    doc.layers.add("OUTLINE", color=8)
+    msp = doc.modelspace()
+    for curve, polylines in curves_mm.items():
+        for pts in polylines:
+            msp.add_lwpolyline([tuple(map(float, p)) for p in pts], dxfattribs={"layer": BARREL_LAYERS[curve][0]})
+    xs = [float(p[1]) for lines in curves_mm.values() for pts in lines for p in pts]
+    if xs:
+        turn = 2.0 * math.pi * effective_radius_mm
+        lo, hi = min(xs), max(xs)
+        for u in (0.0, turn):
+            msp.add_line((u, lo), (u, hi), dxfattribs={"layer": "OUTLINE"})
+    stream = io.StringIO()
+    doc.write(stream)
+    return stream.getvalue().encode(doc.output_encoding)
+
+
 def audit(path: Path) -> tuple[int, int]:
     """(errors, fixes) that ezdxf's audit finds in the file."""
     import ezdxf

@@ -1,9 +1,11 @@
-"""Figure of a parallel indexer: both plates with their rollers, and the pressure angle over T."""
+"""Figures of a cam design: a parallel indexer's plates with their rollers and pressure angle, and a
+barrel cam's pressure angles over the index and along the roller."""
 
 from __future__ import annotations
 
 import numpy as np
 
+from ..geometry.barrel_design import BarrelDesign
 from ..geometry.design import ParallelDesign
 from . import pyplot, render
 
@@ -39,6 +41,47 @@ def plot_parallel(result: ParallelDesign, fmt: str = "png") -> bytes:
     bx.set_ylabel("pressure angle (deg)")
     bx.set_title("governing pressure angle over the index")
     bx.set_xlim(0, 1)
+    bx.grid(True, alpha=0.3)
+    bx.legend(fontsize=8)
+    fig.tight_layout()
+    return render(fig, fmt)
+
+
+def plot_barrel(result: BarrelDesign, fmt: str = "png") -> bytes:
+    """The pressure angle of each groove over the index (Eq 3-10 at R_c, as Fig 3-20, with the
+    exact Eq 3-23 at both ends of the roller), and the main groove's largest along the roller."""
+    from ..geometry import barrel as b
+
+    plt = pyplot()
+    g = result.geometry
+    fig, (ax, bx) = plt.subplots(1, 2, figsize=(12, 5))
+    T = np.linspace(0.0, 1.0, 401)
+    lo, hi = g.contact_band_m
+    for k, Gn in enumerate(g.grooves):
+        tau_0 = float(g.start_angle(Gn))
+        kind = "main" if Gn in g.main_grooves else "secondary"
+        approx = b.approximate_pressure_angle(g.law, g.kp, abs(g.tau_h), abs(g.tau_h) / g.threads * (Gn - 2.5), T)
+        ax.plot(T, np.degrees(approx), color=f"C{k}", label=f"groove {Gn} ({kind}), Eq 3-10 at R_c")
+        for l3, ls in ((lo, ":"), (hi, "--")):
+            ax.plot(T, np.degrees(b.pressure_angle(g, T, l3, tau_0)), color=f"C{k}", ls=ls, lw=0.8)
+    ax.axhline(np.degrees(result.pressure_angle_limit_rad), color="0.4", lw=0.8)
+    ax.axhline(-np.degrees(result.pressure_angle_limit_rad), color="0.4", lw=0.8)
+    ax.set_ylim(-95, 95)
+    ax.set_xlim(0, 1)
+    ax.set_xlabel("T")
+    ax.set_ylabel("pressure angle (deg)")
+    ax.set_title(f"kp = {g.kp:.3f}; dotted, dashed: exact at l3 = {lo * 1000:.1f}, {hi * 1000:.1f} mm")
+    ax.grid(True, alpha=0.3)
+    ax.legend(fontsize=7)
+    along = np.linspace(lo, hi, 41)
+    for k, Gn in enumerate(g.main_grooves):
+        psi = b.pressure_angle(g, T[:, None], along[None, :], float(g.start_angle(Gn)))
+        bx.plot(along * 1000.0, np.degrees(np.max(np.abs(psi), axis=0)), color=f"C{k + 1}", label=f"groove {Gn}")
+    bx.axhline(np.degrees(result.pressure_angle_limit_rad), color="0.4", lw=0.8, label="limit")
+    bx.axvline(g.effective_radius_m * 1000.0, color="0.6", ls=":", label="R_c")
+    bx.set_xlabel("l3, along the roller (mm)")
+    bx.set_ylabel("largest pressure angle over the index (deg)")
+    bx.set_title("main groove along the roller (Eq 3-23)")
     bx.grid(True, alpha=0.3)
     bx.legend(fontsize=8)
     fig.tight_layout()

@@ -326,8 +326,8 @@ class Load(Section):
 
 
 class _CamCommon(Section):
-    """What every indexing cam has: the stops of its output, the cam angle of one index, the
-    motion law and the sense of rotation (book 3.3)."""
+    """What every indexing cam has: the stops of its output, the cam angle of one index and the
+    motion law (book 3.3)."""
 
     stops: Annotated[int, Field(ge=1, le=60)] = Field(description="n, stops per output turn")
     index_angle_deg: Annotated[float, Field(gt=0, lt=360)] = Field(
@@ -335,13 +335,13 @@ class _CamCommon(Section):
     )
     motion: MotionSpec = Field(default_factory=lambda: MotionSpec(law="modified_sine"),
                                description="the motion law of the index (book 3.1)")
-    cam_rotation: Literal["cw", "ccw"] = Field("ccw", description="sense of the cam's rotation, seen as drawn")
 
 
 class ParallelCam(_CamCommon):
     """The two conjugate plate cams of a parallel indexer (book 3.3.1 and chapter 8)."""
 
     kind: Literal["parallel"] = Field("parallel", description="the indexer family: parallel (conjugate plate cams)")
+    cam_rotation: Literal["cw", "ccw"] = Field("ccw", description="sense of the cam's rotation, seen as drawn")
     rollers_per_index: Literal[1, 2, 4] = Field(2, description="Gm, rollers driven per index (Eq 3-1)")
     center_distance_mm: CamLength = Field(description="c, cam to turret centre distance (mm)")
     roller_pitch_radius_mm: CamLength = Field(description="l, radius of the roller centres on the turret (mm)")
@@ -377,9 +377,76 @@ class ParallelCam(_CamCommon):
 
 
 class BarrelCam(_CamCommon):
-    """A barrel (cylindrical) cam indexer (book 3.3.2): its synthesis is not in camtool yet."""
+    """A barrel (cylindrical) cam driving a turret of rollers whose axis is perpendicular to the
+    cam's (book 3.3.2-3.3.4, frames of Fig 3-23): one index per cam turn."""
 
     kind: Literal["barrel"] = Field(description="the indexer family: barrel (a cylindrical cam)")
+    stops: Annotated[int, Field(ge=2, le=60)] = Field(description="n, stops per turret turn: tau_h = 360/n (Eq 3-8)")
+    threads: Annotated[int, Field(ge=1, le=4)] = Field(
+        1, description="Gm, grooves of the cam (1 single, 2 double, 3 triple): rollers = Gm x stops (Eq 3-9)"
+    )
+    center_distance_mm: CamLength = Field(description="c, from the cam axis to the turret axis (mm)")
+    roller_pitch_radius_mm: CamLength = Field(description="b2 = R_r, from the turret axis to the roller axes (mm)")
+    roller_radius_mm: CamLength = Field(description="b6, roller radius (mm); the groove is twice as wide")
+    roller_length_mm: CamLength = Field(description="roller length along its axis (mm)")
+    effective_radius_mm: CamLength = Field(
+        description="R_c = l3 at the roller's mid-length (mm), the radius of the planar approximation (Eq 3-10)"
+    )
+    outer_radius_mm: CamLength | None = Field(
+        None, description="r_c, radius of the cam's cylinder (mm); default the roller's outer end, R_c + length/2"
+    )
+    groove_depth_mm: CamLength | None = Field(
+        None, description="groove depth from the cylinder (mm); default the roller's length inside the cam"
+    )
+    hand: Literal["right", "left"] = Field(
+        "right", description="right: the groove is a right-hand helix, the turret turns counter-clockwise seen "
+        "from +z (tau_h > 0); left: its mirror (3.3.4 (1))"
+    )
+    pressure_angle_limit_deg: Annotated[float, Field(gt=0, lt=90)] = Field(
+        50.0, description="largest pressure angle allowed on a flank (deg); the book: about 50 (3.3.2)"
+    )
+
+    @property
+    def outer_radius(self) -> float:
+        """r_c [mm], given or the roller's outer end."""
+        return self.outer_radius_mm if self.outer_radius_mm is not None else (
+            self.effective_radius_mm + self.roller_length_mm / 2.0)
+
+    @property
+    def groove_depth(self) -> float:
+        """The groove depth [mm], given or down to the roller's inner end."""
+        if self.groove_depth_mm is not None:
+            return self.groove_depth_mm
+        return self.outer_radius - (self.effective_radius_mm - self.roller_length_mm / 2.0)
+
+    @model_validator(mode="after")
+    def _geometry(self):
+        """The turret's rollers fit side by side, reach into the groove, and meet its flanks at
+        the effective radius (book 3.3.2, 3.3.4)."""
+        rollers = self.threads * self.stops
+        if self.roller_radius_mm >= self.roller_pitch_radius_mm * math.sin(math.pi / rollers):
+            raise ValueError(f"roller_radius_mm: neighbouring rollers of the turret ({rollers} on radius "
+                             f"{self.roller_pitch_radius_mm:g} mm) overlap; use smaller rollers or a larger "
+                             "roller_pitch_radius_mm")
+        r_c, depth, R_c, half = self.outer_radius, self.groove_depth, self.effective_radius_mm, self.roller_length_mm / 2
+        if depth >= r_c:
+            raise ValueError(f"groove_depth_mm: {depth:g} mm reaches the cam axis (outer radius {r_c:g} mm); use a "
+                             "shallower groove")
+        if not r_c - depth <= R_c <= r_c:
+            raise ValueError(f"effective_radius_mm: {R_c:g} mm lies outside the groove ({r_c - depth:g} .. {r_c:g} mm "
+                             "from the cam axis); the roller meets the flanks there")
+        if R_c + half <= r_c - depth or R_c - half >= r_c:
+            raise ValueError("roller_length_mm: the roller does not reach into the groove")
+        # the roller's effective point is inside the cam's cylinder on the line of centres and at
+        # the dwell stations beside it (tau_p = 0, +/- tau_h / (2 Gm), Eq 3-9)
+        station = math.pi / (self.stops * self.threads)
+        reach = max(math.hypot(self.roller_pitch_radius_mm * math.cos(tau_p) - self.center_distance_mm, R_c)
+                    for tau_p in (0.0, station, -station))
+        if reach > r_c:
+            raise ValueError(f"center_distance_mm: the roller does not reach the cam: its effective point passes "
+                             f"{reach:.3f} mm from the cam axis, beyond the outer radius {r_c:g} mm; make c - b2 small "
+                             "against the effective radius")
+        return self
 
 
 class RollerGearCam(_CamCommon):
@@ -822,12 +889,21 @@ class Spec(Section):
         None, description="required life L in hours (Table 5-1)"
     )
     catalogue: str | None = Field(None, description="built-in catalogue name, or a path to a catalogue YAML")
-    cam: Cam | None = Field(None, description="the cam, by kind (parallel; barrel and roller_gear to come)")
+    cam: Cam | None = Field(None, description="the cam, by kind (parallel, barrel; roller_gear to come)")
     machining: Machining | None = Field(
         None, description="the NC job: a plate cam's contour or a barrel cam's groove (chapter 11)"
     )
     life: Life | None = Field(None, description="life of the followers, bearings and indexer (chapter 4)")
     reference: Reference | None = Field(None, description="a source's printed values, for the book comparison")
+
+    @model_validator(mode="after")
+    def _sections_fit(self):
+        """A machining section that mills the spec's cam needs a cam of its kind."""
+        m, cam = self.machining, self.cam
+        if isinstance(m, PlateMachining) and m.contour.source and not isinstance(cam, ParallelCam):
+            raise ValueError(f"machining.contour.source: {m.contour.source} is a plate of a parallel cam; add a cam "
+                             "section of kind parallel, or give the contour as points or elements")
+        return self
 
     def require(self, *sections: str, command: str) -> Any:
         """Return the named sections, or raise BadInput naming the first that is missing."""

@@ -1,0 +1,261 @@
+"""From a spec's barrel cam section to a checked groove (book 3.3.2-3.3.4): pressure angles by
+the planar approximation and exactly along the roller, the flanks' curvature and undercut, the
+outer edge, the machining coordinates and the developed groove."""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+from typing import TYPE_CHECKING
+
+import numpy as np
+
+from ..motion.characteristics import characteristics
+from ..motion.laws import law_of
+from . import barrel as b
+
+if TYPE_CHECKING:
+    from ..spec.model import BarrelCam
+
+#: Samples of T over the index, and of l3 over the stretch of the roller inside the groove.
+INDEX_SAMPLES = 721
+BAND_SAMPLES = 9
+#: Samples of T over the dwell, for the drawing and the machining table's dwell rows.
+DWELL_SAMPLES = 181
+#: A contact point counts as on the cam when it lies this close [m] to the groove's band.
+ON_CAM_M = 1e-9
+
+
+def barrel_geometry(cam: BarrelCam) -> b.BarrelGeometry:
+    """The barrel geometry of a cam section, in SI (its fit is checked by the spec model)."""
+    return b.BarrelGeometry(
+        stops=cam.stops, threads=cam.threads, index_angle_rad=math.radians(cam.index_angle_deg),
+        center_distance_m=cam.center_distance_mm / 1000.0, pitch_radius_m=cam.roller_pitch_radius_mm / 1000.0,
+        roller_radius_m=cam.roller_radius_mm / 1000.0, roller_length_m=cam.roller_length_mm / 1000.0,
+        effective_radius_m=cam.effective_radius_mm / 1000.0, outer_radius_m=cam.outer_radius / 1000.0,
+        groove_depth_m=cam.groove_depth / 1000.0, law=law_of(cam.motion), hand=cam.hand,
+    )
+
+
+def on_cam(g: b.BarrelGeometry, P: np.ndarray) -> np.ndarray:
+    """Whether points (moving or cam frame: the distance from the cam axis is the same) lie in
+    the groove's band, between its bottom and the cam's cylinder."""
+    r = np.hypot(P[..., 1], P[..., 2])
+    return (r <= g.outer_radius_m + ON_CAM_M) & (r >= g.outer_radius_m - g.groove_depth_m - ON_CAM_M)
+
+
+@dataclass(kw_only=True)
+class GrooveReport:
+    """One roller's groove Gn over the index: what its flanks do where they are on the cam."""
+
+    Gn: int
+    main: bool  # its roller crosses the line of centres during the index (BarrelGeometry.main_grooves)
+    tau_0_rad: float
+    approximate_max_rad: float  # largest |psi| of Eq 3-10 at R_c
+    exact_max_rad: float  # largest |psi| of Eq 3-23 along the roller, on the cam (nan: never on it)
+    exact_max_at: tuple[float, float] | None  # (T, l3 [m])
+    min_flank_radius_m: float  # smallest |radius| of either flank in the roller's section
+    book_min_flank_radius_m: float  # the same by Eq 3-28 as printed
+    undercut: bool
+
+    def as_dict(self) -> dict:
+        return {
+            "groove": self.Gn, "main": self.main, "tau_0_deg": math.degrees(self.tau_0_rad),
+            "max_pressure_angle_deg": {"exact": math.degrees(self.exact_max_rad),
+                                       "approximate": math.degrees(self.approximate_max_rad)},
+            "max_pressure_angle_at": None if self.exact_max_at is None else
+            {"T": self.exact_max_at[0], "l3_mm": self.exact_max_at[1] * 1000.0},
+            "min_flank_curvature_radius_mm": self.min_flank_radius_m * 1000.0,
+            "book_min_flank_curvature_radius_mm": self.book_min_flank_radius_m * 1000.0,
+            "undercut": self.undercut,
+        }
+
+
+def _groove(g: b.BarrelGeometry, Gn: int, T: np.ndarray, l3: np.ndarray) -> GrooveReport:
+    tau_0 = float(g.start_angle(Gn))
+    TT, LL = T[:, None], l3[None, :]
+    psi = b.pressure_angle(g, TT, LL, tau_0)
+    inside = {f: on_cam(g, b.roller_centre(g, TT, LL, tau_0) + b.contact_offset(g, TT, LL, tau_0, f))
+              for f in (b.PRESSING, b.RELEASING)}
+    contact = inside[b.PRESSING] | inside[b.RELEASING]
+    where = np.abs(np.where(contact, psi, np.nan))
+    exact, at = math.nan, None
+    if np.any(contact):
+        i, j = np.unravel_index(np.nanargmax(where), where.shape)
+        exact, at = float(where[i, j]), (float(T[i]), float(l3[j]))
+    radii, book, undercut = [math.inf], [math.inf], False
+    for f in (b.PRESSING, b.RELEASING):
+        if not np.any(inside[f]):
+            continue
+        c = b.flank_section_radius(g, TT, LL, tau_0, f)
+        radii.append(float(np.nanmin(np.abs(c.radius_m[inside[f]]))))
+        book.append(float(np.nanmin(b.book_flank_radius(g, TT, LL, tau_0, f)[inside[f]])))
+        undercut = undercut or bool(np.any(c.undercut[inside[f]]))
+    # Eq 3-10 on the right-hand cam (a left-hand cam is its mirror), where the roller meets the cam at R_c
+    approx = b.approximate_pressure_angle(g.law, g.kp, abs(g.tau_h), abs(g.tau_h) / g.threads * (Gn - 2.5), T)
+    R_c = g.effective_radius_m
+    at_R_c = [on_cam(g, b.roller_centre(g, T, R_c, tau_0) + b.contact_offset(g, T, R_c, tau_0, f))
+              for f in (b.PRESSING, b.RELEASING)]
+    approx = np.where(at_R_c[0] | at_R_c[1], np.abs(approx), np.nan)
+    return GrooveReport(Gn=Gn, main=bool(Gn in g.main_grooves), tau_0_rad=tau_0,
+                        approximate_max_rad=float(np.nanmax(approx)) if np.any(np.isfinite(approx)) else math.nan,
+                        exact_max_rad=exact, exact_max_at=at,
+                        min_flank_radius_m=min(radii), book_min_flank_radius_m=min(book), undercut=undercut)
+
+
+@dataclass(kw_only=True)
+class BarrelDesign:
+    """A barrel cam's groove, checked (book 3.3.2-3.3.4)."""
+
+    geometry: b.BarrelGeometry
+    pressure_angle_limit_rad: float
+    grooves: list[GrooveReport]
+    nominal_rad: float  # psi_sm of Eq 3-12
+    # R_c whose psi_m (Eq 3-10) is the limit (Fig 3-21), and the R_c at which the roller's inner end
+    # in the groove meets it exactly (Eq 3-23 equals Eq 3-10 with l3 for R_c)
+    effective_radius_for_limit_m: tuple[float, float] | None
+    warnings: list[str] = field(default_factory=list)
+
+    @property
+    def main(self) -> list[GrooveReport]:
+        return [r for r in self.grooves if r.main]
+
+    @property
+    def max_pressure_angle_rad(self) -> float:
+        """The largest exact pressure angle on the main grooves (Eq 3-23), where they are on the cam."""
+        return max(r.exact_max_rad for r in self.main)
+
+    @property
+    def approximate_max_rad(self) -> float:
+        """psi_m: Eq 3-10's largest on the main grooves (Fig 3-20)."""
+        return max(r.approximate_max_rad for r in self.main)
+
+    @property
+    def min_flank_radius_m(self) -> float:
+        return min(r.min_flank_radius_m for r in self.grooves)
+
+    @property
+    def undercut(self) -> bool:
+        return any(r.undercut for r in self.grooves)
+
+    @property
+    def failures(self) -> list[str]:
+        out = []
+        lim = math.degrees(self.pressure_angle_limit_rad)
+        if not self.max_pressure_angle_rad <= self.pressure_angle_limit_rad:
+            out.append(f"the largest pressure angle on the main groove is {math.degrees(self.max_pressure_angle_rad):.1f}"
+                       f" deg, above cam.pressure_angle_limit_deg = {lim:g}; use a larger effective_radius_mm"
+                       + (f" (at least {self.effective_radius_for_limit_m[1] * 1000:.1f} mm, where the roller's "
+                          "inner end meets the limit)" if self.effective_radius_for_limit_m else "")
+                       + " or a larger index_angle_deg")
+        for r in self.grooves:
+            if r.undercut:
+                out.append(f"groove {r.Gn}: a flank is undercut (the roller cannot pass); use a larger effective "
+                           "radius or index angle, or a smaller roller")
+        return out
+
+    @property
+    def feasible(self) -> bool:
+        return not self.failures
+
+    def as_dict(self) -> dict:
+        g = self.geometry
+        return {
+            "kind": "barrel",
+            "stops": g.stops, "threads": g.threads, "rollers": g.rollers, "hand": g.hand,
+            "index_angle_deg": math.degrees(g.index_angle_rad), "motion_law": g.law.label(),
+            "kp": g.kp,
+            "max_pressure_angle_deg": {
+                "exact": math.degrees(self.max_pressure_angle_rad),
+                "approximate": math.degrees(self.approximate_max_rad),
+                "straight_follower": math.degrees(self.nominal_rad),
+            },
+            "pressure_angle_limit_deg": math.degrees(self.pressure_angle_limit_rad),
+            "effective_radius_mm": g.effective_radius_m * 1000.0,
+            "effective_radius_for_limit_mm": None if self.effective_radius_for_limit_m is None else dict(
+                zip(("approximate", "exact"), (v * 1000.0 for v in self.effective_radius_for_limit_m))),
+            "outer_radius_mm": g.outer_radius_m * 1000.0,
+            "groove_depth_mm": g.groove_depth_m * 1000.0,
+            "contact_band_mm": [v * 1000.0 for v in g.contact_band_m],
+            "min_flank_curvature_radius_mm": self.min_flank_radius_m * 1000.0,
+            "undercut": self.undercut,
+            "grooves": [r.as_dict() for r in self.grooves],
+            "feasible": self.feasible,
+            "failures": self.failures,
+            "warnings": self.warnings,
+        }
+
+
+def design_barrel(cam: BarrelCam) -> BarrelDesign:
+    """Check the groove of a barrel cam section: every roller Gn = 1 .. Gm + 2 over the index,
+    along the stretch of the roller inside the groove."""
+    g = barrel_geometry(cam)
+    T = np.linspace(0.0, 1.0, INDEX_SAMPLES)
+    l3 = np.linspace(*g.contact_band_m, BAND_SAMPLES)
+    grooves = [_groove(g, int(Gn), T, l3) for Gn in g.grooves]
+    limit = math.radians(cam.pressure_angle_limit_deg)
+    warnings = []
+    R_for: tuple[float, float] | None
+    try:
+        R_m = b.effective_radius_for(g.law, limit, g.stops, g.threads, g.index_angle_rad, g.pitch_radius_m)
+        R_for = (R_m, g.effective_radius_m + R_m - g.contact_band_m[0])
+    except ValueError as exc:
+        R_for = None
+        warnings.append(f"cam.pressure_angle_limit_deg: {exc}")
+    for r in grooves:
+        if not r.main and r.exact_max_rad > limit:
+            warnings.append(f"groove {r.Gn} (a secondary groove, where a roller enters or leaves the cam) reaches "
+                            f"{math.degrees(r.exact_max_rad):.1f} deg at T = {r.exact_max_at[0]:.3f}; it carries load "
+                            "only beside the main groove (3.3.2)" if r.exact_max_at else "")
+    return BarrelDesign(geometry=g, pressure_angle_limit_rad=limit, grooves=grooves,
+                        nominal_rad=b.nominal_pressure_angle(g.kp, characteristics(g.law).Cv),
+                        effective_radius_for_limit_m=R_for, warnings=[w for w in warnings if w])
+
+
+def machining_table(g: b.BarrelGeometry, step_deg: float = 1.0) -> list[dict]:
+    """Rows of the theta-tau and theta-x-y coordinates (Eq 3-13, 3-14) of each main groove over
+    one cam turn, every `step_deg` of cam: index, then dwell (mm and degrees: a table to print)."""
+    theta = np.radians(np.arange(0.0, 360.0 + 1e-9, step_deg))
+    T = theta / g.index_angle_rad
+    rows = []
+    for Gn in g.main_grooves:
+        m = b.machining_coordinates(g, T, int(Gn))
+        for k in range(len(T)):
+            rows.append({"groove": int(Gn), "theta_deg": math.degrees(m["theta"][k]), "tau_deg": math.degrees(m["tau"][k]),
+                         "tau_p_deg": math.degrees(m["tau_p"][k]), "x_mm": m["x"][k] * 1000.0,
+                         "y_mm": m["y"][k] * 1000.0})
+    return rows
+
+
+def developed_groove(g: b.BarrelGeometry) -> dict[str, list[np.ndarray]]:
+    """The groove unrolled at the effective radius, in mm: u = R_c times the angle about the cam
+    axis from the top (+z) of the cam frame, against x along the axis. For each roller's groove
+    over one turn (index, then the dwell at its new station): the roller centre line and the
+    contact lines of both flanks at l3 = R_c, broken where they leave the cam."""
+    T = np.concatenate([np.linspace(0.0, 1.0, INDEX_SAMPLES), np.linspace(1.0, g.turn_T, DWELL_SAMPLES)[1:]])
+    theta = g.index_angle_rad * T
+    R_c = g.effective_radius_m
+    out: dict[str, list[np.ndarray]] = {"centre": [], "pressing": [], "releasing": []}
+    for Gn in g.grooves:
+        tau_0 = float(g.start_angle(Gn))
+        R4 = b.roller_centre(g, T, R_c, tau_0)
+        curves = {"centre": (R4, b.to_cam_frame(theta, R4))}
+        for name, f in (("pressing", b.PRESSING), ("releasing", b.RELEASING)):
+            R7 = R4 + b.contact_offset(g, T, R_c, tau_0, f)
+            curves[name] = (R7, b.to_cam_frame(theta, R7))
+        for name, (moving, cam) in curves.items():
+            u = R_c * np.unwrap(0.5 * math.pi - np.arctan2(cam[:, 2], cam[:, 1]))
+            keep = on_cam(g, moving)
+            pts = np.stack([u, cam[:, 0]], -1) * 1000.0
+            for run in _runs(keep):
+                if len(run) > 1:
+                    out[name].append(pts[run])
+    return out
+
+
+def _runs(mask: np.ndarray) -> list[np.ndarray]:
+    """Index arrays of the consecutive stretches where `mask` holds."""
+    idx = np.flatnonzero(mask)
+    if len(idx) == 0:
+        return []
+    return np.split(idx, np.flatnonzero(np.diff(idx) > 1) + 1)
