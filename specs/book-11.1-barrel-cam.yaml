@@ -1,7 +1,20 @@
 # Book 11.1: the barrel (cylindrical) cam milled on an XK5040 vertical mill with an NC rotary
 # table, programmed for the BK211 control (Table 11-1 nodes, Table 11-2 program).
 #   camtool gcode specs/book-11.1-barrel-cam.yaml -o groove.bk --table nodes.csv
+#   camtool profile specs/book-11.1-barrel-cam.yaml
 name: book 11.1 barrel cam
+cam:
+  kind: barrel
+  stops: 18                       # z = 18 rollers: tau_h = 20 deg
+  index_angle_deg: 80             # phi0, the cam angle of the lift
+  motion: {law: simple_harmonic}  # the book's "cosine acceleration" law
+  roller_pitch_radius_mm: 158.366 # R0: the lift h0 = 2 R0 sin 10 deg = 55 mm
+  center_distance_mm: 155.960     # R0 cos 10 deg: the rollers stand radial at the dwell, as Eq 11-1 takes them
+  roller_radius_mm: 11            # the groove is 22 mm wide (22F8)
+  roller_length_mm: 16
+  outer_radius_mm: 75             # the cam's diameter 150 mm
+  groove_depth_mm: 16
+  effective_radius_mm: 67         # the roller's mid-length in the groove
 machining:
   dialect: bk211
   cutter_diameter_mm: 22          # the finishing cutter, R_f = 11 mm
@@ -9,14 +22,6 @@ machining:
   feed_mm_min: 60
   backlash_takeup_mm: {x: 5.37, rotary_deg: 2.0}
   barrel:
-    lift_mm: 55                   # h0
-    lift_angle_deg: 80            # phi0
-    motion: {law: simple_harmonic}  # the book's "cosine acceleration" law
-    rollers: 18                   # z
-    roller_pitch_radius_mm: 158.366   # R0
-    cam_diameter_mm: 150
-    groove_width_mm: 22
-    groove_depth_mm: 16
     groove_tolerance_mm: [0.020, 0.053]   # 22F8
     step_deg: 1
     linear_unit_mm: 0.01

@@ -10,7 +10,7 @@ import shutil
 import pytest
 
 from camtool.motion import get_law
-from camtool.nc.barrel_nodes import COLUMNS, groove_table, guide_nodes
+from camtool.nc.barrel_nodes import COLUMNS, groove_of, groove_table, guide_nodes
 from camtool.spec.load import load_spec
 from conftest import SPECS, printed, ran_rs274
 
@@ -20,8 +20,8 @@ needs_rs274 = pytest.mark.skipif(shutil.which("rs274") is None, reason="rs274 (l
 
 @pytest.fixture(scope="module")
 def rows():
-    cyl = load_spec(BOOK).machining.barrel
-    return {r["node"]: r for r in groove_table(cyl, get_law("simple_harmonic")).rows}
+    spec = load_spec(BOOK)
+    return {r["node"]: r for r in groove_table(groove_of(spec.cam, spec.machining.barrel), get_law("simple_harmonic")).rows}
 
 
 def run(runner, cli, spec, *args):
@@ -164,7 +164,11 @@ def test_chord_steps_hold_the_chord_tolerance():
 
     from camtool.nc.barrel_nodes import developed_curve, cam_angles_deg
 
-    cyl = load_spec(BOOK).machining.barrel.model_copy(update={"node_step": "chord"})
+    import dataclasses
+
+    spec = load_spec(BOOK)
+    groove = groove_of(spec.cam, spec.machining.barrel)
+    cyl = dataclasses.replace(groove, settings=groove.settings.model_copy(update={"node_step": "chord"}))
     law = get_law("simple_harmonic")
     phi = cam_angles_deg(cyl, law)
     assert 20 < len(phi) < 81 and phi[0] == 0 and phi[-1] == pytest.approx(80.0)
@@ -195,7 +199,11 @@ def test_node_table_csv(runner, cli, tmp_path):
 
 
 @pytest.mark.parametrize("old,new,message", [
-    ("    groove_depth_mm: 16\n", "", "groove_depth_mm"),
+    ("  groove_depth_mm: 16\n", "  groove_depth_mm: 75\n", "cam.groove_depth_mm: 75 mm reaches the cam axis"),
+    # the groove's geometry is the cam's: the old keys of machining.barrel name their new place
+    ("    step_deg: 1\n", "    step_deg: 1\n    lift_mm: 55\n", "machining.barrel.lift_mm: now cam.roller_pitch_radius_mm"),
+    ("    step_deg: 1\n", "    step_deg: 1\n    rollers: 18\n", "machining.barrel.rollers: now cam.stops"),
+
     ("axial_mm: 36.13", "axial_mm: 300", "guide_arcs"),
     ("radii_mm: [96, 44]", "radii_mm: [96, -44]", "radii_mm"),
 ])
@@ -206,6 +214,18 @@ def test_bad_cylinder_input(runner, cli, tmp_path, old, new, message):
     r = runner.invoke(cli, ["gcode", str(spec)])
     assert r.exit_code == 2 and message in r.output and "Traceback" not in r.output
     assert len(r.output.strip().splitlines()) == 1
+
+
+def test_the_groove_needs_its_cam(runner, cli, tmp_path):
+    import yaml
+
+    data = yaml.safe_load(BOOK.read_text())
+    del data["cam"]
+    spec = tmp_path / "c.yaml"
+    spec.write_text(yaml.safe_dump(data))
+    r = runner.invoke(cli, ["gcode", str(spec)])
+    assert r.exit_code == 2 and "machining.barrel: the groove milled is the cam's; add a cam section of kind barrel" \
+        in r.output, r.output
 
 
 def test_table_option_is_for_barrel_cams(runner, cli, tmp_path):

@@ -4,13 +4,12 @@ pulses, exact closure, chord steps and width gains."""
 import pytest
 
 from camtool.motion import get_law
-from camtool.nc.barrel_nodes import arc_width_gain, cam_curve_nodes, chord_step_deg, width_gain
-from camtool.spec.model import BarrelGroove
-from conftest import printed
+from camtool.nc.barrel_nodes import arc_width_gain, cam_curve_nodes, chord_step_deg, groove_of, width_gain
+from camtool.spec.load import load_spec
+from conftest import SPECS, printed
 
-BOOK_CAM = BarrelGroove(lift_mm=55, lift_angle_deg=80, rollers=18, roller_pitch_radius_mm=158.366,
-                    cam_diameter_mm=150, groove_width_mm=22, groove_depth_mm=16, step_deg=1, linear_unit_mm=0.01,
-                    rotary_pulses_per_deg=80)
+_BOOK = load_spec(SPECS / "book-11.1-barrel-cam.yaml")
+BOOK_CAM = groove_of(_BOOK.cam, _BOOK.machining.barrel)  # lift 2 x 158.366 sin 10 deg = 55 mm, 80 deg, 18 stops
 LAW = get_law("simple_harmonic")
 
 
@@ -52,7 +51,8 @@ def test_table_11_1_E39_misprint(table):
     import math
 
     r = table["D79"]
-    assert r["lift_mm"] == pytest.approx(27.5 * (1 - math.cos(math.pi * 78 / 80)), abs=1e-9)
+    h0 = 2.0 * 158.366 * math.sin(math.radians(10.0))  # the cam's lift, 55 mm to 0.0001 mm
+    assert r["lift_mm"] == pytest.approx(h0 / 2 * (1 - math.cos(math.pi * 78 / 80)), abs=1e-9)
     assert printed(r["lift_mm"], "54.92") and not printed(r["lift_mm"], "54.96")
     assert r["x_pulses"] == -7642 and table["D80"]["dx_pulses"] == -6
     assert printed(table["D42"]["lift_mm"], "28.58")  # E2

@@ -167,9 +167,7 @@ PLATE_TEXT = (SPECS / "book-11.2-example1.yaml").read_text()
         (EX1_TEXT.replace("input_angle_deg: 150 ", "input_angle_deg: 170 "), "input_angle_deg: 170 not offered"),
         (EX1_TEXT.replace("mass_kg: 31,", "mass_kg: .inf,"), "must be a finite number"),
         (PLATE_TEXT.replace("dialect: fanuc", "dialect: bk211"), "BK211 programs move in straight increments"),
-        (PLATE_TEXT.replace("machining:\n", "machining:\n  barrel: " + "{lift_mm: 55, lift_angle_deg: 80, rollers: 18, "
-                            "roller_pitch_radius_mm: 158.366, cam_diameter_mm: 150, groove_width_mm: 22, "
-                            "groove_depth_mm: 16}\n"), "not both"),
+        (PLATE_TEXT.replace("machining:\n", "machining:\n  barrel: {step_deg: 1}\n"), "not both"),
         (PLATE_TEXT.replace("depth_passes_mm: [8, 5, 1]", "depth_passes_mm: [8, 5]"), "passes add up to 13"),
         (PLATE_TEXT.replace("groove_width_mm: 24", "groove_width_mm: 16"), "wider than the groove"),
     ],

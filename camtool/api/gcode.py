@@ -87,11 +87,12 @@ def _barrel(spec, m, name: str, integer_units: float | None, node_table: bool) -
     from ..dialects.base import count_blocks, get_dialect
     from ..motion.laws import law_of
     from ..nc.barrel import build_barrel_job
-    from ..nc.barrel_nodes import node_table_csv
+    from ..nc.barrel_nodes import groove_of, node_table_csv
     from ..verify.job import barrel_failures, verify_barrel
 
-    cyl = m.barrel
-    job = build_barrel_job(spec.name, m, law_of(cyl.motion))
+    cam = spec.cam  # the spec model holds a barrel cam beside a barrel machining section
+    cyl = groove_of(cam, m.barrel)
+    job = build_barrel_job(spec.name, m, cyl, law_of(cam.motion))
     if name == "bk211":
         writer = get_dialect("bk211", unit=cyl.linear_unit_mm, rotary_unit=1.0 / cyl.rotary_pulses_per_deg)
         units = (cyl.linear_unit_mm, 1.0 / cyl.rotary_pulses_per_deg, cyl.linear_unit_mm)

@@ -50,8 +50,9 @@ def _machining(spec, base_dir) -> None:
     if isinstance(m, BarrelMachining):
         from ..motion.laws import law_of
         from ..nc.barrel import build_barrel_job
+        from ..nc.barrel_nodes import groove_of
 
-        build_barrel_job(spec.name, m, law_of(m.barrel.motion))
+        build_barrel_job(spec.name, m, groove_of(spec.cam, m.barrel), law_of(spec.cam.motion))
         return
     from ..dialects.base import get_dialect
     from ..nc.plate import plan_plate_job, spec_contour

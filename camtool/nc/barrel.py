@@ -24,17 +24,17 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 from ..motion.laws import MotionLaw
-from ..spec.model import BarrelGroove, BarrelMachining
-from .blocks import Block, Comment, CompOff, Coolant, Feed, Program, Rapid, Spindle, StretchedFeed
 from ..errors import BadInput, CheckFailed, checked
-from .barrel_nodes import NodeTable, groove_table
+from ..spec.model import BarrelMachining
+from .barrel_nodes import Groove, NodeTable, groove_table
+from .blocks import Block, Comment, CompOff, Coolant, Feed, Program, Rapid, Spindle, StretchedFeed
 
 
 @dataclass
 class BarrelJob:
     program: Program
     table: NodeTable
-    barrel: BarrelGroove  # the spec's machining.barrel
+    barrel: Groove  # the cam's groove with machining.barrel's settings
     law: MotionLaw  # its law
     passes: list[dict]
     gain_min_mm: float
@@ -43,9 +43,9 @@ class BarrelJob:
     width_max_mm: float
 
 
-def build_barrel_job(name: str, m: BarrelMachining, law: MotionLaw) -> BarrelJob:
-    """The program for the groove of `m.barrel` with the machining section `m`."""
-    cyl = m.barrel
+def build_barrel_job(name: str, m: BarrelMachining, cyl: Groove, law: MotionLaw) -> BarrelJob:
+    """The program for the groove `cyl` (the cam's, `barrel_nodes.groove_of`) with the machining
+    section `m`."""
     try:
         table = groove_table(cyl, law)
     except ValueError as exc:  # guide arcs that cannot join the groove

@@ -18,13 +18,14 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
+from typing import Any
 
 import numpy as np
 
 from ..arrays import Floats
 
 from ..motion.laws import MotionLaw
-from ..spec.model import BarrelGroove, GuideArcs
+from ..spec.model import BarrelCam, BarrelGroove, GuideArcs
 
 COLUMNS = ("node", "phi_deg", "lift_mm", "dy_mm", "y_lin_mm", "y_corr_mm", "x_mm", "y_mm", "table_deg",
            "x_pulses", "table_pulses", "dx_pulses", "dtable_pulses")
@@ -59,10 +60,42 @@ def chord_step_deg(radius_mm: float, deviation_mm: float) -> float:
     return math.degrees(2.0 * math.acos((radius_mm - deviation_mm) / radius_mm))
 
 
-def arc_correction(lift_mm: Floats, total_lift_mm: float, pitch_radius_mm: float, rollers: int) -> np.ndarray:
-    """dy [mm] at lift S (Eq 11-1): the roller's arc against the straight developed path."""
+def arc_correction(lift_mm: Floats, total_lift_mm: float, pitch_radius_mm: float, stops: int) -> np.ndarray:
+    """dy [mm] at lift S (Eq 11-1, the book's z the turret's stations): the roller's arc against
+    the straight developed path."""
     S = np.abs(np.asanyarray(lift_mm, dtype=float))
-    return np.sqrt(pitch_radius_mm**2 - (total_lift_mm / 2.0 - S) ** 2) - pitch_radius_mm * math.cos(math.pi / rollers)
+    return np.sqrt(pitch_radius_mm**2 - (total_lift_mm / 2.0 - S) ** 2) - pitch_radius_mm * math.cos(math.pi / stops)
+
+
+@dataclass(frozen=True, kw_only=True)
+class Groove:
+    """What the node table of 11.1 reads, in mm and degrees: the barrel cam's geometry (its cam
+    section) and the machining section's table settings (machining.barrel)."""
+
+    lift_mm: float  # h0 = 2 R0 sin(180 deg / n): the roller's travel along the cam axis in one index
+    lift_angle_deg: float  # phi0 = theta_h, the cam angle of the lift
+    stops: int  # n (the book's z in Eq 11-1)
+    roller_pitch_radius_mm: float  # R0
+    cam_diameter_mm: float  # 2 r_c, where the groove is developed
+    groove_width_mm: float  # the roller's diameter
+    groove_depth_mm: float
+    settings: BarrelGroove
+
+    def __getattr__(self, name: str) -> Any:
+        """The table settings (step_deg, linear_unit_mm, guide_arcs ...) read as the groove's own."""
+        if name == "settings":
+            raise AttributeError(name)
+        return getattr(self.settings, name)
+
+
+def groove_of(cam: BarrelCam, settings: BarrelGroove) -> Groove:
+    """The groove of a barrel cam section: h0 = 2 R0 sin(tau_h / 2) (book 11.1: 55 mm =
+    2 x 158.366 sin 10 deg), phi0 = theta_h, the diameter of the cam's cylinder, the groove as wide
+    as the roller and as deep as the cam's."""
+    return Groove(lift_mm=2.0 * cam.roller_pitch_radius_mm * math.sin(math.pi / cam.stops),
+                  lift_angle_deg=cam.index_angle_deg, stops=cam.stops, roller_pitch_radius_mm=cam.roller_pitch_radius_mm,
+                  cam_diameter_mm=2.0 * cam.outer_radius, groove_width_mm=2.0 * cam.roller_radius_mm,
+                  groove_depth_mm=cam.groove_depth, settings=settings)
 
 
 @dataclass
@@ -83,21 +116,21 @@ def mm_per_deg(diameter_mm: float) -> float:
     return math.pi * diameter_mm / 360.0
 
 
-def _corrected(cyl: BarrelGroove, law: MotionLaw, phi_deg: Floats) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+def _corrected(cyl: Groove, law: MotionLaw, phi_deg: Floats) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """Lift S, arc correction dy (Eq 11-1) and developed length y_lin [mm] at cam angles phi."""
     phi = np.asarray(phi_deg, float)
     S = cyl.lift_mm * law(phi / cyl.lift_angle_deg).S
-    dy = arc_correction(S, cyl.lift_mm, cyl.roller_pitch_radius_mm, cyl.rollers)
+    dy = arc_correction(S, cyl.lift_mm, cyl.roller_pitch_radius_mm, cyl.stops)
     return S, dy, mm_per_deg(cyl.cam_diameter_mm) * phi
 
 
-def developed_curve(cyl: BarrelGroove, law: MotionLaw, phi_deg: Floats) -> tuple[np.ndarray, np.ndarray]:
+def developed_curve(cyl: Groove, law: MotionLaw, phi_deg: Floats) -> tuple[np.ndarray, np.ndarray]:
     """The corrected cam curve in the developed plane [mm]: (lift S, y_lin + dy)."""
     S, dy, y_lin = _corrected(cyl, law, phi_deg)
     return S, y_lin + dy
 
 
-def cam_angles_deg(cyl: BarrelGroove, law: MotionLaw) -> np.ndarray:
+def cam_angles_deg(cyl: Groove, law: MotionLaw) -> np.ndarray:
     """Cam angles of the nodes: every step_deg (node_step: angle, the book's 1 deg), or (chord)
     each chord as long as it stays within chord_tolerance_mm of the corrected curve."""
     if cyl.node_step == "angle":
@@ -117,12 +150,12 @@ def cam_angles_deg(cyl: BarrelGroove, law: MotionLaw) -> np.ndarray:
     return fine[out]
 
 
-def cam_curve_nodes(cyl: BarrelGroove, law: MotionLaw, x_start_mm: float = 0.0, table_start_deg: float = 0.0,
+def cam_curve_nodes(cyl: Groove, law: MotionLaw, x_start_mm: float = 0.0, table_start_deg: float = 0.0,
                     direction: float = -1.0, prefix: str = "D") -> NodeTable:
     """Nodes of the corrected cam curve (Table 11-1, D1 ... F), at `cam_angles_deg`.
 
-    cyl: the spec's machining.barrel (lift_mm, lift_angle_deg, rollers, roller_pitch_radius_mm,
-    cam_diameter_mm, step_deg, linear_unit_mm, rotary_pulses_per_deg); law: the MotionLaw.
+    cyl: the groove (`groove_of`: the cam's lift, lift angle, stops, R0 and diameter, and the
+    table's step_deg, linear_unit_mm, rotary_pulses_per_deg); law: the cam's MotionLaw.
     direction -1 runs, as the book does, towards negative X and table angle.
     """
     phi = cam_angles_deg(cyl, law)
@@ -148,7 +181,7 @@ def cam_curve_nodes(cyl: BarrelGroove, law: MotionLaw, x_start_mm: float = 0.0, 
     return NodeTable(rows)
 
 
-def width_gain(phi_deg: Floats, offset_mm: float, cyl: BarrelGroove, law: MotionLaw,
+def width_gain(phi_deg: Floats, offset_mm: float, cyl: Groove, law: MotionLaw,
                groove_bottom_diameter_mm: float) -> np.ndarray:
     """Groove widening at cam angle phi when the path is shifted by `offset_mm` along X (Eq 11-3,
     11-4): delta cos(alpha), tan(alpha) = (dS/dphi) / (pi D_k / 360).
@@ -246,7 +279,7 @@ def guide_nodes(ga: GuideArcs, cam_diameter_mm: float,
     return nodes, (math.degrees(t1), math.degrees(t2))
 
 
-def groove_table(cyl: BarrelGroove, law: MotionLaw) -> NodeTable:
+def groove_table(cyl: Groove, law: MotionLaw) -> NodeTable:
     """Every node of the groove path (Table 11-1): the entry guide arcs A, B to C, the straight
     dwell groove to D1, the corrected cam curve D1 ... F, the second dwell groove to G1, and the
     exit arcs G, H to I, which mirror the entry through the cam's middle.

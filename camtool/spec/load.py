@@ -197,6 +197,15 @@ SPEC_RENAMES: Renames = {
     (("indexer",), "index_angle_deg"): (
         "input_angle_deg", "beta, the input angle of one index, apart from cam.index_angle_deg, theta_h"),
     (("machining",), "cylinder"): ("barrel", "the book's name of the family"),
+    # the groove of 11.1 is the cam's: its geometry moved to the cam section (kind: barrel)
+    (("machining", "barrel"), "lift_mm"): ("cam.roller_pitch_radius_mm", "the lift is the cam's, 2 R_r sin(180/n)"),
+    (("machining", "barrel"), "lift_angle_deg"): ("cam.index_angle_deg", "phi0 is theta_h, the cam angle of one index"),
+    (("machining", "barrel"), "motion"): ("cam.motion", "the cam's motion law"),
+    (("machining", "barrel"), "rollers"): ("cam.stops", "z, the turret's stations"),
+    (("machining", "barrel"), "roller_pitch_radius_mm"): ("cam.roller_pitch_radius_mm", "R0 of the turret"),
+    (("machining", "barrel"), "cam_diameter_mm"): ("cam.outer_radius_mm", "half the cam's diameter"),
+    (("machining", "barrel"), "groove_width_mm"): ("cam.roller_radius_mm", "the groove is as wide as the roller"),
+    (("machining", "barrel"), "groove_depth_mm"): ("cam.groove_depth_mm", "the cam's groove"),
 }
 CATALOGUE_RENAMES: Renames = {
     (("configurations", "*"), "index_angles_deg"): ("input_angles_deg", "beta, as indexer.input_angle_deg"),
@@ -204,7 +213,8 @@ CATALOGUE_RENAMES: Renames = {
 
 
 def renamed_keys(data: Any, node: yaml.Node | None, renames: Renames) -> list[SpecProblem]:
-    """A problem for each old key of `renames` in the parsed document `data`."""
+    """A problem for each old key of `renames` in the parsed document `data`: renamed in its
+    section, or moved to another one (a new name with a dot is a path from the top)."""
     out = []
 
     def sections(value, path, pattern):
@@ -222,8 +232,8 @@ def renamed_keys(data: Any, node: yaml.Node | None, renames: Renames) -> list[Sp
         for section, path in sections(data, (), where):
             if isinstance(section, dict) and old in section:
                 at = (*path, old)
-                out.append(SpecProblem(_format_path(at), f"renamed {new} ({why}); write {new}",
-                                       _line_of(node, at) if node is not None else None))
+                text = f"renamed {new} ({why}); write {new}" if "." not in new else f"now {new} ({why}); give it there"
+                out.append(SpecProblem(_format_path(at), text, _line_of(node, at) if node is not None else None))
     return sorted(out, key=lambda p: p.line or 0)
 
 

@@ -553,19 +553,9 @@ class GuideArcs(Section):
 
 
 class BarrelGroove(Section):
-    """The groove of a barrel (cylindrical) cam, milled on X and a rotary table (book 11.1)."""
+    """How the groove of the spec's barrel cam (its cam section) is milled on X and a rotary
+    table (book 11.1): the node table's steps and units, the dwell grooves and the guide arcs."""
 
-    lift_mm: MachineLength = Field(description="h0, lift of the cam curve along the axis (mm)")
-    lift_angle_deg: Annotated[float, Field(gt=0, lt=360)] = Field(description="phi0, cam angle of the lift (deg)")
-    motion: MotionSpec = Field(
-        default_factory=lambda: MotionSpec(law="simple_harmonic"), description="the motion law of the cam curve "
-        " (book 3.1)"
-    )
-    rollers: Annotated[int, Field(ge=2, le=360)] = Field(description="z, rollers of the turret")
-    roller_pitch_radius_mm: MachineLength = Field(description="R0, radius of the roller centres on the turret (mm)")
-    cam_diameter_mm: MachineLength = Field(description="diameter at which the groove is developed (mm)")
-    groove_width_mm: MachineLength = Field(description="nominal groove width (mm)")
-    groove_depth_mm: MachineLength = Field(description="groove depth (mm)")
     groove_tolerance_mm: tuple[WidthDeviation, WidthDeviation] | None = Field(
         None, description="lower and upper deviation of the width (mm), e.g. 22F8: [0.020, 0.053]"
     )
@@ -903,6 +893,9 @@ class Spec(Section):
         if isinstance(m, PlateMachining) and m.contour.source and not isinstance(cam, ParallelCam):
             raise ValueError(f"machining.contour.source: {m.contour.source} is a plate of a parallel cam; add a cam "
                              "section of kind parallel, or give the contour as points or elements")
+        if isinstance(m, BarrelMachining) and not isinstance(cam, BarrelCam):
+            raise ValueError("machining.barrel: the groove milled is the cam's; add a cam section of kind barrel "
+                             "(stops, index_angle_deg, roller_pitch_radius_mm, ... : see docs/barrel.md)")
         return self
 
     def require(self, *sections: str, command: str) -> Any:

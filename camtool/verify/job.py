@@ -305,6 +305,8 @@ def _deviation_bound(cyl, units) -> float:
 def _groove_deviation(cut, job, units) -> float:
     """Largest distance [mm, developed at the cam diameter] between the cut's straight blocks and
     the true groove centre path (the node table at 0.01 deg and 1e-6 mm chords)."""
+    import dataclasses
+
     import numpy as np
 
     from ..fitting.path import Line, sample_path
@@ -312,8 +314,8 @@ def _groove_deviation(cut, job, units) -> float:
 
     cyl = job.barrel
     per_deg = mm_per_deg(cyl.cam_diameter_mm)
-    fine = groove_table(cyl.model_copy(update={"node_step": "angle", "step_deg": 0.01, "chord_tolerance_mm": 1e-6}),
-                        job.law).rows
+    dense = cyl.settings.model_copy(update={"node_step": "angle", "step_deg": 0.01, "chord_tolerance_mm": 1e-6})
+    fine = groove_table(dataclasses.replace(cyl, settings=dense), job.law).rows
     truth = np.array([(r["x_mm"], r["table_deg"] * per_deg) for r in fine])
     pts = [(x * units[0], y * units[1] * per_deg) for x, y in cut]
     path = [Line(a, b) for a, b in zip(pts[:-1], pts[1:]) if a != b]
