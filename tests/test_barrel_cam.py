@@ -250,3 +250,86 @@ def test_developed_groove_is_on_the_cam():
     assert all(curves[k] for k in ("centre", "pressing", "releasing"))
     R4 = b.roller_centre(g, np.linspace(0, 1, 11), g.effective_radius_m, float(g.start_angle(2)))
     assert np.all(on_cam(g, R4))
+
+
+# the solid and the simulation of the rollers against it ------------------------------------------
+
+
+def _turret(g):
+    from camtool.verify.barrel_sim import Turret
+
+    return Turret(stops=g.stops, threads=g.threads, index_angle_rad=g.index_angle_rad,
+                  center_distance_m=g.center_distance_m, pitch_radius_m=g.pitch_radius_m,
+                  roller_radius_m=g.roller_radius_m,
+                  roller_span_m=(g.effective_radius_m - g.roller_length_m / 2, g.effective_radius_m + g.roller_length_m / 2),
+                  groove_bottom_m=g.outer_radius_m - g.groove_depth_m, outer_radius_m=g.outer_radius_m, law=g.law,
+                  hand=g.hand)
+
+
+@pytest.mark.slow
+def test_solid_is_closed_and_the_rollers_fit_it():
+    """The body is one closed, consistently wound solid whose volume trimesh and manifold3d agree
+    on, smaller than the blank by the groove; the rollers carried through a turn touch a flank
+    on each side and enter none, within the mesh tolerance."""
+    import trimesh
+
+    from camtool.geometry.barrel_body import cam_body
+    from camtool.verify.barrel_sim import simulate
+
+    g = geometry()
+    body = cam_body(g, 2e-5)
+    mesh = trimesh.Trimesh(body.vertices, body.faces, process=False)
+    assert mesh.is_watertight and mesh.is_winding_consistent and mesh.body_count == 1
+    assert mesh.volume == pytest.approx(body.volume_m3, rel=1e-9)
+    lo, hi = body.x_range_m
+    blank = math.pi * g.outer_radius_m**2 * (hi - lo)
+    assert 0.8 * blank < body.volume_m3 < blank
+    r = simulate(body.vertices, body.faces, _turret(g), body.tolerance_m)
+    assert r.contacts > r.positions  # the main groove's roller, and others, in the groove all turn
+    assert r.max_gap_m <= body.tolerance_m and r.max_penetration_m <= body.tolerance_m
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("error_mm", [-0.06, 0.06])
+def test_simulation_finds_a_groove_too_narrow_or_too_wide(error_mm):
+    """A solid made for rollers 0.06 mm smaller (or larger) in radius than the turret's: the
+    simulation, which knows only the turret, finds the penetration (or the gap)."""
+    import dataclasses
+
+    from camtool.geometry.barrel_body import cam_body
+    from camtool.verify.barrel_sim import simulate
+
+    g = geometry()
+    wrong = cam_body(dataclasses.replace(g, roller_radius_m=g.roller_radius_m + error_mm / 1000.0), 2e-5)
+    r = simulate(wrong.vertices, wrong.faces, _turret(g), wrong.tolerance_m)
+    found = r.max_penetration_m if error_mm < 0 else r.max_gap_m
+    assert found == pytest.approx(abs(error_mm) / 1000.0, abs=wrong.tolerance_m)
+    assert found > wrong.tolerance_m
+
+
+@pytest.mark.slow
+def test_profile_writes_the_solid(runner, cli, tmp_path):
+    import trimesh
+
+    stl = tmp_path / "cam.stl"
+    r = runner.invoke(cli, ["profile", str(SPEC), "--stl", str(stl), "--json"])
+    assert r.exit_code == 0, r.output
+    d = json.loads(r.stdout)
+    solid = d["solid"]
+    assert solid["mesh_tolerance_mm"] == 0.02
+    assert solid["simulation"]["max_gap_mm"] <= 0.02 and solid["simulation"]["max_penetration_mm"] <= 0.02
+    mesh = trimesh.load(stl)
+    assert mesh.is_watertight and mesh.volume == pytest.approx(solid["volume_mm3"], rel=1e-5)  # mm, float32
+    assert mesh.bounds[1][1] == pytest.approx(72.0, abs=0.02)  # the cam's radius, in mm
+
+
+def test_stl_is_for_barrel_cams_and_needs_a_solid(runner, cli, tmp_path):
+    stl = tmp_path / "cam.stl"
+    r = runner.invoke(cli, ["profile", str(SPECS / "parallel-4stop.yaml"), "--stl", str(stl)])
+    assert r.exit_code == 2 and "--stl: the solid is made for barrel cams" in r.output and not stl.exists()
+    spec = tmp_path / "s.yaml"
+    spec.write_text(SPEC.read_text().replace("index_angle_deg: 150", "index_angle_deg: 60")
+                    .replace("effective_radius_mm: 64", "effective_radius_mm: 30").replace("roller_length_mm: 16",
+                                                                                          "roller_length_mm: 10"))
+    r = runner.invoke(cli, ["profile", str(spec), "--stl", str(stl), "--allow-infeasible"])
+    assert r.exit_code == 3 and "undercut" in r.output and not stl.exists()

@@ -12,6 +12,7 @@ from .results import BarrelProfileResult, LifeResult, ProfileResult, SizeResult,
 from .source import SpecLike, about, open_spec
 
 if TYPE_CHECKING:
+    from ..geometry.barrel_design import BarrelDesign
     from ..life.analysis import LifeAnalysis
     from ..life.load import PressureAngle
     from ..spec.model import Spec
@@ -41,6 +42,43 @@ def life(spec: SpecLike, base_dir: str | os.PathLike[str] | None = None) -> Life
                       document=jsonable(analysis.as_dict()), analysis=analysis)
 
 
+def _barrel_result(barrel: BarrelDesign, solid: bool) -> BarrelProfileResult:
+    """The barrel design's result, with its solid made and simulated when asked for and the
+    design lets it close (an undercut flank folds over)."""
+    from .. import progress
+    from ..geometry.barrel_body import cam_body
+    from ..verify.barrel_sim import Turret, simulate
+
+    d = barrel.as_dict()
+    failures = list(barrel.failures)
+    body = report = None
+    g = barrel.geometry
+    if solid and not barrel.undercut:
+        with progress.task("making the cam's solid and simulating the rollers"):
+            body = cam_body(g, barrel.mesh_tolerance_m)
+            turret = Turret(stops=g.stops, threads=g.threads, index_angle_rad=g.index_angle_rad,
+                            center_distance_m=g.center_distance_m, pitch_radius_m=g.pitch_radius_m,
+                            roller_radius_m=g.roller_radius_m,
+                            roller_span_m=(g.effective_radius_m - g.roller_length_m / 2.0,
+                                           g.effective_radius_m + g.roller_length_m / 2.0),
+                            groove_bottom_m=g.outer_radius_m - g.groove_depth_m, outer_radius_m=g.outer_radius_m,
+                            law=g.law, hand=g.hand)
+            report = simulate(body.vertices, body.faces, turret, body.tolerance_m)
+        tol_mm = body.tolerance_m * 1000.0
+        for what, value in (("gap between a flank and a roller", report.max_gap_m),
+                            ("penetration of a roller", report.max_penetration_m)):
+            if not value <= body.tolerance_m:
+                failures.append(f"the simulated rollers against the solid: the largest {what} is {value * 1000:.4f} mm, "
+                                f"beyond cam.mesh_tolerance_mm = {tol_mm:g}")
+        d["solid"] = {"volume_mm3": body.volume_m3 * 1e9, "triangles": int(len(body.faces)),
+                      "mesh_tolerance_mm": tol_mm, "x_range_mm": [v * 1000.0 for v in body.x_range_m],
+                      "simulation": report.as_dict()}
+    d["failures"] = failures
+    d["feasible"] = not failures
+    return BarrelProfileResult(failures=tuple(failures), warnings=tuple(d["warnings"]), document=jsonable(d),
+                               design=barrel, body=body, simulation=report)
+
+
 def life_of_spec(spec: Spec, base_dir: Path | None) -> LifeAnalysis:
     """`life_analysis` with the pressure history of the spec's own cam (geometry), when a
     follower's load history needs it."""
@@ -55,9 +93,11 @@ def life_of_spec(spec: Spec, base_dir: Path | None) -> LifeAnalysis:
     return life_analysis(spec, base_dir, history)
 
 
-def profile(spec: SpecLike, base_dir: str | os.PathLike[str] | None = None) -> ProfileResult | BarrelProfileResult:
+def profile(spec: SpecLike, base_dir: str | os.PathLike[str] | None = None,
+            solid: bool = True) -> ProfileResult | BarrelProfileResult:
     """Synthesise, check and verify by simulation the plates of the cam section (3.3.1), or
-    check the groove of a barrel cam (3.3.2-3.3.4)."""
+    check the groove of a barrel cam (3.3.2-3.3.4) and, with `solid`, make its solid and verify
+    it by carrying the rollers through a cam turn against it."""
     import dataclasses
 
     from .. import progress
@@ -72,9 +112,7 @@ def profile(spec: SpecLike, base_dir: str | os.PathLike[str] | None = None) -> P
 
             with progress.task("checking the barrel groove"):
                 barrel = design_barrel(cam)
-            d = barrel.as_dict()
-            return BarrelProfileResult(failures=tuple(barrel.failures), warnings=tuple(d["warnings"]),
-                                       document=jsonable(d), design=barrel)
+            return _barrel_result(barrel, solid)
         design = design_parallel(src.spec, src.base_dir)
     with progress.task("simulating the mechanism"):
         design = dataclasses.replace(design, conjugacy=simulate_design(design))

@@ -97,6 +97,17 @@ class BarrelProfileResult(JobResult):
     machining coordinates and the figure are made when first asked for."""
 
     design: Any  # geometry.barrel_design.BarrelDesign
+    body: Any = None  # geometry.barrel_body.BodyMesh, when the solid was made
+    simulation: Any = None  # verify.barrel_sim.SimulationReport of the rollers against the body
+
+    @cached_property
+    def stl(self) -> bytes:
+        """The cam's solid, the blank less the groove, as a binary STL file in mm."""
+        from ..drawing.stl import stl_bytes
+
+        if self.body is None:
+            raise ValueError("the solid was not made (api.profile(..., solid=True))")
+        return stl_bytes(self.body.vertices, self.body.faces, "barrel cam")
 
     @cached_property
     def dxf(self) -> bytes:

@@ -108,11 +108,13 @@ def _report(job, out) -> None:
               help="Write the contour points (mm), or a barrel cam's machining coordinates (Eq 3-13, 3-14).")
 @click.option("--plot", "plot_path", type=click.Path(dir_okay=False),
               help="Draw the cam and its pressure angles to a figure (.png, .jpg, .svg or .pdf).")
+@click.option("--stl", "stl_path", type=click.Path(dir_okay=False),
+              help="Write a barrel cam's solid (the blank less the groove) as binary STL, mm.")
 @click.option("--allow-infeasible", is_flag=True, help="Exit 0 and write outputs even when a check fails.")
 @json_option
 @force_option
-def profile(spec: str, dxf_path: str | None, csv_path: str | None, plot_path: str | None, allow_infeasible: bool,
-            as_json: bool, force: bool) -> None:
+def profile(spec: str, dxf_path: str | None, csv_path: str | None, plot_path: str | None, stl_path: str | None,
+            allow_infeasible: bool, as_json: bool, force: bool) -> None:
     """Synthesise the two conjugate plates of a parallel indexer (book 3.3.1, chapter 8), or
     check the groove of a barrel cam (3.3.2-3.3.4).
 
@@ -120,19 +122,21 @@ def profile(spec: str, dxf_path: str | None, csv_path: str | None, plot_path: st
     curvature and undercut, Table 3-3 and continuous transmission, and verifies conjugacy by
     simulating the mechanism through a whole turn. A barrel cam: the pressure angle of every
     groove by the planar approximation and exactly along the roller, the flanks' curvature and
-    undercut (docs/barrel.md). Exits 3 for an infeasible design unless --allow-infeasible.
+    undercut, and the cam's solid, verified by carrying the rollers through a cam turn against it
+    (docs/barrel.md). Exits 3 for an infeasible design unless --allow-infeasible.
 
     \b
     Example:
       camtool profile specs/parallel-4stop.yaml --dxf cam.dxf
       camtool profile specs/parallel-4stop.yaml --json --csv cam.csv --plot cam.png
-      camtool profile specs/barrel-6stop.yaml --dxf groove.dxf --csv groove.csv
+      camtool profile specs/barrel-6stop.yaml --dxf groove.dxf --csv groove.csv --stl cam.stl
     """
     from ..api import profile as profile_job
+    from ..api.results import BarrelProfileResult
     from ..atomic import Outputs
-    from ..errors import EXIT_CHECK_FAILED, BadInput
+    from ..errors import EXIT_CHECK_FAILED, BadInput, CheckFailed
 
-    outputs = Outputs(force, **{"--dxf": dxf_path, "--csv": csv_path, "--plot": plot_path})
+    outputs = Outputs(force, **{"--dxf": dxf_path, "--csv": csv_path, "--plot": plot_path, "--stl": stl_path})
     if as_json and outputs.uses_stdout:
         raise BadInput("--json writes to standard output; give the other outputs file names")
     figure_fmt = None
@@ -141,9 +145,17 @@ def profile(spec: str, dxf_path: str | None, csv_path: str | None, plot_path: st
 
         figure_fmt = figure_format(plot_path)
     result = profile_job(spec)
+    solid = None
+    if stl_path:
+        if not isinstance(result, BarrelProfileResult):
+            raise BadInput("--stl: the solid is made for barrel cams; a parallel cam's plates are drawn with --dxf")
+        if (result.passed or allow_infeasible) and result.body is None:
+            raise CheckFailed("--stl: the solid cannot be made: a flank of the groove is undercut (folds over itself)")
+        solid = result
     if result.passed or allow_infeasible:
         contents = {"--dxf": result.dxf if dxf_path else None, "--csv": result.csv if csv_path else None,
-                    "--plot": result.figure(figure_fmt) if figure_fmt else None}
+                    "--plot": result.figure(figure_fmt) if figure_fmt else None,
+                    "--stl": solid.stl if solid is not None else None}
         outputs.write({k: v for k, v in contents.items() if v is not None})
     if as_json:
         emit_json(result.to_dict())

@@ -321,7 +321,8 @@ def flank_section_radius(g: BarrelGeometry, T: Floats, l3: Floats, tau_0: Floats
     derivatives are central differences of the exact R8 (Eq 3-21). Undercut is where the
     parametrisation's orientation (R8_T x R8_l3) . B6 turns against that of the dwell, where
     the flank is a plain circle about the cam axis: the envelope has a cusp."""
-    T, l3 = np.broadcast_arrays(np.asarray(T, dtype=float), np.asarray(l3, dtype=float))
+    along = np.asarray(l3, dtype=float)
+    T, l3 = np.broadcast_arrays(np.asarray(T, dtype=float), along)
     R_T, R_l, R_TT, R_Tl, R_ll, d_hat = _flank_derivatives(g, T, l3, tau_0, flank)
     k = to_cam_frame(g.index_angle_rad * T, _vec(0.0, 0.0, np.ones_like(T)))
     w = np.cross(d_hat, k)
@@ -336,9 +337,9 @@ def flank_section_radius(g: BarrelGeometry, T: Floats, l3: Floats, tau_0: Floats
     with np.errstate(divide="ignore"):
         radius = 1.0 / kappa
     orientation = np.sign(np.sum(np.cross(R_T, R_l) * d_hat, -1))
-    # the same roller in the middle of the dwell that follows: a regular stretch of the flank
-    T_dwell = np.full_like(T, 0.5 * (1.0 + g.turn_T))
-    D_T, D_l, *_, D_hat = _flank_derivatives(g, T_dwell, l3, tau_0, flank)
+    # the same roller in the middle of the dwell that follows, at each l3: a regular stretch
+    T_dwell = np.full_like(along, 0.5 * (1.0 + g.turn_T))
+    D_T, D_l, *_, D_hat = _flank_derivatives(g, T_dwell, along, tau_0, flank)
     regular = np.sign(np.sum(np.cross(D_T, D_l) * D_hat, -1))
     return FlankCurvature(radius, orientation != regular)
 

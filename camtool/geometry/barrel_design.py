@@ -114,6 +114,7 @@ class BarrelDesign:
     # R_c whose psi_m (Eq 3-10) is the limit (Fig 3-21), and the R_c at which the roller's inner end
     # in the groove meets it exactly (Eq 3-23 equals Eq 3-10 with l3 for R_c)
     effective_radius_for_limit_m: tuple[float, float] | None
+    mesh_tolerance_m: float  # how far the solid may lie from the true surfaces
     warnings: list[str] = field(default_factory=list)
 
     @property
@@ -209,7 +210,8 @@ def design_barrel(cam: BarrelCam) -> BarrelDesign:
                             "only beside the main groove (3.3.2)" if r.exact_max_at else "")
     return BarrelDesign(geometry=g, pressure_angle_limit_rad=limit, grooves=grooves,
                         nominal_rad=b.nominal_pressure_angle(g.kp, characteristics(g.law).Cv),
-                        effective_radius_for_limit_m=R_for, warnings=[w for w in warnings if w])
+                        effective_radius_for_limit_m=R_for, mesh_tolerance_m=cam.mesh_tolerance_mm / 1000.0,
+                        warnings=[w for w in warnings if w])
 
 
 def machining_table(g: b.BarrelGeometry, step_deg: float = 1.0) -> list[dict]:

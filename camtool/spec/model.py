@@ -405,6 +405,10 @@ class BarrelCam(_CamCommon):
     pressure_angle_limit_deg: Annotated[float, Field(gt=0, lt=90)] = Field(
         50.0, description="largest pressure angle allowed on a flank (deg); the book: about 50 (3.3.2)"
     )
+    mesh_tolerance_mm: Annotated[float, Field(ge=0.001, le=1.0)] = Field(
+        0.02, description="how far the cam's solid (--stl) may lie from its true surfaces (mm), 0.001 to 1; the "
+        "simulated rollers are held to it"
+    )
 
     @property
     def outer_radius(self) -> float:

@@ -1,0 +1,165 @@
+"""The solid of a barrel cam: the cylinder blank less its groove (book 3.3.4), as a closed
+triangle mesh in the cam frame (SI).
+
+The groove is what the cutter (the roller's size, its flat tip at the groove bottom's
+l3 = r_c - depth, 3.3.4 (2)) sweeps as a roller runs through the grooves Gn, Gn + Gm, ... one index
+after another, each index followed by its dwell. Its boundary is the envelope of the cutter:
+- the flanks, the envelope of its side: R8 = E^{i(-theta)}(R4 +/- B6) (Eq 3-21), exactly;
+- the bottom, the envelope of its tip. A point of the tip moves against the cam along the
+  roller axis at -theta' y (Eq 3-17: only the cam's turn has a component along k), so across the
+  tip, on each chord along the motion, the envelope is where y = 0, or the chord's end nearest to
+  it: where the roller axis passes beside the cam axis (y4 != 0) the bottom dips below the line
+  between the two bottom edges, towards the cam axis.
+The cross-section at each T is a ring (across the bottom, up the pressing flank to beyond the
+cylinder, across the top, down the releasing flank); the rings make a closed tube per thread,
+and manifold3d takes the tubes from the blank, so trimming every flank at the cylinder where
+Eq 3-22 puts its outer edge.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from . import barrel as b
+
+
+@dataclass(frozen=True)
+class BodyMesh:
+    """A closed, consistently wound triangle mesh [m], outward normals."""
+
+    vertices: np.ndarray  # (N, 3)
+    faces: np.ndarray  # (M, 3) vertex indices, counter-clockwise seen from outside
+    volume_m3: float
+    tolerance_m: float  # how far the facets may lie from the true surfaces (each sampling takes half)
+    x_range_m: tuple[float, float]  # the blank's ends along the cam axis
+
+
+#: How many times as finely as the cam's arc alone asks the index is sampled (for the law and the
+#: flanks' curvature).
+INDEX_FACTOR = 3
+#: Samples of l3 along each flank (nearly straight lines along the roller).
+FLANK_SAMPLES = 17
+
+
+def chord_steps(radius: float, span: float, tolerance: float) -> int:
+    """Chords that follow an arc of `radius` over the angle `span` within `tolerance`."""
+    step = 2.0 * math.acos(max(-1.0, 1.0 - tolerance / radius))
+    return max(2, int(math.ceil(span / step)))
+
+
+def turn_samples(g: b.BarrelGeometry, tolerance: float) -> np.ndarray:
+    """T over one index and its dwell (the last T of the turn left out: it is the next index's
+    first). The flank turns with the cam about its axis (radius up to r_c + b6) and along the
+    law; the index is sampled three times as finely as the arc alone asks, for the law."""
+    r = g.outer_radius_m + g.roller_radius_m
+    n_index = INDEX_FACTOR * chord_steps(r, g.index_angle_rad, tolerance)
+    n_dwell = chord_steps(r, 2.0 * math.pi - g.index_angle_rad, tolerance)
+    return np.concatenate([np.linspace(0.0, 1.0, n_index + 1), np.linspace(1.0, g.turn_T, n_dwell + 1)[1:-1]])
+
+
+def reaches_cam(g: b.BarrelGeometry, Gn: int) -> bool:
+    """Whether roller Gn's side comes within the cam's cylinder at the groove bottom's l3 during
+    its index (after it, it dwells where roller Gn + Gm starts)."""
+    tau_p = g.start_angle(Gn) + g.tau_h * np.linspace(0.0, 1.0, 91)
+    y4 = g.pitch_radius_m * np.cos(tau_p) - g.center_distance_m
+    reach = np.hypot(np.maximum(np.abs(y4) - g.roller_radius_m, 0.0), g.outer_radius_m - g.groove_depth_m)
+    return bool(np.any((reach < g.outer_radius_m) & (np.cos(tau_p) > 0.0)))
+
+
+def threads(g: b.BarrelGeometry) -> list[list[int]]:
+    """The grooves chained by thread, every one whose roller reaches the cam: a roller in groove
+    Gn goes on to Gn + Gm (Eq 3-9 numbers them; beyond Gn = 1 .. Gm + 2 the chain goes on while
+    the rollers reach the cam, as they do on a turret of many stops)."""
+    out = []
+    for j in range(1, g.threads + 1):
+        lo, hi = j, j
+        while reaches_cam(g, lo - g.threads):
+            lo -= g.threads
+        while reaches_cam(g, hi + g.threads):
+            hi += g.threads
+        out.append(list(range(lo - g.threads, hi + g.threads + 1, g.threads)))  # one more each end: off the cam
+    return out
+
+
+def _rings(g: b.BarrelGeometry, T: np.ndarray, tau_0: float, tolerance: float) -> np.ndarray:
+    """The groove's cross-section rings at each T (moving frame, then turned into the cam frame):
+    (len(T), ring, 3), counter-clockwise seen along the motion."""
+    tip = g.outer_radius_m - g.groove_depth_m
+    top = g.outer_radius_m + 2.0 * g.roller_radius_m  # beyond the cylinder: the boolean trims the flanks there
+    l3 = np.linspace(tip, top, FLANK_SAMPLES)
+    TT = T[:, None]
+    P = b.roller_centre(g, TT, l3[None, :], tau_0) + b.contact_offset(g, TT, l3[None, :], tau_0, b.PRESSING)
+    Q = b.roller_centre(g, TT, l3[None, :], tau_0) + b.contact_offset(g, TT, l3[None, :], tau_0, b.RELEASING)
+    # across the tip from Q (u = -1) to P (u = 1), evenly in the angle about the roller axis
+    across_steps = chord_steps(g.roller_radius_m, math.pi, tolerance)  # the tip's rim, half round
+    u = -np.cos(np.linspace(0.0, math.pi, across_steps + 1))[None, :, None]
+    e = b.contact_offset(g, TT, tip, tau_0, b.PRESSING) / g.roller_radius_m  # B6 / b6 at the tip, (n, 1, 3)
+    v = b.path_velocity(g, TT, tip, tau_0)
+    v[..., 2] = 0.0
+    v = v / np.linalg.norm(v, axis=-1, keepdims=True)  # the motion in the roller's section
+    centre_line = b.roller_centre(g, TT, tip, tau_0) + u * g.roller_radius_m * e
+    w = g.roller_radius_m * np.sqrt(np.clip(1.0 - u[..., 0] ** 2, 0.0, None))  # half the chord along v
+    with np.errstate(divide="ignore", invalid="ignore"):
+        t = -centre_line[..., 1] / v[..., 1]  # where the chord crosses y = 0
+    t = np.clip(np.where(np.isfinite(t), t, 0.0), -w, w)
+    across = centre_line + t[..., None] * v
+    C_top = b.roller_centre(g, TT, top, tau_0)
+    e_top = b.contact_offset(g, TT, top, tau_0, b.PRESSING) / g.roller_radius_m
+    over = C_top + u[:, ::-1] * g.roller_radius_m * e_top  # P to Q at the top
+    ring = np.concatenate([across[:, :-1], P[:, :-1], over[:, :-1], Q[:, ::-1][:, :-1]], axis=1)
+    return b.to_cam_frame(g.index_angle_rad * TT, ring)
+
+
+def groove_solid(g: b.BarrelGeometry, chain: list[int], T: np.ndarray,
+                 tolerance: float) -> tuple[np.ndarray, np.ndarray]:
+    """The closed tube of one thread's groove: its rings over the turns of the chain, joined, and
+    capped at both ends by a fan about each end ring's centroid (the ends lie off the cam)."""
+    rings = [_rings(g, T, float(g.start_angle(Gn)), tolerance) for Gn in chain]
+    rings.append(_rings(g, np.array([g.turn_T]), float(g.start_angle(chain[-1])), tolerance))  # the last station reached
+    R = np.concatenate(rings)  # (n, k, 3)
+    n, k = R.shape[:2]
+    V = np.concatenate([R.reshape(-1, 3), R[0].mean(0)[None], R[-1].mean(0)[None]])
+    idx = np.arange(n * k).reshape(n, k)
+    a, b_ = idx[:-1], idx[1:]
+    c, d = np.roll(b_, -1, axis=1), np.roll(a, -1, axis=1)
+    faces = [np.stack([a, b_, c], -1).reshape(-1, 3), np.stack([a, c, d], -1).reshape(-1, 3),
+             np.stack([np.full(k, n * k), idx[0], np.roll(idx[0], -1)], -1),
+             np.stack([np.full(k, n * k + 1), np.roll(idx[-1], -1), idx[-1]], -1)]
+    F = np.concatenate(faces)
+    return V, (F if _signed_volume(V, F) > 0 else F[:, ::-1])
+
+
+def _signed_volume(V: np.ndarray, F: np.ndarray) -> float:
+    a, b_, c = V[F[:, 0]], V[F[:, 1]], V[F[:, 2]]
+    return float(np.sum(np.einsum("ij,ij->i", a, np.cross(b_, c))) / 6.0)
+
+
+def cam_body(g: b.BarrelGeometry, tolerance_m: float) -> BodyMesh:
+    """The cam: a cylinder of radius r_c along x, a roller radius beyond the groove at each end,
+    less the groove of every thread (manifold3d). ValueError where a groove does not close as a
+    solid: a flank that folds over (undercut)."""
+    import manifold3d as m3
+
+    chord = tolerance_m / 2.0  # each sampling's sag; where two meet, their sum stays within the tolerance
+    T = turn_samples(g, chord)
+    grooves, xs = [], []
+    for chain in threads(g):
+        V, F = groove_solid(g, chain, T, chord)
+        solid = m3.Manifold(m3.Mesh64(vert_properties=np.ascontiguousarray(V, dtype=np.float64),
+                                      tri_verts=np.ascontiguousarray(F, dtype=np.uint32)))
+        if solid.status() != m3.Error.NoError:
+            raise ValueError(f"the groove does not close as a solid ({solid.status().name}): a flank folds over")
+        grooves.append(solid)
+        xs.append(V[np.hypot(V[:, 1], V[:, 2]) <= g.outer_radius_m, 0])
+    x = np.concatenate(xs)
+    x_lo, x_hi = float(x.min()) - g.roller_radius_m, float(x.max()) + g.roller_radius_m
+    segments = chord_steps(g.outer_radius_m, 2.0 * math.pi, chord)
+    blank = m3.Manifold.cylinder(x_hi - x_lo, g.outer_radius_m, g.outer_radius_m, segments).rotate([0.0, 90.0, 0.0])
+    body = m3.Manifold.batch_boolean([blank.translate([x_lo, 0.0, 0.0]), *grooves], m3.OpType.Subtract)
+    mesh = body.to_mesh64()
+    return BodyMesh(vertices=np.asarray(mesh.vert_properties, dtype=float)[:, :3],
+                    faces=np.asarray(mesh.tri_verts, dtype=np.int64), volume_m3=float(body.volume()),
+                    tolerance_m=tolerance_m, x_range_m=(x_lo, x_hi))

@@ -1,0 +1,127 @@
+"""A barrel cam's solid checked by simulation, sharing no code with its synthesis: the turret's
+roller cylinders are carried through a whole cam turn (from Eq 3-8, 3-9, 3-13 and the motion law
+alone) and measured against the triangle mesh of the cam by casting rays (manifold3d).
+
+At each cam angle every roller is put where the turret holds it, in the cam's frame. From points
+of its axis along the stretch above the groove bottom, rays go out all round: a surface of the
+cam closer than the roller's radius is a penetration (its depth), and an axis point inside the
+material is one of a whole radius. A roller in the groove must touch a flank on each side (the
+groove is the roller's width): the gap is how far the flank lies beyond the roller's surface
+along the two directions normal to the roller's motion, where the flank is on the cam.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from ..motion.laws import MotionLaw
+
+#: Rays round the roller at each point of its axis, and points along the axis.
+RAYS = 24
+AXIS_POINTS = 7
+
+
+@dataclass(frozen=True, kw_only=True)
+class Turret:
+    """What the simulation knows of the mechanism (SI): the turret, the cam's cylinder and the
+    cam's motion."""
+
+    stops: int
+    threads: int
+    index_angle_rad: float
+    center_distance_m: float
+    pitch_radius_m: float
+    roller_radius_m: float
+    roller_span_m: tuple[float, float]  # the roller's extent along its axis (from the turret's plane)
+    groove_bottom_m: float  # the cam radius of the groove bottom
+    outer_radius_m: float
+    law: MotionLaw
+    hand: str
+
+
+@dataclass(frozen=True)
+class SimulationReport:
+    max_gap_m: float  # the largest gap between a flank and a roller in the groove
+    max_penetration_m: float  # the deepest the cam's surface reaches into a roller
+    positions: int  # cam angles simulated
+    contacts: int  # roller positions that met a flank on both sides
+
+    def as_dict(self) -> dict:
+        return {"max_gap_mm": self.max_gap_m * 1000.0, "max_penetration_mm": self.max_penetration_m * 1000.0,
+                "positions": self.positions, "contacts": self.contacts}
+
+
+def roller_axes(t: Turret, theta: float) -> tuple[np.ndarray, np.ndarray]:
+    """Every roller's axis point in the turret's plane and the axis direction, cam frame, at cam
+    angle theta (one index over theta_h from theta = 0, then the dwell)."""
+    tau_h = 2.0 * math.pi / t.stops * (1.0 if t.hand == "right" else -1.0)
+    rollers = t.threads * t.stops
+    Gn = np.arange(1, rollers + 1) - rollers // 2  # all round the turret, about the line of centres
+    T = min(theta / t.index_angle_rad, 1.0)
+    tau = tau_h / t.threads * (Gn - 2.5) + tau_h * float(t.law(np.array([T])).S[0])  # Eq 3-9, 3-13
+    centre = np.stack([-t.pitch_radius_m * np.sin(tau), t.pitch_radius_m * np.cos(tau) - t.center_distance_m,
+                       np.zeros_like(tau)], -1)
+    c, s = math.cos(theta), math.sin(theta)
+    turn = np.array([[1.0, 0.0, 0.0], [0.0, c, s], [0.0, -s, c]])  # the cam turned back by theta
+    return centre @ turn.T, turn @ np.array([0.0, 0.0, 1.0])
+
+
+def simulate(vertices: np.ndarray, faces: np.ndarray, turret: Turret, tolerance: float,
+             positions: int = 360) -> SimulationReport:
+    """Carry every roller through one cam turn (`positions` cam angles) against the mesh."""
+    import manifold3d as m3
+
+    t = turret
+    cam = m3.Manifold(m3.Mesh64(vert_properties=np.ascontiguousarray(vertices, dtype=np.float64),
+                                tri_verts=np.ascontiguousarray(faces, dtype=np.uint32)))
+    b6 = t.roller_radius_m
+    reach = b6 + 10.0 * tolerance
+    lo, hi = max(t.roller_span_m[0], t.groove_bottom_m) + tolerance, t.roller_span_m[1]
+    along = np.linspace(lo, hi, AXIS_POINTS)
+    beta = np.linspace(0.0, 2.0 * math.pi, RAYS, endpoint=False)
+    gap = depth = 0.0
+    contacts = 0
+    step = 1e-4  # of cam angle, for the roller's direction of motion
+    for theta in np.linspace(0.0, 2.0 * math.pi, positions, endpoint=False):
+        C, d = roller_axes(t, theta)
+        ahead, d_ahead = roller_axes(t, theta + step)
+        a = np.cross(d, [1.0, 0.0, 0.0])
+        a /= np.linalg.norm(a)
+        b = np.cross(d, a)
+        for k in range(len(C)):
+            origins = C[k] + along[:, None] * d
+            if np.min(np.hypot(origins[:, 1], origins[:, 2])) > t.outer_radius_m + b6:
+                continue  # this roller is away from the cam
+            met = [False, False]
+            for s, O in zip(along, origins):
+                motion = ahead[k] + s * d_ahead - O  # of this point of the axis, against the cam
+                motion -= (motion @ d) * d
+                n = np.cross(d, motion / np.linalg.norm(motion))  # the flanks are met along +/- n
+                for e in np.cos(beta)[:, None] * a + np.sin(beta)[:, None] * b:
+                    hit = _first_hit(cam, O, e, reach)
+                    if hit is not None and hit[1] < 0:  # the ray leaves material: the axis is inside it
+                        depth = max(depth, b6)
+                    elif hit is not None and hit[0] < b6:
+                        depth = max(depth, b6 - hit[0])
+                for side, e in enumerate((n, -n)):
+                    touch = O + b6 * e
+                    r = math.hypot(touch[1], touch[2])
+                    if not t.groove_bottom_m + tolerance < r < t.outer_radius_m - tolerance:
+                        continue  # no flank there: above the cam or below the groove
+                    hit = _first_hit(cam, O, e, reach)
+                    gap = max(gap, (hit[0] if hit is not None else reach) - b6)
+                    met[side] = met[side] or hit is not None
+            contacts += all(met)
+    return SimulationReport(gap, depth, positions, contacts)
+
+
+def _first_hit(cam, origin: np.ndarray, direction: np.ndarray, reach: float) -> tuple[float, int] | None:
+    """(distance, crossing) of the first surface a ray from `origin` meets within `reach`."""
+    hits = cam.ray_cast(origin.tolist(), (origin + reach * direction).tolist())
+    if not hits:
+        return None
+    h = hits[0]
+    return float(np.linalg.norm(np.asarray(h.position) - origin)), int(h.crossing)
