@@ -13,6 +13,7 @@ from camtool.geometry import barrel as b
 from camtool.geometry.barrel_design import barrel_geometry, design_barrel, machining_table, on_cam
 from camtool.motion.characteristics import characteristics
 from camtool.motion.laws import get_law
+from camtool.spec.load import load_spec
 from camtool.spec.model import BarrelCam
 from conftest import SPECS, librecad_renders, printed
 
@@ -333,3 +334,19 @@ def test_stl_is_for_barrel_cams_and_needs_a_solid(runner, cli, tmp_path):
                                                                                           "roller_length_mm: 10"))
     r = runner.invoke(cli, ["profile", str(spec), "--stl", str(stl), "--allow-infeasible"])
     assert r.exit_code == 3 and "undercut" in r.output and not stl.exists()
+
+
+def test_a_many_stop_turret_has_more_rollers_in_the_groove():
+    """Eq 3-9 numbers Gm + 2 rollers about an index; on 11.1's 18-stop turret (tau_h = 20 deg,
+    c = R0 cos 10 deg) rollers further off the middle still reach into the cam, numbered on from
+    Eq 3-9: the solid is cut by every one of them, and those whose flanks touch the roller on the
+    cam are checked too."""
+    spec = load_spec(SPECS / "book-11.1-barrel-cam.yaml")
+    g = barrel_geometry(spec.cam)
+    assert list(g.grooves) == [-1, 0, 1, 2, 3, 4, 5] and list(g.main_grooves) == [2]
+    assert not g.meets_cam(-2) and not g.meets_cam(6)
+    d = design_barrel(spec.cam)
+    assert [r.Gn for r in d.grooves] == [0, 1, 2, 3, 4]
+    assert all(math.isfinite(r.exact_max_rad) for r in d.grooves)
+    # groove 4 (beyond Eq 3-9) is largest at its start, in the dwell: psi = -tau_0 = -30 deg
+    assert math.degrees(d.grooves[-1].exact_max_rad) == pytest.approx(30.0, abs=1e-9)

@@ -66,15 +66,30 @@ class BarrelGeometry:
 
     @property
     def grooves(self) -> np.ndarray:
-        """Gn = 1 .. Gm + 2: the rollers that meet the cam about one index (Eq 3-9)."""
-        return np.arange(1, self.threads + 3)
+        """The rollers that meet the cam in one index, numbered as Eq 3-9 numbers them: Gn = 1 ..
+        Gm + 2, and beyond on either side while a roller still reaches the cam (on a turret of
+        many stops, such as 11.1's 18, more rollers than Gm + 2 are in the groove)."""
+        lo, hi = 1, self.threads + 2
+        while self.meets_cam(lo - 1):
+            lo -= 1
+        while self.meets_cam(hi + 1):
+            hi += 1
+        return np.arange(lo, hi + 1)
+
+    def meets_cam(self, Gn: int) -> bool:
+        """Whether roller Gn's side comes within the cam's cylinder at the groove bottom's l3 during
+        its index, on the turret's half towards the cam."""
+        tau_p = self.start_angle(Gn) + self.tau_h * np.linspace(0.0, 1.0, 91)
+        y4 = self.pitch_radius_m * np.cos(tau_p) - self.center_distance_m
+        reach = np.hypot(np.maximum(np.abs(y4) - self.roller_radius_m, 0.0), self.outer_radius_m - self.groove_depth_m)
+        return bool(np.any((reach < self.outer_radius_m) & (np.cos(tau_p) > 0.0)))
 
     @property
     def main_grooves(self) -> np.ndarray:
         """The grooves whose roller crosses the middle (tau_p = 0, the line of centres) during the
         index: tau_0 <= 0 <= tau_0 + tau_h. Gn = 2 of a single groove (3.3.2: roller II's groove
         is the main groove, the others are secondary)."""
-        Gn = self.grooves
+        Gn = np.arange(1, self.threads + 3)
         share = (Gn - 2.5) / self.threads  # tau_0 / tau_h
         return Gn[(share <= 0.0) & (share >= -1.0)]
 
@@ -96,6 +111,11 @@ class BarrelGeometry:
         return 2.0 * math.pi / self.index_angle_rad
 
 
+def wrap_angle(angle: Floats) -> np.ndarray:
+    """An angle between two directions, in [-pi, pi)."""
+    return np.remainder(np.asarray(angle, dtype=float) + math.pi, 2.0 * math.pi) - math.pi
+
+
 # The planar approximation (3.3.2) ---------------------------------------------------------------
 
 
@@ -111,7 +131,7 @@ def approximate_pressure_angle(law: MotionLaw, kp: float, tau_h: float, tau_0: F
     k = law(np.asarray(T, dtype=float))
     tau_p = tau_0 + tau_h * k.S
     phi = np.arctan2(kp * k.v * np.cos(tau_p), 1.0 - kp * k.v * np.sin(tau_p))
-    return phi - tau_p
+    return wrap_angle(phi - tau_p)
 
 
 def straight_follower_pressure_angle(law: MotionLaw, kp: float, T: Floats) -> np.ndarray:
@@ -256,8 +276,7 @@ def pressure_angle(g: BarrelGeometry, T: Floats, l3: Floats, tau_0: Floats) -> n
     phi = contact_angle(g, T, l3, tau_0)
     tau_p = follower(g, T, tau_0).tau_p
     # the mirror image of Eq 3-23 through the roller's section for a left-hand cam
-    psi = phi - tau_p if g.hand == "right" else (math.pi - phi) + tau_p
-    return np.remainder(psi + math.pi, 2.0 * math.pi) - math.pi  # in [-pi, pi)
+    return wrap_angle(phi - tau_p if g.hand == "right" else (math.pi - phi) + tau_p)
 
 
 def path_curvature(g: BarrelGeometry, T: Floats, l3: Floats, tau_0: Floats) -> tuple[np.ndarray, np.ndarray]:

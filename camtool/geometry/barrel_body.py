@@ -60,27 +60,15 @@ def turn_samples(g: b.BarrelGeometry, tolerance: float) -> np.ndarray:
     return np.concatenate([np.linspace(0.0, 1.0, n_index + 1), np.linspace(1.0, g.turn_T, n_dwell + 1)[1:-1]])
 
 
-def reaches_cam(g: b.BarrelGeometry, Gn: int) -> bool:
-    """Whether roller Gn's side comes within the cam's cylinder at the groove bottom's l3 during
-    its index (after it, it dwells where roller Gn + Gm starts)."""
-    tau_p = g.start_angle(Gn) + g.tau_h * np.linspace(0.0, 1.0, 91)
-    y4 = g.pitch_radius_m * np.cos(tau_p) - g.center_distance_m
-    reach = np.hypot(np.maximum(np.abs(y4) - g.roller_radius_m, 0.0), g.outer_radius_m - g.groove_depth_m)
-    return bool(np.any((reach < g.outer_radius_m) & (np.cos(tau_p) > 0.0)))
-
-
 def threads(g: b.BarrelGeometry) -> list[list[int]]:
-    """The grooves chained by thread, every one whose roller reaches the cam: a roller in groove
-    Gn goes on to Gn + Gm (Eq 3-9 numbers them; beyond Gn = 1 .. Gm + 2 the chain goes on while
-    the rollers reach the cam, as they do on a turret of many stops)."""
+    """The grooves that meet the cam (`BarrelGeometry.grooves`) chained by thread: a roller in
+    groove Gn goes on to Gn + Gm. Each chain has one groove more at each end, off the cam, so that
+    the tube's ends lie outside the blank."""
+    Gn = [int(k) for k in g.grooves]
     out = []
-    for j in range(1, g.threads + 1):
-        lo, hi = j, j
-        while reaches_cam(g, lo - g.threads):
-            lo -= g.threads
-        while reaches_cam(g, hi + g.threads):
-            hi += g.threads
-        out.append(list(range(lo - g.threads, hi + g.threads + 1, g.threads)))  # one more each end: off the cam
+    for j in range(g.threads):
+        chain = [k for k in Gn if (k - Gn[0]) % g.threads == j]
+        out.append([chain[0] - g.threads, *chain, chain[-1] + g.threads])
     return out
 
 

@@ -188,12 +188,16 @@ class BarrelDesign:
 
 
 def design_barrel(cam: BarrelCam) -> BarrelDesign:
-    """Check the groove of a barrel cam section: every roller Gn = 1 .. Gm + 2 over the index,
-    along the stretch of the roller inside the groove."""
+    """Check the groove of a barrel cam section: every roller that touches a flank on the cam
+    (Gn = 1 .. Gm + 2 of Eq 3-9, and beyond them on a turret of many stops) over the index, along
+    the stretch of the roller inside the groove."""
     g = barrel_geometry(cam)
     T = np.linspace(0.0, 1.0, INDEX_SAMPLES)
     l3 = np.linspace(*g.contact_band_m, BAND_SAMPLES)
-    grooves = [_groove(g, int(Gn), T, l3) for Gn in g.grooves]
+    # Eq 3-9's grooves, and those beyond them whose flanks touch the roller on the cam
+    eq_3_9 = range(1, g.threads + 3)
+    grooves = [r for r in (_groove(g, int(Gn), T, l3) for Gn in g.grooves)
+               if r.Gn in eq_3_9 or math.isfinite(r.exact_max_rad)]
     limit = math.radians(cam.pressure_angle_limit_deg)
     warnings = []
     R_for: tuple[float, float] | None
