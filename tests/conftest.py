@@ -40,6 +40,30 @@ def librecad_renders(dxf: Path) -> None:
     assert pdf.stat().st_size > 2000  # a page with the drawing on it, not an empty one
 
 
+def freecad_reads_mesh(stl: Path) -> dict:
+    """FreeCAD (Debian freecad, freecadcmd) reads the STL as a mesh: its facets, whether it is a
+    closed solid, has non-manifold edges or self-intersections, and its volume [mm^3]. Without
+    FreeCAD installed the test is skipped, visibly, at this point."""
+    import json
+    import shutil
+    import subprocess
+
+    exe = shutil.which("freecadcmd")
+    if exe is None:
+        pytest.skip("FreeCAD (Debian freecad) not installed")
+    script = stl.with_suffix(".fcmacro.py")
+    script.write_text(
+        "import json, Mesh\n"
+        f"m = Mesh.Mesh({str(stl)!r})\n"
+        "print('FCRESULT' + json.dumps({'facets': m.CountFacets, 'solid': m.isSolid(), "
+        "'non_manifold': m.hasNonManifolds(), 'self_intersections': len(m.getSelfIntersections()), "
+        "'volume_mm3': m.Volume}))\n")
+    r = subprocess.run([exe, str(script)], capture_output=True, text=True, timeout=300)
+    found = [part for part in r.stdout.replace("\t", "\n").splitlines() if part.startswith("FCRESULT")]
+    assert found, r.stdout[-2000:] + r.stderr[-2000:]
+    return json.loads(found[-1][len("FCRESULT"):])
+
+
 @functools.cache
 def _job(job: str, spec: str, is_path: bool, options: tuple):
     from camtool import api

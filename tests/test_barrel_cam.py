@@ -15,7 +15,7 @@ from camtool.motion.characteristics import characteristics
 from camtool.motion.laws import get_law
 from camtool.spec.load import load_spec
 from camtool.spec.model import BarrelCam
-from conftest import SPECS, librecad_renders, printed
+from conftest import SPECS, freecad_reads_mesh, librecad_renders, printed
 
 SPEC = SPECS / "barrel-6stop.yaml"
 BASE = dict(kind="barrel", stops=6, index_angle_deg=150, center_distance_mm=80, roller_pitch_radius_mm=80,
@@ -322,6 +322,9 @@ def test_profile_writes_the_solid(runner, cli, tmp_path):
     mesh = trimesh.load(stl)
     assert mesh.is_watertight and mesh.volume == pytest.approx(solid["volume_mm3"], rel=1e-5)  # mm, float32
     assert mesh.bounds[1][1] == pytest.approx(72.0, abs=0.02)  # the cam's radius, in mm
+    fc = freecad_reads_mesh(stl)  # a CAD program's reading: one closed solid, nothing crossing itself
+    assert fc["solid"] and not fc["non_manifold"] and fc["self_intersections"] == 0
+    assert fc["facets"] == solid["triangles"] and fc["volume_mm3"] == pytest.approx(solid["volume_mm3"], rel=1e-4)
 
 
 def test_stl_is_for_barrel_cams_and_needs_a_solid(runner, cli, tmp_path):

@@ -42,6 +42,8 @@ class BodyMesh:
 INDEX_FACTOR = 3
 #: Samples of l3 along each flank (nearly straight lines along the roller).
 FLANK_SAMPLES = 17
+#: The share of the mesh tolerance within which the boolean's slivers are collapsed.
+SIMPLIFY_SHARE = 20
 
 
 def chord_steps(radius: float, span: float, tolerance: float) -> int:
@@ -147,6 +149,10 @@ def cam_body(g: b.BarrelGeometry, tolerance_m: float) -> BodyMesh:
     segments = chord_steps(g.outer_radius_m, 2.0 * math.pi, chord)
     blank = m3.Manifold.cylinder(x_hi - x_lo, g.outer_radius_m, g.outer_radius_m, segments).rotate([0.0, 90.0, 0.0])
     body = m3.Manifold.batch_boolean([blank.translate([x_lo, 0.0, 0.0]), *grooves], m3.OpType.Subtract)
+    # the boolean leaves slivers where the flanks meet the cylinder at a glancing angle; collapsing
+    # edges shorter than a twentieth of the tolerance removes them (FreeCAD then finds the mesh free
+    # of self-intersections) and moves no surface by more than that
+    body = body.simplify(tolerance_m / SIMPLIFY_SHARE)
     mesh = body.to_mesh64()
     return BodyMesh(vertices=np.asarray(mesh.vert_properties, dtype=float)[:, :3],
                     faces=np.asarray(mesh.tri_verts, dtype=np.int64), volume_m3=float(body.volume()),
