@@ -86,12 +86,7 @@ class BarrelGeometry:
 
     @property
     def main_grooves(self) -> np.ndarray:
-        """The grooves whose roller crosses the middle (tau_p = 0, the line of centres) during the
-        index: tau_0 <= 0 <= tau_0 + tau_h. Gn = 2 of a single groove (3.3.2: roller II's groove
-        is the main groove, the others are secondary)."""
-        Gn = np.arange(1, self.threads + 3)
-        share = (Gn - 2.5) / self.threads  # tau_0 / tau_h
-        return Gn[(share <= 0.0) & (share >= -1.0)]
+        return main_grooves(self.threads)
 
     def start_angle(self, Gn: Floats) -> Floats:
         """tau_0 of roller Gn [rad] (Eq 3-9, Eq 3-13): tau_h / Gm (Gn - 2.5)."""
@@ -109,6 +104,15 @@ class BarrelGeometry:
     def turn_T(self) -> float:
         """T at the end of the cam's turn, 2 pi / theta_h (the dwell is 1 < T <= turn_T)."""
         return 2.0 * math.pi / self.index_angle_rad
+
+
+def main_grooves(threads: int) -> np.ndarray:
+    """The grooves whose roller crosses the middle (tau_p = 0, the line of centres) during the
+    index: tau_0 <= 0 <= tau_0 + tau_h, tau_0 of Eq 3-9. Gn = 2 of a single groove (3.3.2: roller
+    II's groove is the main groove, the others are secondary)."""
+    Gn = np.arange(1, threads + 3)
+    share = (Gn - 2.5) / threads  # tau_0 / tau_h
+    return Gn[(share <= 0.0) & (share >= -1.0)]
 
 
 def wrap_angle(angle: Floats) -> np.ndarray:
@@ -134,6 +138,13 @@ def approximate_pressure_angle(law: MotionLaw, kp: float, tau_h: float, tau_0: F
     return wrap_angle(phi - tau_p)
 
 
+def groove_approximation(g: BarrelGeometry, Gn: Floats, T: Floats) -> np.ndarray:
+    """Eq 3-10 for groove Gn of the cam at its effective radius, on the right-hand cam (a
+    left-hand cam is its mirror, so its angles compare with these)."""
+    tau_h = abs(g.tau_h)
+    return approximate_pressure_angle(g.law, g.kp, tau_h, tau_h / g.threads * (np.asarray(Gn, dtype=float) - 2.5), T)
+
+
 def straight_follower_pressure_angle(law: MotionLaw, kp: float, T: Floats) -> np.ndarray:
     """tan phi = kp v [rad] (Eq 3-11): the barrel cam with a straight-line follower."""
     return np.arctan(kp * law(np.asarray(T, dtype=float)).v)
@@ -146,11 +157,11 @@ def nominal_pressure_angle(kp: float, Cv: float) -> float:
 
 def largest_main_groove_pressure_angle(law: MotionLaw, kp: float, stops: int, threads: int,
                                        samples: int = 4001) -> float:
-    """The largest |psi| of Eq 3-10 on the main grooves (Gn = 2 .. Gm + 1) over the index [rad]:
+    """The largest |psi| of Eq 3-10 on the main grooves (`main_grooves`) over the index [rad]:
     psi_m of Fig 3-20 and Fig 3-21."""
     tau_h = 2.0 * math.pi / stops
     T = np.linspace(0.0, 1.0, samples)
-    Gn = np.arange(2, threads + 2)[:, None]
+    Gn = main_grooves(threads)[:, None]
     psi = approximate_pressure_angle(law, kp, tau_h, tau_h / threads * (Gn - 2.5), T[None, :])
     return float(np.max(np.abs(psi)))
 

@@ -91,8 +91,8 @@ def _groove(g: b.BarrelGeometry, Gn: int, T: np.ndarray, l3: np.ndarray) -> Groo
         radii.append(float(np.nanmin(np.abs(c.radius_m[inside[f]]))))
         book.append(float(np.nanmin(b.book_flank_radius(g, TT, LL, tau_0, f)[inside[f]])))
         undercut = undercut or bool(np.any(c.undercut[inside[f]]))
-    # Eq 3-10 on the right-hand cam (a left-hand cam is its mirror), where the roller meets the cam at R_c
-    approx = b.approximate_pressure_angle(g.law, g.kp, abs(g.tau_h), abs(g.tau_h) / g.threads * (Gn - 2.5), T)
+    # Eq 3-10, where the roller meets the cam at R_c
+    approx = b.groove_approximation(g, Gn, T)
     R_c = g.effective_radius_m
     at_R_c = [on_cam(g, b.roller_centre(g, T, R_c, tau_0) + b.contact_offset(g, T, R_c, tau_0, f))
               for f in (b.PRESSING, b.RELEASING)]

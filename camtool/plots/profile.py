@@ -60,7 +60,7 @@ def plot_barrel(result: BarrelDesign, fmt: str = "png") -> bytes:
     for k, Gn in enumerate(g.grooves):
         tau_0 = float(g.start_angle(Gn))
         kind = "main" if Gn in g.main_grooves else "secondary"
-        approx = b.approximate_pressure_angle(g.law, g.kp, abs(g.tau_h), abs(g.tau_h) / g.threads * (Gn - 2.5), T)
+        approx = b.groove_approximation(g, Gn, T)
         ax.plot(T, np.degrees(approx), color=f"C{k}", label=f"groove {Gn} ({kind}), Eq 3-10 at R_c")
         for l3, ls in ((lo, ":"), (hi, "--")):
             ax.plot(T, np.degrees(b.pressure_angle(g, T, l3, tau_0)), color=f"C{k}", ls=ls, lw=0.8)
