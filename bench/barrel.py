@@ -74,13 +74,7 @@ def main() -> None:
     t0 = time.perf_counter()
     body = cam_body(g, tol)
     t1 = time.perf_counter()
-    turret = Turret(stops=g.stops, threads=g.threads, index_angle_rad=g.index_angle_rad,
-                    center_distance_m=g.center_distance_m, pitch_radius_m=g.pitch_radius_m,
-                    roller_radius_m=g.roller_radius_m,
-                    roller_span_m=(g.effective_radius_m - g.roller_length_m / 2, g.effective_radius_m + g.roller_length_m / 2),
-                    groove_bottom_m=g.outer_radius_m - g.groove_depth_m, outer_radius_m=g.outer_radius_m,
-                    law=g.law, hand=g.hand)
-    r = simulate(body.vertices, body.faces, turret, tol)
+    r = simulate(body.vertices, body.faces, Turret.of(g), tol)
     t2 = time.perf_counter()
     print(f"solid at {tol * 1000:g} mm: {len(body.faces)} triangles in {t1 - t0:.2f} s; simulation of "
           f"{r.positions} cam angles in {t2 - t1:.2f} s: gap {r.max_gap_m * 1000:.4f} mm, "

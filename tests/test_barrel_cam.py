@@ -256,17 +256,6 @@ def test_developed_groove_is_on_the_cam():
 # the solid and the simulation of the rollers against it ------------------------------------------
 
 
-def _turret(g):
-    from camtool.verify.barrel_sim import Turret
-
-    return Turret(stops=g.stops, threads=g.threads, index_angle_rad=g.index_angle_rad,
-                  center_distance_m=g.center_distance_m, pitch_radius_m=g.pitch_radius_m,
-                  roller_radius_m=g.roller_radius_m,
-                  roller_span_m=(g.effective_radius_m - g.roller_length_m / 2, g.effective_radius_m + g.roller_length_m / 2),
-                  groove_bottom_m=g.outer_radius_m - g.groove_depth_m, outer_radius_m=g.outer_radius_m, law=g.law,
-                  hand=g.hand)
-
-
 @pytest.mark.slow
 def test_solid_is_closed_and_the_rollers_fit_it():
     """The body is one closed, consistently wound solid whose volume trimesh and manifold3d agree
@@ -275,7 +264,7 @@ def test_solid_is_closed_and_the_rollers_fit_it():
     import trimesh
 
     from camtool.geometry.barrel_body import cam_body
-    from camtool.verify.barrel_sim import simulate
+    from camtool.verify.barrel_sim import Turret, simulate
 
     g = geometry()
     body = cam_body(g, 2e-5)
@@ -285,7 +274,7 @@ def test_solid_is_closed_and_the_rollers_fit_it():
     lo, hi = body.x_range_m
     blank = math.pi * g.outer_radius_m**2 * (hi - lo)
     assert 0.8 * blank < body.volume_m3 < blank
-    r = simulate(body.vertices, body.faces, _turret(g), body.tolerance_m)
+    r = simulate(body.vertices, body.faces, Turret.of(g), body.tolerance_m)
     assert r.contacts > r.positions  # the main groove's roller, and others, in the groove all turn
     assert r.max_gap_m <= body.tolerance_m and r.max_penetration_m <= body.tolerance_m
 
@@ -298,11 +287,11 @@ def test_simulation_finds_a_groove_too_narrow_or_too_wide(error_mm):
     import dataclasses
 
     from camtool.geometry.barrel_body import cam_body
-    from camtool.verify.barrel_sim import simulate
+    from camtool.verify.barrel_sim import Turret, simulate
 
     g = geometry()
     wrong = cam_body(dataclasses.replace(g, roller_radius_m=g.roller_radius_m + error_mm / 1000.0), 2e-5)
-    r = simulate(wrong.vertices, wrong.faces, _turret(g), wrong.tolerance_m)
+    r = simulate(wrong.vertices, wrong.faces, Turret.of(g), wrong.tolerance_m)
     found = r.max_penetration_m if error_mm < 0 else r.max_gap_m
     assert found == pytest.approx(abs(error_mm) / 1000.0, abs=wrong.tolerance_m)
     assert found > wrong.tolerance_m

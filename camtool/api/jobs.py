@@ -56,14 +56,7 @@ def _barrel_result(barrel: BarrelDesign, solid: bool) -> BarrelProfileResult:
     if solid and not barrel.undercut:
         with progress.task("making the cam's solid and simulating the rollers"):
             body = cam_body(g, barrel.mesh_tolerance_m)
-            turret = Turret(stops=g.stops, threads=g.threads, index_angle_rad=g.index_angle_rad,
-                            center_distance_m=g.center_distance_m, pitch_radius_m=g.pitch_radius_m,
-                            roller_radius_m=g.roller_radius_m,
-                            roller_span_m=(g.effective_radius_m - g.roller_length_m / 2.0,
-                                           g.effective_radius_m + g.roller_length_m / 2.0),
-                            groove_bottom_m=g.outer_radius_m - g.groove_depth_m, outer_radius_m=g.outer_radius_m,
-                            law=g.law, hand=g.hand)
-            report = simulate(body.vertices, body.faces, turret, body.tolerance_m)
+            report = simulate(body.vertices, body.faces, Turret.of(g), body.tolerance_m)
         tol_mm = body.tolerance_m * 1000.0
         for what, value in (("gap between a flank and a roller", report.max_gap_m),
                             ("penetration of a roller", report.max_penetration_m)):

@@ -17,7 +17,12 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from typing import TYPE_CHECKING
+
 from ..motion.laws import MotionLaw
+
+if TYPE_CHECKING:
+    from ..geometry.barrel import BarrelGeometry
 
 #: Rays round the roller at each point of its axis, and points along the axis.
 RAYS = 24
@@ -40,6 +45,18 @@ class Turret:
     outer_radius_m: float
     law: MotionLaw
     hand: str
+
+    @classmethod
+    def of(cls, g: BarrelGeometry) -> Turret:
+        """The mechanism's numbers from a barrel cam's data (its fields only: none of the
+        synthesis's functions)."""
+        return cls(stops=g.stops, threads=g.threads, index_angle_rad=g.index_angle_rad,
+                   center_distance_m=g.center_distance_m, pitch_radius_m=g.pitch_radius_m,
+                   roller_radius_m=g.roller_radius_m,
+                   roller_span_m=(g.effective_radius_m - g.roller_length_m / 2.0,
+                                  g.effective_radius_m + g.roller_length_m / 2.0),
+                   groove_bottom_m=g.outer_radius_m - g.groove_depth_m, outer_radius_m=g.outer_radius_m,
+                   law=g.law, hand=g.hand)
 
 
 @dataclass(frozen=True)
