@@ -81,8 +81,9 @@ def _rings(g: b.BarrelGeometry, T: np.ndarray, tau_0: float, tolerance: float) -
     top = g.outer_radius_m + 2.0 * g.roller_radius_m  # beyond the cylinder: the boolean trims the flanks there
     l3 = np.linspace(tip, top, FLANK_SAMPLES)
     TT = T[:, None]
-    P = b.roller_centre(g, TT, l3[None, :], tau_0) + b.contact_offset(g, TT, l3[None, :], tau_0, b.PRESSING)
-    Q = b.roller_centre(g, TT, l3[None, :], tau_0) + b.contact_offset(g, TT, l3[None, :], tau_0, b.RELEASING)
+    centre = b.roller_centre(g, TT, l3[None, :], tau_0)
+    B6 = b.contact_offset(g, TT, l3[None, :], tau_0, b.PRESSING)
+    P, Q = centre + B6, centre - B6  # the pressing and the releasing flank (Eq 3-21)
     # across the tip from Q (u = -1) to P (u = 1), evenly in the angle about the roller axis
     across_steps = chord_steps(g.roller_radius_m, math.pi, tolerance)  # the tip's rim, half round
     u = -np.cos(np.linspace(0.0, math.pi, across_steps + 1))[None, :, None]

@@ -10,6 +10,7 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
+from ..arrays import Floats
 from ..motion.characteristics import characteristics
 from ..motion.laws import law_of
 from . import barrel as b
@@ -44,6 +45,12 @@ def on_cam(g: b.BarrelGeometry, P: np.ndarray) -> np.ndarray:
     return (r <= g.outer_radius_m + ON_CAM_M) & (r >= g.outer_radius_m - g.groove_depth_m - ON_CAM_M)
 
 
+def contacts_on_cam(g: b.BarrelGeometry, T: Floats, l3: Floats, tau_0: float) -> dict[int, np.ndarray]:
+    """For each flank (PRESSING, RELEASING): whether its contact point R4 +/- B6 lies on the cam."""
+    centre, B6 = b.roller_centre(g, T, l3, tau_0), b.contact_offset(g, T, l3, tau_0, b.PRESSING)
+    return {b.PRESSING: on_cam(g, centre + B6), b.RELEASING: on_cam(g, centre - B6)}
+
+
 @dataclass(kw_only=True)
 class GrooveReport:
     """One roller's groove Gn over the index: what its flanks do where they are on the cam."""
@@ -75,8 +82,7 @@ def _groove(g: b.BarrelGeometry, Gn: int, T: np.ndarray, l3: np.ndarray) -> Groo
     tau_0 = float(g.start_angle(Gn))
     TT, LL = T[:, None], l3[None, :]
     psi = b.pressure_angle(g, TT, LL, tau_0)
-    inside = {f: on_cam(g, b.roller_centre(g, TT, LL, tau_0) + b.contact_offset(g, TT, LL, tau_0, f))
-              for f in (b.PRESSING, b.RELEASING)}
+    inside = contacts_on_cam(g, TT, LL, tau_0)
     contact = inside[b.PRESSING] | inside[b.RELEASING]
     where = np.abs(np.where(contact, psi, np.nan))
     exact, at = math.nan, None
@@ -93,10 +99,8 @@ def _groove(g: b.BarrelGeometry, Gn: int, T: np.ndarray, l3: np.ndarray) -> Groo
         undercut = undercut or bool(np.any(c.undercut[inside[f]]))
     # Eq 3-10, where the roller meets the cam at R_c
     approx = b.groove_approximation(g, Gn, T)
-    R_c = g.effective_radius_m
-    at_R_c = [on_cam(g, b.roller_centre(g, T, R_c, tau_0) + b.contact_offset(g, T, R_c, tau_0, f))
-              for f in (b.PRESSING, b.RELEASING)]
-    approx = np.where(at_R_c[0] | at_R_c[1], np.abs(approx), np.nan)
+    at_R_c = contacts_on_cam(g, T, g.effective_radius_m, tau_0)
+    approx = np.where(at_R_c[b.PRESSING] | at_R_c[b.RELEASING], np.abs(approx), np.nan)
     return GrooveReport(Gn=Gn, main=bool(Gn in g.main_grooves), tau_0_rad=tau_0,
                         approximate_max_rad=float(np.nanmax(approx)) if np.any(np.isfinite(approx)) else math.nan,
                         exact_max_rad=exact, exact_max_at=at,
@@ -208,14 +212,14 @@ def design_barrel(cam: BarrelCam) -> BarrelDesign:
         R_for = None
         warnings.append(f"cam.pressure_angle_limit_deg: {exc}")
     for r in grooves:
-        if not r.main and r.exact_max_rad > limit:
+        if not r.main and r.exact_max_at is not None and r.exact_max_rad > limit:
             warnings.append(f"groove {r.Gn} (a secondary groove, where a roller enters or leaves the cam) reaches "
                             f"{math.degrees(r.exact_max_rad):.1f} deg at T = {r.exact_max_at[0]:.3f}; it carries load "
-                            "only beside the main groove (3.3.2)" if r.exact_max_at else "")
+                            "only beside the main groove (3.3.2)")
     return BarrelDesign(geometry=g, pressure_angle_limit_rad=limit, grooves=grooves,
                         nominal_rad=b.nominal_pressure_angle(g.kp, characteristics(g.law).Cv),
                         effective_radius_for_limit_m=R_for, mesh_tolerance_m=cam.mesh_tolerance_mm / 1000.0,
-                        warnings=[w for w in warnings if w])
+                        warnings=warnings)
 
 
 def machining_table(g: b.BarrelGeometry, step_deg: float = 1.0) -> list[dict]:
@@ -245,9 +249,10 @@ def developed_groove(g: b.BarrelGeometry) -> dict[str, list[np.ndarray]]:
     for Gn in g.grooves:
         tau_0 = float(g.start_angle(Gn))
         R4 = b.roller_centre(g, T, R_c, tau_0)
+        B6 = b.contact_offset(g, T, R_c, tau_0, b.PRESSING)
         curves = {"centre": (R4, b.to_cam_frame(theta, R4))}
         for name, f in (("pressing", b.PRESSING), ("releasing", b.RELEASING)):
-            R7 = R4 + b.contact_offset(g, T, R_c, tau_0, f)
+            R7 = R4 + f * B6
             curves[name] = (R7, b.to_cam_frame(theta, R7))
         for name, (moving, cam) in curves.items():
             u = R_c * np.unwrap(0.5 * math.pi - np.arctan2(cam[:, 2], cam[:, 1]))
