@@ -40,10 +40,9 @@ def librecad_renders(dxf: Path) -> None:
     assert pdf.stat().st_size > 2000  # a page with the drawing on it, not an empty one
 
 
-def freecad_reads_mesh(stl: Path) -> dict:
-    """FreeCAD (Debian freecad, freecadcmd) reads the STL as a mesh: its facets, whether it is a
-    closed solid, has non-manifold edges or self-intersections, and its volume [mm^3]. Without
-    FreeCAD installed the test is skipped, visibly, at this point."""
+def _freecad(path: Path, body: str) -> dict:
+    """Run a FreeCAD script (Debian freecad, freecadcmd) whose `body` prints FCRESULT + JSON of
+    the file at `path`; skipped, visibly, here when FreeCAD is not installed."""
     import json
     import shutil
     import subprocess
@@ -51,17 +50,29 @@ def freecad_reads_mesh(stl: Path) -> dict:
     exe = shutil.which("freecadcmd")
     if exe is None:
         pytest.skip("FreeCAD (Debian freecad) not installed")
-    script = stl.with_suffix(".fcmacro.py")
-    script.write_text(
-        "import json, Mesh\n"
-        f"m = Mesh.Mesh({str(stl)!r})\n"
-        "print('FCRESULT' + json.dumps({'facets': m.CountFacets, 'solid': m.isSolid(), "
-        "'non_manifold': m.hasNonManifolds(), 'self_intersections': len(m.getSelfIntersections()), "
-        "'volume_mm3': m.Volume}))\n")
+    script = path.with_suffix(".fcmacro.py")
+    script.write_text(f"import json\npath = {str(path)!r}\n{body}")
     r = subprocess.run([exe, str(script)], capture_output=True, text=True, timeout=300)
     found = [part for part in r.stdout.replace("\t", "\n").splitlines() if part.startswith("FCRESULT")]
     assert found, r.stdout[-2000:] + r.stderr[-2000:]
     return json.loads(found[-1][len("FCRESULT"):])
+
+
+def freecad_reads_mesh(stl: Path) -> dict:
+    """FreeCAD reads the STL as a mesh: its facets, whether it is a closed solid, has
+    non-manifold edges or self-intersections, and its volume [mm^3]."""
+    return _freecad(stl, "import Mesh\nm = Mesh.Mesh(path)\n"
+                    "print('FCRESULT' + json.dumps({'facets': m.CountFacets, 'solid': m.isSolid(), "
+                    "'non_manifold': m.hasNonManifolds(), 'self_intersections': len(m.getSelfIntersections()), "
+                    "'volume_mm3': m.Volume}))\n")
+
+
+def freecad_reads_step(step: Path) -> dict:
+    """FreeCAD reads the STEP file as a shape: its solids, whether the shape is valid (FreeCAD's
+    check of the B-rep), its volume [mm^3] and its vertices [mm]."""
+    return _freecad(step, "import Part\ns = Part.read(path)\n"
+                    "print('FCRESULT' + json.dumps({'solids': len(s.Solids), 'valid': s.isValid(), "
+                    "'volume_mm3': s.Volume, 'vertices_mm': [[p.x, p.y, p.z] for p in (v.Point for v in s.Vertexes)]}))\n")
 
 
 @functools.cache

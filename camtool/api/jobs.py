@@ -12,6 +12,9 @@ from .results import BarrelProfileResult, LifeResult, ProfileResult, SizeResult,
 from .source import SpecLike, about, open_spec
 
 if TYPE_CHECKING:
+    from ..drawing.step import StepSolid
+    from ..geometry.barrel import BarrelGeometry
+    from ..geometry.barrel_body import BodyMesh
     from ..geometry.barrel_design import BarrelDesign
     from ..life.analysis import LifeAnalysis
     from ..life.load import PressureAngle
@@ -42,18 +45,22 @@ def life(spec: SpecLike, base_dir: str | os.PathLike[str] | None = None) -> Life
                       document=jsonable(analysis.as_dict()), analysis=analysis)
 
 
-def _barrel_result(barrel: BarrelDesign, solid: bool) -> BarrelProfileResult:
+#: How closely the B-rep's volume must agree with the mesh's (--step, issue: within 0.5 %).
+STEP_VOLUME_AGREEMENT = 0.005
+
+
+def _barrel_result(barrel: BarrelDesign, solid: bool, step: bool) -> BarrelProfileResult:
     """The barrel design's result, with its solid made and simulated when asked for and the
-    design lets it close (an undercut flank folds over)."""
+    design lets it close (an undercut flank folds over), and with `step` its B-rep as well."""
     from .. import progress
     from ..geometry.barrel_body import cam_body
     from ..verify.barrel_sim import Turret, simulate
 
     d = barrel.as_dict()
     failures = list(barrel.failures)
-    body = report = None
+    body = report = brep = None
     g = barrel.geometry
-    if solid and not barrel.undercut:
+    if (solid or step) and not barrel.undercut:
         with progress.task("making the cam's solid and simulating the rollers"):
             body = cam_body(g, barrel.mesh_tolerance_m)
             report = simulate(body.vertices, body.faces, Turret.of(g), body.tolerance_m)
@@ -66,10 +73,51 @@ def _barrel_result(barrel: BarrelDesign, solid: bool) -> BarrelProfileResult:
         d["solid"] = {"volume_mm3": body.volume_m3 * 1e9, "triangles": int(len(body.faces)),
                       "mesh_tolerance_mm": tol_mm, "x_range_mm": [v * 1000.0 for v in body.x_range_m],
                       "simulation": report.as_dict()}
+        if step:
+            with progress.task("making the cam's B-rep solid"):
+                brep, d["solid"]["step"], problems = _brep(g, body)
+            failures += problems
     d["failures"] = failures
     d["feasible"] = not failures
     return BarrelProfileResult(failures=tuple(failures), warnings=tuple(d["warnings"]), document=jsonable(d),
-                               design=barrel, body=body, simulation=report)
+                               design=barrel, body=body, simulation=report, brep=brep)
+
+
+def _brep(g: BarrelGeometry, body: BodyMesh) -> tuple[StepSolid | None, dict, list[str]]:
+    """The cam as a B-rep (drawing.step) with the flanks fitted within the solid's tolerance over
+    FLANK_FIT_SHARE, checked: one valid solid whose volume agrees with the mesh's."""
+    from ..drawing.step import barrel_step
+    from ..fitting.groove_surfaces import FLANK_FIT_SHARE, groove_surfaces
+
+    fit = body.tolerance_m / FLANK_FIT_SHARE
+    try:
+        surfaces = groove_surfaces(g, fit)
+        brep = barrel_step(surfaces, g.outer_radius_m, body.x_range_m)
+    except ValueError as exc:
+        return None, {"flank_fit_tolerance_mm": fit * 1000.0}, [f"the B-rep solid (--step) cannot be made: {exc}"]
+    agreement = brep.volume_m3 / body.volume_m3 - 1.0
+    d = {"flank_fit_tolerance_mm": fit * 1000.0, "flank_fit_deviation_mm": surfaces.flank_deviation_m * 1000.0,
+         "volume_mm3": brep.volume_m3 * 1e9, "volume_against_mesh": agreement, "faces": brep.faces,
+         "solids": brep.solids, "valid": brep.valid}
+    problems = []
+    if not (brep.valid and brep.solids == 1):
+        problems.append(f"the B-rep (--step) is not one valid solid: the kernel finds {brep.solids} solid(s), "
+                        f"{'valid' if brep.valid else 'with faults'}")
+    if not abs(agreement) <= STEP_VOLUME_AGREEMENT:
+        problems.append(f"the B-rep's volume (--step) differs from the mesh's by {agreement:.2%}, beyond "
+                        f"{STEP_VOLUME_AGREEMENT:.1%}")
+    return (None if problems else brep), d, problems
+
+
+def _step_possible(kind: str) -> None:
+    """BadInput unless a STEP solid can be made: a barrel cam, and the CAD kernel installed."""
+    from ..drawing.step import available
+    from ..errors import BadInput
+
+    if kind != "barrel":
+        raise BadInput("--step: the B-rep solid is made for barrel cams; a parallel cam's plates are drawn with --dxf")
+    if not available():
+        raise BadInput("--step needs the CAD kernel OCP: pip install 'camtool[cad]'")
 
 
 def life_of_spec(spec: Spec, base_dir: Path | None) -> LifeAnalysis:
@@ -87,10 +135,11 @@ def life_of_spec(spec: Spec, base_dir: Path | None) -> LifeAnalysis:
 
 
 def profile(spec: SpecLike, base_dir: str | os.PathLike[str] | None = None,
-            solid: bool = True) -> ProfileResult | BarrelProfileResult:
+            solid: bool = True, step: bool = False) -> ProfileResult | BarrelProfileResult:
     """Synthesise, check and verify by simulation the plates of the cam section (3.3.1), or
     check the groove of a barrel cam (3.3.2-3.3.4) and, with `solid`, make its solid and verify
-    it by carrying the rollers through a cam turn against it."""
+    it by carrying the rollers through a cam turn against it; with `step`, also its B-rep for a
+    STEP file (needs camtool[cad]), checked against the mesh."""
     import dataclasses
 
     from .. import progress
@@ -100,12 +149,15 @@ def profile(spec: SpecLike, base_dir: str | os.PathLike[str] | None = None,
     src = open_spec(spec, base_dir)
     with about(src.label):
         cam = src.spec.require("cam", command="profile")
+    if step:
+        _step_possible(cam.kind)  # of the option, not of the spec
+    with about(src.label):
         if cam.kind == "barrel":
             from ..geometry.barrel_design import design_barrel
 
             with progress.task("checking the barrel groove"):
                 barrel = design_barrel(cam)
-            return _barrel_result(barrel, solid)
+            return _barrel_result(barrel, solid, step)
         design = design_parallel(src.spec, src.base_dir)
     with progress.task("simulating the mechanism"):
         design = dataclasses.replace(design, conjugacy=simulate_design(design))

@@ -99,6 +99,7 @@ class BarrelProfileResult(JobResult):
     design: Any  # geometry.barrel_design.BarrelDesign
     body: Any = None  # geometry.barrel_body.BodyMesh, when the solid was made
     simulation: Any = None  # verify.barrel_sim.SimulationReport of the rollers against the body
+    brep: Any = None  # drawing.step.StepSolid, when the B-rep was asked for and passed its checks
 
     @cached_property
     def stl(self) -> bytes:
@@ -108,6 +109,13 @@ class BarrelProfileResult(JobResult):
         if self.body is None:
             raise ValueError("the solid was not made (api.profile(..., solid=True))")
         return stl_bytes(self.body.vertices, self.body.faces, "barrel cam")
+
+    @property
+    def step(self) -> bytes:
+        """The cam's solid as one B-rep in a STEP file (AP214, mm)."""
+        if self.brep is None:
+            raise ValueError("the B-rep was not made, or failed its checks (api.profile(..., step=True))")
+        return self.brep.data
 
     @cached_property
     def dxf(self) -> bytes:

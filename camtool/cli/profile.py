@@ -110,11 +110,13 @@ def _report(job, out) -> None:
               help="Draw the cam and its pressure angles to a figure (.png, .jpg, .svg or .pdf).")
 @click.option("--stl", "stl_path", type=click.Path(dir_okay=False),
               help="Write a barrel cam's solid (the blank less the groove) as binary STL, mm.")
+@click.option("--step", "step_path", type=click.Path(dir_okay=False),
+              help="Write a barrel cam's solid as one B-rep in a STEP file (AP214, mm; needs camtool[cad]).")
 @click.option("--allow-infeasible", is_flag=True, help="Exit 0 and write outputs even when a check fails.")
 @json_option
 @force_option
 def profile(spec: str, dxf_path: str | None, csv_path: str | None, plot_path: str | None, stl_path: str | None,
-            allow_infeasible: bool, as_json: bool, force: bool) -> None:
+            step_path: str | None, allow_infeasible: bool, as_json: bool, force: bool) -> None:
     """Synthesise the two conjugate plates of a parallel indexer (book 3.3.1, chapter 8), or
     check the groove of a barrel cam (3.3.2-3.3.4).
 
@@ -130,13 +132,15 @@ def profile(spec: str, dxf_path: str | None, csv_path: str | None, plot_path: st
       camtool profile specs/parallel-4stop.yaml --dxf cam.dxf
       camtool profile specs/parallel-4stop.yaml --json --csv cam.csv --plot cam.png
       camtool profile specs/barrel-6stop.yaml --dxf groove.dxf --csv groove.csv --stl cam.stl
+      camtool profile specs/barrel-6stop.yaml --step cam.step
     """
     from ..api import profile as profile_job
     from ..api.results import BarrelProfileResult
     from ..atomic import Outputs
     from ..errors import EXIT_CHECK_FAILED, BadInput, CheckFailed
 
-    outputs = Outputs(force, **{"--dxf": dxf_path, "--csv": csv_path, "--plot": plot_path, "--stl": stl_path})
+    outputs = Outputs(force, **{"--dxf": dxf_path, "--csv": csv_path, "--plot": plot_path, "--stl": stl_path,
+                                "--step": step_path})
     if as_json and outputs.uses_stdout:
         raise BadInput("--json writes to standard output; give the other outputs file names")
     figure_fmt = None
@@ -144,18 +148,22 @@ def profile(spec: str, dxf_path: str | None, csv_path: str | None, plot_path: st
         from ..plots import figure_format
 
         figure_fmt = figure_format(plot_path)
-    result = profile_job(spec)
+    result = profile_job(spec, step=bool(step_path))
     solid = None
-    if stl_path:
+    if stl_path or step_path:
         if not isinstance(result, BarrelProfileResult):
             raise BadInput("--stl: the solid is made for barrel cams; a parallel cam's plates are drawn with --dxf")
         if (result.passed or allow_infeasible) and result.body is None:
-            raise CheckFailed("--stl: the solid cannot be made: a flank of the groove is undercut (folds over itself)")
+            raise CheckFailed(f"{'--stl' if stl_path else '--step'}: the solid cannot be made: a flank of the groove "
+                              "is undercut (folds over itself)")
+        if step_path and (result.passed or allow_infeasible) and result.brep is None:
+            raise CheckFailed("--step: " + next(f for f in result.failures if "B-rep" in f))
         solid = result
     if result.passed or allow_infeasible:
         contents = {"--dxf": result.dxf if dxf_path else None, "--csv": result.csv if csv_path else None,
                     "--plot": result.figure(figure_fmt) if figure_fmt else None,
-                    "--stl": solid.stl if solid is not None else None}
+                    "--stl": solid.stl if solid is not None and stl_path else None,
+                    "--step": solid.step if solid is not None and step_path else None}
         outputs.write({k: v for k, v in contents.items() if v is not None})
     if as_json:
         emit_json(result.to_dict())

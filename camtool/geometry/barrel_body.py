@@ -74,19 +74,51 @@ def threads(g: b.BarrelGeometry) -> list[list[int]]:
     return out
 
 
-def _rings(g: b.BarrelGeometry, T: np.ndarray, tau_0: float, tolerance: float) -> np.ndarray:
-    """The groove's cross-section rings at each T (moving frame, then turned into the cam frame):
-    (len(T), ring, 3), counter-clockwise seen along the motion."""
+@dataclass(frozen=True)
+class Section:
+    """The groove's cross-section at each of n instants T, in the cam frame, as four runs that
+    make a ring (counter-clockwise seen along the motion), each (n, k, 3) and each starting where
+    the one before ends: across the `bottom` from the releasing flank to the pressing one, up the
+    `pressing` flank, across the `top`, down the `releasing` flank. `rim` is the angle about the
+    roller axis (0 to pi) that parameterises the bottom and the top, `l3` the flanks' (Eq 3-21)."""
+
+    bottom: np.ndarray
+    pressing: np.ndarray
+    top: np.ndarray
+    releasing: np.ndarray
+    rim: np.ndarray
+    l3: np.ndarray
+
+    @property
+    def runs(self) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+        return self.bottom, self.pressing, self.top, self.releasing
+
+    @property
+    def parameters(self) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+        """Each run's parameter across the section, increasing along it: the rim angle, l3, the
+        rim angle, and -l3 (the releasing flank runs down from the top)."""
+        return self.rim, self.l3, self.rim, -self.l3[::-1]
+
+    def ring(self) -> np.ndarray:
+        """The four runs joined, each run's last point left to the next: (n, ring, 3)."""
+        return np.concatenate([run[:, :-1] for run in self.runs], axis=1)
+
+
+def section(g: b.BarrelGeometry, T: np.ndarray, tau_0: float, rim_steps: int,
+            flank_samples: int = FLANK_SAMPLES) -> Section:
+    """The groove's cross-section at each T of roller tau_0 (moving frame, then turned into the
+    cam frame). The flanks run from the tip's l3 to a roller radius beyond the cylinder (the
+    boolean trims them where Eq 3-22 puts the outer edge); the bottom is the tip's envelope."""
     tip = g.outer_radius_m - g.groove_depth_m
-    top = g.outer_radius_m + 2.0 * g.roller_radius_m  # beyond the cylinder: the boolean trims the flanks there
-    l3 = np.linspace(tip, top, FLANK_SAMPLES)
+    top = g.outer_radius_m + 2.0 * g.roller_radius_m
+    l3 = np.linspace(tip, top, flank_samples)
     TT = T[:, None]
     centre = b.roller_centre(g, TT, l3[None, :], tau_0)
     B6 = b.contact_offset(g, TT, l3[None, :], tau_0, b.PRESSING)
     P, Q = centre + B6, centre - B6  # the pressing and the releasing flank (Eq 3-21)
     # across the tip from Q (u = -1) to P (u = 1), evenly in the angle about the roller axis
-    across_steps = chord_steps(g.roller_radius_m, math.pi, tolerance)  # the tip's rim, half round
-    u = -np.cos(np.linspace(0.0, math.pi, across_steps + 1))[None, :, None]
+    rim = np.linspace(0.0, math.pi, rim_steps + 1)
+    u = -np.cos(rim)[None, :, None]
     e = b.contact_offset(g, TT, tip, tau_0, b.PRESSING) / g.roller_radius_m  # B6 / b6 at the tip, (n, 1, 3)
     v = b.path_velocity(g, TT, tip, tau_0)
     v[..., 2] = 0.0
@@ -96,20 +128,25 @@ def _rings(g: b.BarrelGeometry, T: np.ndarray, tau_0: float, tolerance: float) -
     with np.errstate(divide="ignore", invalid="ignore"):
         t = -centre_line[..., 1] / v[..., 1]  # where the chord crosses y = 0
     t = np.clip(np.where(np.isfinite(t), t, 0.0), -w, w)
+    t[:, [0, -1]] = 0.0  # the chord's ends are the flanks' bottom edges
     across = centre_line + t[..., None] * v
     C_top = b.roller_centre(g, TT, top, tau_0)
     e_top = b.contact_offset(g, TT, top, tau_0, b.PRESSING) / g.roller_radius_m
     over = C_top + u[:, ::-1] * g.roller_radius_m * e_top  # P to Q at the top
-    ring = np.concatenate([across[:, :-1], P[:, :-1], over[:, :-1], Q[:, ::-1][:, :-1]], axis=1)
-    return b.to_cam_frame(g.index_angle_rad * TT, ring)
+    over[:, 0], over[:, -1] = P[:, -1], Q[:, -1]
+    theta = g.index_angle_rad * TT
+    bottom, pressing, top_run, releasing = (b.to_cam_frame(theta, run) for run in (across, P, over, Q[:, ::-1]))
+    return Section(bottom=bottom, pressing=pressing, top=top_run, releasing=releasing, rim=rim, l3=l3)
 
 
 def groove_solid(g: b.BarrelGeometry, chain: list[int], T: np.ndarray,
                  tolerance: float) -> tuple[np.ndarray, np.ndarray]:
     """The closed tube of one thread's groove: its rings over the turns of the chain, joined, and
     capped at both ends by a fan about each end ring's centroid (the ends lie off the cam)."""
-    rings = [_rings(g, T, float(g.start_angle(Gn)), tolerance) for Gn in chain]
-    rings.append(_rings(g, np.array([g.turn_T]), float(g.start_angle(chain[-1])), tolerance))  # the last station reached
+    rim_steps = chord_steps(g.roller_radius_m, math.pi, tolerance)  # the tip's rim, half round
+    rings = [section(g, T, float(g.start_angle(Gn)), rim_steps).ring() for Gn in chain]
+    # the last station reached
+    rings.append(section(g, np.array([g.turn_T]), float(g.start_angle(chain[-1])), rim_steps).ring())
     R = np.concatenate(rings)  # (n, k, 3)
     n, k = R.shape[:2]
     V = np.concatenate([R.reshape(-1, 3), R[0].mean(0)[None], R[-1].mean(0)[None]])

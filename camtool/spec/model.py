@@ -407,7 +407,7 @@ class BarrelCam(_CamCommon):
     )
     mesh_tolerance_mm: Annotated[float, Field(ge=0.001, le=1.0)] = Field(
         0.02, description="how far the cam's solid (--stl) may lie from its true surfaces (mm), 0.001 to 1; the "
-        "simulated rollers are held to it"
+        "simulated rollers are held to it, and the B-rep's flanks (--step) to a tenth of it"
     )
 
     @property

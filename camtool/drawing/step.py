@@ -1,0 +1,179 @@
+"""A barrel cam as one B-rep solid in a STEP file (AP214, mm), through the OpenCASCADE kernel
+(OCP, the optional extra camtool[cad]).
+
+The groove of each thread is built as a closed shell: its index faces are the B-spline
+surfaces of fitting.groove_surfaces, each dwell is the last edges of the index before it turned
+about the cam axis (exact surfaces of revolution), and both ends of the chain, off the cam, are
+closed by Coons patches on their four edges. The faces share their edges by construction and are
+sewn; the cylinder blank less every groove is the cam.
+"""
+
+from __future__ import annotations
+
+import os
+import tempfile
+from dataclasses import dataclass
+from typing import Any
+
+import numpy as np
+
+from ..fitting.bspline_surface import DEGREE, BSplineSurface, knots_and_multiplicities
+from ..fitting.groove_surfaces import GrooveSurfaces
+
+#: STEP's length unit here, and the model's: mm.
+MM_PER_M = 1000.0
+#: How far apart [mm] edges of two faces may lie and still be sewn into one (the faces' edges
+#: coincide to rounding by construction).
+SEWING_MM = 1e-4
+
+
+@dataclass(frozen=True)
+class StepSolid:
+    """The cam as a B-rep: the STEP file's bytes and what the kernel says of the solid."""
+
+    data: bytes
+    volume_m3: float
+    solids: int  # how many solids the shape holds (one)
+    valid: bool  # BRepCheck_Analyzer finds no fault
+    faces: int
+
+
+def available() -> bool:
+    """Whether the CAD kernel (OCP) can be imported."""
+    import importlib.util
+
+    return importlib.util.find_spec("OCP") is not None
+
+
+def _quiet() -> None:
+    """Keep the kernel's transfer statistics off standard output (the CLI's JSON goes there)."""
+    from OCP.Message import Message, Message_Gravity
+
+    for printer in Message.DefaultMessenger_s().Printers():
+        printer.SetTraceLevel(Message_Gravity.Message_Fail)
+
+
+def geom_surface(s: BSplineSurface) -> Any:
+    """A Geom_BSplineSurface in mm from the fitted surface."""
+    from OCP.collections import Array1_double, Array1_int, Array2_gp_Pnt
+    from OCP.Geom import Geom_BSplineSurface
+    from OCP.gp import gp_Pnt
+
+    nu, nv = s.poles.shape[:2]
+    poles = Array2_gp_Pnt(1, nu, 1, nv)
+    mm = s.poles * MM_PER_M
+    for i in range(nu):
+        for j in range(nv):
+            poles.SetValue(i + 1, j + 1, gp_Pnt(*(float(c) for c in mm[i, j])))
+
+    def knots(vector: np.ndarray) -> tuple[Any, Any]:
+        distinct, counts = knots_and_multiplicities(vector)
+        K, M = Array1_double(1, len(distinct)), Array1_int(1, len(distinct))
+        for i, (k, m) in enumerate(zip(distinct, counts)):
+            K.SetValue(i + 1, float(k))
+            M.SetValue(i + 1, int(m))
+        return K, M
+
+    (UK, UM), (VK, VM) = knots(s.u_knots), knots(s.v_knots)
+    return Geom_BSplineSurface(poles, UK, VK, UM, VM, DEGREE, DEGREE)
+
+
+def _groove_shell(chain: list, dwell_angle_rad: float) -> tuple[Any, int]:
+    """One thread's groove as a closed solid and its face count."""
+    from OCP.BRepBuilderAPI import (BRepBuilderAPI_MakeEdge, BRepBuilderAPI_MakeFace, BRepBuilderAPI_MakeSolid,
+                                    BRepBuilderAPI_Sewing)
+    from OCP.BRepPrimAPI import BRepPrimAPI_MakeRevol
+    from OCP.GeomFill import GeomFill_BSplineCurves, GeomFill_CoonsStyle
+    from OCP.gp import gp_Ax1, gp_Dir, gp_Pnt
+    from OCP.ShapeFix import ShapeFix_Solid
+    from OCP.TopAbs import TopAbs_SHELL
+    from OCP.TopExp import TopExp_Explorer
+    from OCP.TopoDS import TopoDS
+
+    # the cam frame at theta = 0 sees the dwell's sections turned by -theta about x (Eq 3-21)
+    axis = gp_Ax1(gp_Pnt(0.0, 0.0, 0.0), gp_Dir(-1.0, 0.0, 0.0))
+    faces: list[Any] = []
+    first: list[Any] = []
+    last: list[Any] = []
+    for index in chain:
+        surfaces = [geom_surface(s) for s in index.faces]
+        faces += [BRepBuilderAPI_MakeFace(S, SEWING_MM / 10.0).Face() for S in surfaces]
+        ends = [S.UIso(1.0) for S in surfaces]
+        faces += [BRepPrimAPI_MakeRevol(BRepBuilderAPI_MakeEdge(C).Edge(), axis, dwell_angle_rad).Shape() for C in ends]
+        first = first or [S.UIso(0.0) for S in surfaces]
+        last = [C.Rotated(axis, dwell_angle_rad) for C in ends]
+    for ring in (first, last):
+        cap = GeomFill_BSplineCurves(*ring, GeomFill_CoonsStyle)
+        faces.append(BRepBuilderAPI_MakeFace(cap.Surface(), SEWING_MM / 10.0).Face())
+    sewing = BRepBuilderAPI_Sewing(SEWING_MM)
+    for f in faces:
+        sewing.Add(f)
+    sewing.Perform()
+    found = TopExp_Explorer(sewing.SewedShape(), TopAbs_SHELL)
+    shells = []
+    while found.More():
+        shells.append(TopoDS.Shell(found.Current()))
+        found.Next()
+    if len(shells) != 1 or sewing.NbFreeEdges():
+        raise ValueError(f"the groove's faces do not close into one shell ({len(shells)} shells, "
+                         f"{sewing.NbFreeEdges()} free edges)")
+    fix = ShapeFix_Solid(BRepBuilderAPI_MakeSolid(shells[0]).Solid())
+    fix.Perform()  # outward normals
+    return fix.Solid(), len(faces)
+
+
+def barrel_step(surfaces: GrooveSurfaces, outer_radius_m: float, x_range_m: tuple[float, float],
+                name: str = "barrel cam") -> StepSolid:
+    """The cylinder of `outer_radius_m` along x over `x_range_m` less the groove of every thread,
+    as a STEP file in mm."""
+    from OCP.BRepAlgoAPI import BRepAlgoAPI_Cut
+    from OCP.BRepCheck import BRepCheck_Analyzer
+    from OCP.BRepGProp import BRepGProp
+    from OCP.BRepPrimAPI import BRepPrimAPI_MakeCylinder
+    from OCP.collections import List_TopoDS_Shape
+    from OCP.GProp import GProp_GProps
+    from OCP.gp import gp_Ax2, gp_Dir, gp_Pnt
+    from OCP.Interface import Interface_Static
+    from OCP.STEPControl import STEPControl_AsIs, STEPControl_Writer
+    from OCP.TopAbs import TopAbs_FACE, TopAbs_SOLID
+    from OCP.TopExp import TopExp_Explorer
+
+    _quiet()
+    x_lo, x_hi = (x * MM_PER_M for x in x_range_m)
+    blank = BRepPrimAPI_MakeCylinder(gp_Ax2(gp_Pnt(x_lo, 0.0, 0.0), gp_Dir(1.0, 0.0, 0.0)),
+                                     outer_radius_m * MM_PER_M, x_hi - x_lo).Shape()
+    arguments, tools = List_TopoDS_Shape(), List_TopoDS_Shape()
+    arguments.Append(blank)
+    for chain in surfaces.chains:
+        tools.Append(_groove_shell(chain, surfaces.dwell_angle_rad)[0])
+    cut = BRepAlgoAPI_Cut()
+    cut.SetArguments(arguments)
+    cut.SetTools(tools)
+    cut.Build()
+    if not cut.IsDone():
+        raise ValueError("the CAD kernel could not take the groove from the blank")
+    shape = cut.Shape()
+
+    def count(kind: Any) -> int:
+        found, n = TopExp_Explorer(shape, kind), 0
+        while found.More():
+            n += 1
+            found.Next()
+        return n
+
+    props = GProp_GProps()
+    BRepGProp.VolumeProperties_s(shape, props)
+    Interface_Static.SetCVal_s("write.step.schema", "AP214IS")
+    Interface_Static.SetCVal_s("write.step.product.name", name)
+    writer = STEPControl_Writer()
+    writer.Transfer(shape, STEPControl_AsIs)
+    fd, path = tempfile.mkstemp(suffix=".step")  # the writer takes a file name only
+    os.close(fd)
+    try:
+        writer.Write(path)
+        with open(path, "rb") as fh:
+            data = fh.read()
+    finally:
+        os.unlink(path)
+    return StepSolid(data=data, volume_m3=props.Mass() / MM_PER_M**3, solids=count(TopAbs_SOLID),
+                     valid=bool(BRepCheck_Analyzer(shape).IsValid()), faces=count(TopAbs_FACE))
