@@ -9,8 +9,8 @@ For the main groove of specs/barrel-6stop.yaml it times, over 1000 values of T (
 - the flank radius in the roller's section with undercut (the flank's normal curvature, from
   five more evaluations of the flank per point);
 - the outer edge (Eq 3-22, bisection of the 1000 T at once);
-and, at the spec's mesh tolerance, the cam's solid (manifold3d) and the simulation of the
-rollers through a cam turn against it.
+and, at the spec's mesh tolerance, the cam's solid (manifold3d), the simulation of the
+rollers through a cam turn against it, and (with camtool[cad]) the B-rep solid of --step.
 The baseline, in the same process, is the flanks evaluated one point at a time (a Python loop
 over a sample of the grid, scaled to the whole grid): the ratio is what vectorising over the
 grid gives. Medians of 5 runs.
@@ -79,6 +79,17 @@ def main() -> None:
     print(f"solid at {tol * 1000:g} mm: {len(body.faces)} triangles in {t1 - t0:.2f} s; simulation of "
           f"{r.positions} cam angles in {t2 - t1:.2f} s: gap {r.max_gap_m * 1000:.4f} mm, "
           f"penetration {r.max_penetration_m * 1000:.4f} mm")
+    from camtool.drawing.step import available, barrel_step
+    from camtool.fitting.groove_surfaces import FLANK_FIT_SHARE, groove_surfaces
+
+    if available():
+        surfaces = groove_surfaces(g, tol / FLANK_FIT_SHARE)
+        t3 = time.perf_counter()
+        solid = barrel_step(surfaces, g.outer_radius_m, body.x_range_m)
+        t4 = time.perf_counter()
+        print(f"B-rep (--step): flanks fitted within {surfaces.flank_deviation_m * 1000:.5f} mm in {t3 - t2:.2f} s; "
+              f"the kernel's solid ({solid.faces} faces, {'valid' if solid.valid else 'INVALID'}) in {t4 - t3:.2f} s, "
+              f"{(t4 - t2) / (t1 - t0):.1f}x the mesh's time")
     assert math.isfinite(loop)
 
 

@@ -92,16 +92,29 @@ def test_step_flanks_lie_within_the_fit_tolerance_of_the_exact_flanks():
     assert surfaces.flank_deviation_m <= tolerance
 
 
+#: A double-groove cam (Gm = 2: twelve rollers, two threads of groove cut one after the other).
+DOUBLE = {"threads": 2, "roller_radius_mm": 6, "effective_radius_mm": 100, "index_angle_deg": 180,
+          "pressure_angle_limit_deg": 52}
+
+
 @needs_kernel
 @pytest.mark.slow
-@pytest.mark.parametrize("spec", ["barrel-6stop.yaml", "book-11.1-barrel-cam.yaml"])
+@pytest.mark.parametrize("spec", ["barrel-6stop.yaml", "book-11.1-barrel-cam.yaml", "double"])
 def test_step_is_one_valid_solid_in_freecad_with_the_mesh_volume(runner, cli, tmp_path, spec):
     """FreeCAD reads the STEP file as one valid solid, of the volume of the STL written beside it
     within 0.5 %, within the cam's cylinder."""
     import trimesh
+    import yaml
 
+    if spec == "double":
+        data = yaml.safe_load(SPEC.read_text())
+        data["cam"].update(DOUBLE)
+        path = tmp_path / "double.yaml"
+        path.write_text(yaml.safe_dump(data))
+    else:
+        path = SPECS / spec
     step, stl = tmp_path / "cam.step", tmp_path / "cam.stl"
-    r = runner.invoke(cli, ["profile", str(SPECS / spec), "--step", str(step), "--stl", str(stl), "--json"])
+    r = runner.invoke(cli, ["profile", str(path), "--step", str(step), "--stl", str(stl), "--json"])
     assert r.exit_code == 0, r.output
     d = json.loads(r.stdout)["solid"]
     assert d["step"]["valid"] and d["step"]["solids"] == 1
@@ -129,3 +142,30 @@ def test_step_is_for_barrel_cams_and_needs_the_kernel(runner, cli, tmp_path, mon
     r = runner.invoke(cli, ["profile", str(SPEC), "--step", str(step)])
     assert r.exit_code == 2 and "pip install 'camtool[cad]'" in r.output and not step.exists()
     assert len(r.output.strip().splitlines()) == 1
+
+
+@needs_kernel
+@pytest.mark.parametrize("made, message", [
+    (dict(solids=2, valid=True, volume_scale=1.0), "is not one valid solid: the kernel finds 2 solid(s)"),
+    (dict(solids=1, valid=False, volume_scale=1.0), "with faults"),
+    (dict(solids=1, valid=True, volume_scale=1.01), "differs from the mesh's by 1.0"),
+])
+def test_a_step_solid_that_fails_its_checks_is_not_written(runner, cli, tmp_path, monkeypatch, made, message):
+    """The kernel's solid is held to one valid solid of the mesh's volume (within 0.5 %): a solid
+    that is not (here the kernel's answer replaced) exits 3 and writes no file, even with
+    --allow-infeasible."""
+    import dataclasses
+
+    import camtool.drawing.step as step_module
+
+    real = step_module.barrel_step
+
+    def kernel_says(*args, **kwargs):
+        solid = real(*args, **kwargs)
+        return dataclasses.replace(solid, solids=made["solids"], valid=made["valid"],
+                                   volume_m3=solid.volume_m3 * made["volume_scale"])
+
+    monkeypatch.setattr(step_module, "barrel_step", kernel_says)
+    step = tmp_path / "cam.step"
+    r = runner.invoke(cli, ["profile", str(SPEC), "--step", str(step), "--allow-infeasible"])
+    assert r.exit_code == 3 and message in r.output and not step.exists(), r.output

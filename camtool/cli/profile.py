@@ -157,7 +157,7 @@ def profile(spec: str, dxf_path: str | None, csv_path: str | None, plot_path: st
             raise CheckFailed(f"{'--stl' if stl_path else '--step'}: the solid cannot be made: a flank of the groove "
                               "is undercut (folds over itself)")
         if step_path and (result.passed or allow_infeasible) and result.brep is None:
-            raise CheckFailed("--step: " + next(f for f in result.failures if "B-rep" in f))
+            raise CheckFailed(next(f for f in result.failures if "B-rep" in f))
         solid = result
     if result.passed or allow_infeasible:
         contents = {"--dxf": result.dxf if dxf_path else None, "--csv": result.csv if csv_path else None,

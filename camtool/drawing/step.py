@@ -5,7 +5,7 @@ The groove of each thread is built as a closed shell: its index faces are the B-
 surfaces of fitting.groove_surfaces, each dwell is the last edges of the index before it turned
 about the cam axis (exact surfaces of revolution), and both ends of the chain, off the cam, are
 closed by Coons patches on their four edges. The faces share their edges by construction and are
-sewn; the cylinder blank less every groove is the cam.
+sewn; the cylinder blank less every groove, one thread after another, is the cam.
 """
 
 from __future__ import annotations
@@ -25,6 +25,8 @@ MM_PER_M = 1000.0
 #: How far apart [mm] edges of two faces may lie and still be sewn into one (the faces' edges
 #: coincide to rounding by construction).
 SEWING_MM = 1e-4
+#: How far beyond the blank [mm] each groove is kept before it is taken from the blank.
+TRIM_MM = 1.0
 
 
 @dataclass(frozen=True)
@@ -126,11 +128,10 @@ def barrel_step(surfaces: GrooveSurfaces, outer_radius_m: float, x_range_m: tupl
                 name: str = "barrel cam") -> StepSolid:
     """The cylinder of `outer_radius_m` along x over `x_range_m` less the groove of every thread,
     as a STEP file in mm."""
-    from OCP.BRepAlgoAPI import BRepAlgoAPI_Cut
+    from OCP.BRepAlgoAPI import BRepAlgoAPI_Common, BRepAlgoAPI_Cut
     from OCP.BRepCheck import BRepCheck_Analyzer
     from OCP.BRepGProp import BRepGProp
     from OCP.BRepPrimAPI import BRepPrimAPI_MakeCylinder
-    from OCP.collections import List_TopoDS_Shape
     from OCP.GProp import GProp_GProps
     from OCP.gp import gp_Ax2, gp_Dir, gp_Pnt
     from OCP.Interface import Interface_Static
@@ -140,19 +141,22 @@ def barrel_step(surfaces: GrooveSurfaces, outer_radius_m: float, x_range_m: tupl
 
     _quiet()
     x_lo, x_hi = (x * MM_PER_M for x in x_range_m)
-    blank = BRepPrimAPI_MakeCylinder(gp_Ax2(gp_Pnt(x_lo, 0.0, 0.0), gp_Dir(1.0, 0.0, 0.0)),
-                                     outer_radius_m * MM_PER_M, x_hi - x_lo).Shape()
-    arguments, tools = List_TopoDS_Shape(), List_TopoDS_Shape()
-    arguments.Append(blank)
+    radius = outer_radius_m * MM_PER_M
+
+    def cylinder(r: float, lo: float, hi: float) -> Any:
+        return BRepPrimAPI_MakeCylinder(gp_Ax2(gp_Pnt(lo, 0.0, 0.0), gp_Dir(1.0, 0.0, 0.0)), r, hi - lo).Shape()
+
+    # each groove trimmed first to a cylinder a little larger than the blank: where the grooves
+    # of two threads run side by side beyond the cam, their shells would meet, and the kernel
+    # would spend minutes on intersections that the blank takes away anyway
+    shape = cylinder(radius, x_lo, x_hi)
     for chain in surfaces.chains:
-        tools.Append(_groove_shell(chain, surfaces.dwell_angle_rad)[0])
-    cut = BRepAlgoAPI_Cut()
-    cut.SetArguments(arguments)
-    cut.SetTools(tools)
-    cut.Build()
-    if not cut.IsDone():
-        raise ValueError("the CAD kernel could not take the groove from the blank")
-    shape = cut.Shape()
+        groove = BRepAlgoAPI_Common(_groove_shell(chain, surfaces.dwell_angle_rad)[0],
+                                    cylinder(radius + TRIM_MM, x_lo - TRIM_MM, x_hi + TRIM_MM))
+        cut = BRepAlgoAPI_Cut(shape, groove.Shape())
+        if not (groove.IsDone() and cut.IsDone()):
+            raise ValueError("the CAD kernel could not take the groove from the blank")
+        shape = cut.Shape()
 
     def count(kind: Any) -> int:
         found, n = TopExp_Explorer(shape, kind), 0
