@@ -320,6 +320,8 @@ def test_stl_is_for_barrel_cams_and_needs_a_solid(runner, cli, tmp_path):
     stl = tmp_path / "cam.stl"
     r = runner.invoke(cli, ["profile", str(SPECS / "parallel-4stop.yaml"), "--stl", str(stl)])
     assert r.exit_code == 2 and "--stl: the solid is made for barrel cams" in r.output and not stl.exists()
+    r = runner.invoke(cli, ["profile", str(SPECS / "parallel-4stop.yaml"), "--flanks-stl", str(stl)])
+    assert r.exit_code == 2 and "--flanks-stl: the flanks are a barrel cam's" in r.output and not stl.exists()
     spec = tmp_path / "s.yaml"
     spec.write_text(SPEC.read_text().replace("index_angle_deg: 150", "index_angle_deg: 60")
                     .replace("effective_radius_mm: 64", "effective_radius_mm: 30").replace("roller_length_mm: 16",
@@ -342,3 +344,41 @@ def test_a_many_stop_turret_has_more_rollers_in_the_groove():
     assert all(math.isfinite(r.exact_max_rad) for r in d.grooves)
     # groove 4 (beyond Eq 3-9) is largest at its start, in the dwell: psi = -tau_0 = -30 deg
     assert math.degrees(d.grooves[-1].exact_max_rad) == pytest.approx(30.0, abs=1e-9)
+
+
+@pytest.mark.slow
+def test_flank_mesh_faces_out_of_the_material_onto_the_groove(runner, cli, tmp_path):
+    """--flanks-stl: both flanks of every groove on the cam, within the groove's band, each facet
+    facing out of the material: of the main groove's facets, a point 0.05 mm in front of each lies
+    in the groove (outside the solid, an independent mesh) and one 0.05 mm behind it in the
+    material. FreeCAD reads the file with its facets."""
+    import manifold3d as m3
+    import trimesh
+
+    from camtool.geometry.barrel_body import cam_body, flank_mesh
+
+    g = geometry()
+    tol = 0.02e-3
+    body = cam_body(g, tol)
+    flanks = flank_mesh(g, tol)
+    r = np.hypot(flanks.vertices[:, 1], flanks.vertices[:, 2])
+    assert r.min() >= g.outer_radius_m - g.groove_depth_m - 1e-9 and r.max() <= g.outer_radius_m + 1e-9
+    solid = m3.Manifold(m3.Mesh64(vert_properties=np.ascontiguousarray(body.vertices),
+                                  tri_verts=np.ascontiguousarray(body.faces, dtype=np.uint32)))
+
+    def inside(p):
+        return len(solid.ray_cast(p.tolist(), [1.0, float(p[1]), float(p[2])])) % 2 == 1
+
+    mesh = trimesh.Trimesh(flanks.vertices, flanks.faces, process=False)
+    centre, normal = mesh.triangles_center, mesh.face_normals
+    # the main groove's facets: those nearest the line of centres, x within the main roller's travel
+    x_main = g.pitch_radius_m * np.sin(np.radians(30.0)) - g.roller_radius_m
+    pick = np.flatnonzero(np.abs(centre[:, 0]) < x_main)[::40]
+    assert len(pick) > 100 and mesh.is_winding_consistent
+    front = np.mean([not inside(c + 5e-5 * n) for c, n in zip(centre[pick], normal[pick])])
+    behind = np.mean([inside(c - 5e-5 * n) for c, n in zip(centre[pick], normal[pick])])
+    assert front > 0.98 and behind > 0.98
+    path = tmp_path / "flanks.stl"
+    res = runner.invoke(cli, ["profile", str(SPEC), "--flanks-stl", str(path)])
+    assert res.exit_code == 0, res.output
+    assert freecad_reads_mesh(path)["facets"] == len(flanks.faces)

@@ -110,6 +110,16 @@ class BarrelProfileResult(JobResult):
             raise ValueError("the solid was not made (api.profile(..., solid=True))")
         return stl_bytes(self.body.vertices, self.body.faces, "barrel cam")
 
+    @cached_property
+    def flanks_stl(self) -> bytes:
+        """Both flanks of every groove on the cam, index and dwell, as an open binary STL in mm,
+        the facets' normals out of the material (geometry.barrel_body.flank_mesh)."""
+        from ..drawing.stl import stl_bytes
+        from ..geometry.barrel_body import flank_mesh
+
+        mesh = flank_mesh(self.design.geometry, self.design.mesh_tolerance_m)
+        return stl_bytes(mesh.vertices, mesh.faces, "barrel cam flanks")
+
     @property
     def step(self) -> bytes:
         """The cam's solid as one B-rep in a STEP file (AP214, mm)."""

@@ -110,13 +110,15 @@ def _report(job, out) -> None:
               help="Draw the cam and its pressure angles to a figure (.png, .jpg, .svg or .pdf).")
 @click.option("--stl", "stl_path", type=click.Path(dir_okay=False),
               help="Write a barrel cam's solid (the blank less the groove) as binary STL, mm.")
+@click.option("--flanks-stl", "flanks_path", type=click.Path(dir_okay=False),
+              help="Write a barrel cam's flanks (every groove, index and dwell, out of the material) as binary STL, mm.")
 @click.option("--step", "step_path", type=click.Path(dir_okay=False),
               help="Write a barrel cam's solid as one B-rep in a STEP file (AP214, mm; needs camtool[cad]).")
 @click.option("--allow-infeasible", is_flag=True, help="Exit 0 and write outputs even when a check fails.")
 @json_option
 @force_option
 def profile(spec: str, dxf_path: str | None, csv_path: str | None, plot_path: str | None, stl_path: str | None,
-            step_path: str | None, allow_infeasible: bool, as_json: bool, force: bool) -> None:
+            flanks_path: str | None, step_path: str | None, allow_infeasible: bool, as_json: bool, force: bool) -> None:
     """Synthesise the two conjugate plates of a parallel indexer (book 3.3.1, chapter 8), or
     check the groove of a barrel cam (3.3.2-3.3.4).
 
@@ -132,7 +134,7 @@ def profile(spec: str, dxf_path: str | None, csv_path: str | None, plot_path: st
       camtool profile specs/parallel-4stop.yaml --dxf cam.dxf
       camtool profile specs/parallel-4stop.yaml --json --csv cam.csv --plot cam.png
       camtool profile specs/barrel-6stop.yaml --dxf groove.dxf --csv groove.csv --stl cam.stl
-      camtool profile specs/barrel-6stop.yaml --step cam.step
+      camtool profile specs/barrel-6stop.yaml --step cam.step --flanks-stl flanks.stl
     """
     from ..api import profile as profile_job
     from ..api.results import BarrelProfileResult
@@ -140,7 +142,7 @@ def profile(spec: str, dxf_path: str | None, csv_path: str | None, plot_path: st
     from ..errors import EXIT_CHECK_FAILED, BadInput, CheckFailed
 
     outputs = Outputs(force, **{"--dxf": dxf_path, "--csv": csv_path, "--plot": plot_path, "--stl": stl_path,
-                                "--step": step_path})
+                                "--flanks-stl": flanks_path, "--step": step_path})
     if as_json and outputs.uses_stdout:
         raise BadInput("--json writes to standard output; give the other outputs file names")
     figure_fmt = None
@@ -149,6 +151,8 @@ def profile(spec: str, dxf_path: str | None, csv_path: str | None, plot_path: st
 
         figure_fmt = figure_format(plot_path)
     result = profile_job(spec, step=bool(step_path))
+    if flanks_path and not isinstance(result, BarrelProfileResult):
+        raise BadInput("--flanks-stl: the flanks are a barrel cam's; a parallel cam's plates are drawn with --dxf")
     solid = None
     if stl_path or step_path:
         if not isinstance(result, BarrelProfileResult):
@@ -163,7 +167,8 @@ def profile(spec: str, dxf_path: str | None, csv_path: str | None, plot_path: st
         contents = {"--dxf": result.dxf if dxf_path else None, "--csv": result.csv if csv_path else None,
                     "--plot": result.figure(figure_fmt) if figure_fmt else None,
                     "--stl": solid.stl if solid is not None and stl_path else None,
-                    "--step": solid.step if solid is not None and step_path else None}
+                    "--step": solid.step if solid is not None and step_path else None,
+                    "--flanks-stl": result.flanks_stl if flanks_path and isinstance(result, BarrelProfileResult) else None}
         outputs.write({k: v for k, v in contents.items() if v is not None})
     if as_json:
         emit_json(result.to_dict())

@@ -6,8 +6,9 @@ import numpy as np
 
 
 def stl_bytes(vertices_m: np.ndarray, faces: np.ndarray, name: str = "camtool") -> bytes:
-    """A closed triangle mesh [m, outward normals] as the bytes of a binary STL file in mm (STL
-    has no unit; CAD reads it in mm by convention)."""
+    """A triangle mesh [m; a closed one with outward normals, or surfaces wound as their normals
+    face] as the bytes of a binary STL file in mm (STL has no unit; CAD reads it in mm by
+    convention)."""
     import trimesh
 
     mesh = trimesh.Trimesh(vertices=np.asarray(vertices_m, dtype=float) * 1000.0, faces=np.asarray(faces),

@@ -195,3 +195,54 @@ def cam_body(g: b.BarrelGeometry, tolerance_m: float) -> BodyMesh:
     return BodyMesh(vertices=np.asarray(mesh.vert_properties, dtype=float)[:, :3],
                     faces=np.asarray(mesh.tri_verts, dtype=np.int64), volume_m3=float(body.volume()),
                     tolerance_m=tolerance_m, x_range_m=(x_lo, x_hi))
+
+
+@dataclass(frozen=True)
+class FlankMesh:
+    """Both flanks of every groove on the cam, index and dwell, as an open triangle mesh [m] in
+    the cam frame: each facet's normal points out of the material, into the groove (towards the
+    roller's axis)."""
+
+    vertices: np.ndarray  # (N, 3)
+    faces: np.ndarray  # (M, 3)
+
+
+def flank_mesh(g: b.BarrelGeometry, tolerance_m: float) -> FlankMesh:
+    """The flanks R8 (Eq 3-21) of the grooves that meet the cam, over the whole turn, each from the
+    groove bottom's l3 up to its outer edge on the cylinder (Eq 3-22), sampled as the solid is
+    (`turn_samples`, FLANK_SAMPLES along l3). Instants where a flank is not on the cam are left
+    out, so each flank is one or more strips."""
+    chord = tolerance_m / 2.0
+    T = np.append(turn_samples(g, chord), g.turn_T)
+    tip = g.outer_radius_m - g.groove_depth_m
+    share = np.linspace(0.0, 1.0, FLANK_SAMPLES)
+    V, F, n = [], [], 0
+    for Gn in (int(k) for k in g.grooves):
+        tau_0 = float(g.start_angle(Gn))
+        for flank in (b.PRESSING, b.RELEASING):
+            edge = b.outer_edge_l3(g, T, tau_0, flank)
+            on = np.isfinite(edge) & (edge > tip)
+            l3 = tip + (np.where(on, edge, tip) - tip)[:, None] * share[None, :]
+            P = b.flank_points(g, T[:, None], l3, tau_0, flank)  # (nT, k, 3)
+            axis = b.to_cam_frame(g.index_angle_rad * T[:, None],
+                                  b.roller_centre(g, T[:, None], l3, tau_0))  # the roller axis beside each point
+            idx = n + np.arange(P.shape[0] * P.shape[1]).reshape(P.shape[:2])
+            keep = on[:-1] & on[1:]  # a strip between two instants both on the cam
+            a, c = idx[:-1][keep], idx[1:][keep]
+            quads = [np.stack([a[:, :-1], c[:, :-1], c[:, 1:]], -1), np.stack([a[:, :-1], c[:, 1:], a[:, 1:]], -1)]
+            faces = np.concatenate([q.reshape(-1, 3) for q in quads])
+            V.append(P.reshape(-1, 3))
+            F.append(_towards(faces, P.reshape(-1, 3), axis.reshape(-1, 3), n))
+            n += P.shape[0] * P.shape[1]
+    faces = np.concatenate(F)
+    used, faces = np.unique(faces, return_inverse=True)  # the instants off the cam left out
+    return FlankMesh(vertices=np.concatenate(V)[used], faces=faces.reshape(-1, 3))
+
+
+def _towards(faces: np.ndarray, points: np.ndarray, axis: np.ndarray, offset: int) -> np.ndarray:
+    """The facets wound so that their normals point from the flank towards the roller's axis."""
+    local = faces - offset
+    p0, p1, p2 = points[local[:, 0]], points[local[:, 1]], points[local[:, 2]]
+    normal = np.cross(p1 - p0, p2 - p0)
+    inwards = np.einsum("ij,ij->i", normal, axis[local].mean(1) - (p0 + p1 + p2) / 3.0) > 0.0
+    return np.where(inwards[:, None], faces, faces[:, ::-1])
