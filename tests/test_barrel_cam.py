@@ -280,10 +280,12 @@ def test_solid_is_closed_and_the_rollers_fit_it():
 
 
 @pytest.mark.slow
-@pytest.mark.parametrize("error_mm", [-0.06, 0.06])
+@pytest.mark.parametrize("error_mm", [-0.06, 0.06, 0.5])
 def test_simulation_finds_a_groove_too_narrow_or_too_wide(error_mm):
     """A solid made for rollers 0.06 mm smaller (or larger) in radius than the turret's: the
-    simulation, which knows only the turret, finds the penetration (or the gap)."""
+    simulation, which knows only the turret, finds the penetration (or the gap). A groove 0.5 mm
+    too wide leaves the main roller with no flank within the rays' reach (b6 + 10 tolerances):
+    found as a gap of that reach."""
     import dataclasses
 
     from camtool.geometry.barrel_body import cam_body
@@ -293,7 +295,7 @@ def test_simulation_finds_a_groove_too_narrow_or_too_wide(error_mm):
     wrong = cam_body(dataclasses.replace(g, roller_radius_m=g.roller_radius_m + error_mm / 1000.0), 2e-5)
     r = simulate(wrong.vertices, wrong.faces, Turret.of(g), wrong.tolerance_m)
     found = r.max_penetration_m if error_mm < 0 else r.max_gap_m
-    assert found == pytest.approx(abs(error_mm) / 1000.0, abs=wrong.tolerance_m)
+    assert found == pytest.approx(min(abs(error_mm) / 1000.0, 10 * wrong.tolerance_m), abs=wrong.tolerance_m)
     assert found > wrong.tolerance_m
 
 
@@ -328,6 +330,61 @@ def test_stl_is_for_barrel_cams_and_needs_a_solid(runner, cli, tmp_path):
                                                                                           "roller_length_mm: 10"))
     r = runner.invoke(cli, ["profile", str(spec), "--stl", str(stl), "--allow-infeasible"])
     assert r.exit_code == 3 and "undercut" in r.output and not stl.exists()
+
+
+@pytest.mark.slow
+def test_on_a_triple_groove_the_entering_rollers_lose_a_flank_to_the_groove_beside_them():
+    """Gm = 3 on 8 stops: 24 rollers 27.4 mm apart on the pitch circle, 13.6 mm wide; off the line
+    of centres their grooves close up (the spacing along the cam axis shrinks with cos tau) and a
+    roller entering the cam finds one flank taken away by its neighbour's groove. That roller is
+    not in contact on that side, and is no gap; the roller nearest the line of centres touches
+    both flanks at every cam angle, within the tolerance."""
+    from camtool.geometry.barrel_body import cam_body
+    from camtool.verify.barrel_sim import Turret, roller_angles, simulate
+
+    g = geometry(stops=8, threads=3, index_angle_deg=172.3, center_distance_mm=91.6, roller_pitch_radius_mm=104.5,
+                 roller_radius_mm=6.8, roller_length_mm=13.6, effective_radius_mm=65.8, motion={"law": "cycloid"})
+    t = Turret.of(g)
+    spacing = np.diff(np.sort(roller_angles(t, 0.0)))
+    assert spacing == pytest.approx(np.full(23, math.radians(15.0)))  # tau_h / Gm (Eq 3-9)
+    body = cam_body(g, 2e-5)
+    r = simulate(body.vertices, body.faces, t, body.tolerance_m)
+    assert r.max_gap_m <= body.tolerance_m and r.max_penetration_m <= body.tolerance_m
+    assert r.contacts > 3 * r.positions
+
+
+@pytest.mark.slow
+def test_a_ray_grazing_an_edge_of_the_solid_is_no_surface():
+    """12 stops, a roller whose outer end lies on the cam's cylinder: a ray from that end of its
+    axis grazes an edge of the mesh, met as an entry and an exit at one point. Taken for the
+    axis inside material, it made a penetration of a whole roller radius; it is no surface."""
+    from camtool.geometry.barrel_body import cam_body
+    from camtool.verify.barrel_sim import Turret, simulate
+
+    g = barrel_geometry(BarrelCam(
+        kind="barrel", stops=12, threads=1, index_angle_deg=151.33797084656504, center_distance_mm=102.6892729413757,
+        roller_pitch_radius_mm=119.61967859078018, roller_radius_mm=6.0889215778348955,
+        roller_length_mm=12.006975280619741, motion={"law": "modified_constant_velocity"}, hand="left",
+        effective_radius_mm=43.198676464172266))
+    body = cam_body(g, 2e-5)
+    r = simulate(body.vertices, body.faces, Turret.of(g), body.tolerance_m)
+    assert r.max_penetration_m <= body.tolerance_m and r.max_gap_m <= body.tolerance_m
+
+
+@pytest.mark.slow
+def test_a_carrying_roller_without_a_land_beside_it_is_infeasible():
+    """12 stops, Gm = 2, rollers 17 mm wide 21.4 mm apart on the pitch circle: the groove of the
+    next roller takes the land, and the roller nearest the line of centres finds no flank on one
+    side: infeasible, with the reason."""
+    cam = dict(kind="barrel", stops=12, threads=2, index_angle_deg=110.53680601293374,
+               center_distance_mm=81.1643571827052, roller_pitch_radius_mm=81.89044902965858,
+               roller_radius_mm=8.48164756030644, roller_length_mm=16.428997929832573, motion={"law": "cycloid"},
+               hand="left", effective_radius_mm=62.65956445855569)
+    from camtool.api import profile
+
+    r = profile({"name": "no land", "cam": cam})
+    assert not r.passed
+    assert any("finds no flank within reach on one side" in f for f in r.failures), r.failures
 
 
 def test_a_many_stop_turret_has_more_rollers_in_the_groove():

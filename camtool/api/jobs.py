@@ -54,7 +54,7 @@ def _barrel_result(barrel: BarrelDesign, solid: bool, step: bool) -> BarrelProfi
     design lets it close (an undercut flank folds over), and with `step` its B-rep as well."""
     from .. import progress
     from ..geometry.barrel_body import cam_body
-    from ..verify.barrel_sim import Turret, simulate
+    from ..verify.barrel_sim import REACH_TOLERANCES, Turret, simulate
 
     d = barrel.as_dict()
     failures = list(barrel.failures)
@@ -65,11 +65,19 @@ def _barrel_result(barrel: BarrelDesign, solid: bool, step: bool) -> BarrelProfi
             body = cam_body(g, barrel.mesh_tolerance_m)
             report = simulate(body.vertices, body.faces, Turret.of(g), body.tolerance_m)
         tol_mm = body.tolerance_m * 1000.0
-        for what, value in (("gap between a flank and a roller", report.max_gap_m),
-                            ("penetration of a roller", report.max_penetration_m)):
+        reach = REACH_TOLERANCES * body.tolerance_m * (1.0 - 1e-9)  # no flank found within the rays' reach
+        for what, value, why in (
+                ("gap between a flank and a roller", report.max_gap_m,
+                 "; the roller nearest the line of centres, which carries the load, finds no flank within reach on one "
+                 "side, where the groove beside it has taken the land between them (space the rollers wider or make "
+                 "them smaller)"),
+                # the groove is what the rollers sweep: a roller in material is the solid's fault
+                ("penetration of a roller", report.max_penetration_m,
+                 "; the solid, bounded by the flanks' envelope, is not the volume the rollers sweep here (the "
+                 "envelope folds over itself: a known limit, docs/barrel.md)")):
             if not value <= body.tolerance_m:
                 failures.append(f"the simulated rollers against the solid: the largest {what} is {value * 1000:.4f} mm, "
-                                f"beyond cam.mesh_tolerance_mm = {tol_mm:g}")
+                                f"beyond cam.mesh_tolerance_mm = {tol_mm:g}{why if value >= reach else ''}")
         d["solid"] = {"volume_mm3": body.volume_m3 * 1e9, "triangles": int(len(body.faces)),
                       "mesh_tolerance_mm": tol_mm, "x_range_mm": [v * 1000.0 for v in body.x_range_m],
                       "simulation": report.as_dict()}

@@ -105,12 +105,12 @@ class Section:
 
 
 def section(g: b.BarrelGeometry, T: np.ndarray, tau_0: float, rim_steps: int,
-            flank_samples: int = FLANK_SAMPLES) -> Section:
+            flank_samples: int = FLANK_SAMPLES, top: float | None = None) -> Section:
     """The groove's cross-section at each T of roller tau_0 (moving frame, then turned into the
     cam frame). The flanks run from the tip's l3 to a roller radius beyond the cylinder (the
     boolean trims them where Eq 3-22 puts the outer edge); the bottom is the tip's envelope."""
     tip = g.outer_radius_m - g.groove_depth_m
-    top = g.outer_radius_m + 2.0 * g.roller_radius_m
+    top = g.outer_radius_m + 2.0 * g.roller_radius_m if top is None else top
     l3 = np.linspace(tip, top, flank_samples)
     TT = T[:, None]
     centre = b.roller_centre(g, TT, l3[None, :], tau_0)

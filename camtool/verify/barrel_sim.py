@@ -7,7 +7,10 @@ of its axis along the stretch above the groove bottom, rays go out all round: a 
 cam closer than the roller's radius is a penetration (its depth), and an axis point inside the
 material is one of a whole radius. A roller in the groove must touch a flank on each side (the
 groove is the roller's width): the gap is how far the flank lies beyond the roller's surface
-along the two directions normal to the roller's motion, where the flank is on the cam.
+along the two directions normal to the roller's motion, where the flank is on the cam. The
+roller nearest the line of centres, which carries the load, must find a flank on both sides at
+every cam angle; another may find none within reach on one side, where on a turret of several
+threads the groove of the roller beside it has taken that flank away, and is not in contact there.
 """
 
 from __future__ import annotations
@@ -24,6 +27,9 @@ from ..motion.laws import MotionLaw
 if TYPE_CHECKING:
     from ..geometry.barrel import BarrelGeometry
 
+#: How far beyond the roller's surface the rays look for a flank, in tolerances: a flank not
+#: found within it is reported as a gap of that much.
+REACH_TOLERANCES = 10.0
 #: Rays round the roller at each point of its axis, and points along the axis.
 RAYS = 24
 AXIS_POINTS = 7
@@ -71,14 +77,24 @@ class SimulationReport:
                 "positions": self.positions, "contacts": self.contacts}
 
 
+def roller_numbers(t: Turret) -> np.ndarray:
+    """Every roller's number Gn (Eq 3-9), all round the turret about the line of centres."""
+    rollers = t.threads * t.stops
+    return np.arange(1, rollers + 1) - rollers // 2
+
+
+def roller_angles(t: Turret, theta: float) -> np.ndarray:
+    """Every roller's turret angle tau [rad] from the line of centres at cam angle theta (one
+    index over theta_h from theta = 0, then the dwell): Eq 3-9 and 3-13."""
+    tau_h = 2.0 * math.pi / t.stops * (1.0 if t.hand == "right" else -1.0)
+    T = min(theta / t.index_angle_rad, 1.0)
+    return tau_h / t.threads * (roller_numbers(t) - 2.5) + tau_h * float(t.law(np.array([T])).S[0])
+
+
 def roller_axes(t: Turret, theta: float) -> tuple[np.ndarray, np.ndarray]:
     """Every roller's axis point in the turret's plane and the axis direction, cam frame, at cam
     angle theta (one index over theta_h from theta = 0, then the dwell)."""
-    tau_h = 2.0 * math.pi / t.stops * (1.0 if t.hand == "right" else -1.0)
-    rollers = t.threads * t.stops
-    Gn = np.arange(1, rollers + 1) - rollers // 2  # all round the turret, about the line of centres
-    T = min(theta / t.index_angle_rad, 1.0)
-    tau = tau_h / t.threads * (Gn - 2.5) + tau_h * float(t.law(np.array([T])).S[0])  # Eq 3-9, 3-13
+    tau = roller_angles(t, theta)
     centre = np.stack([-t.pitch_radius_m * np.sin(tau), t.pitch_radius_m * np.cos(tau) - t.center_distance_m,
                        np.zeros_like(tau)], -1)
     c, s = math.cos(theta), math.sin(theta)
@@ -95,7 +111,7 @@ def simulate(vertices: np.ndarray, faces: np.ndarray, turret: Turret, tolerance:
     cam = m3.Manifold(m3.Mesh64(vert_properties=np.ascontiguousarray(vertices, dtype=np.float64),
                                 tri_verts=np.ascontiguousarray(faces, dtype=np.uint32)))
     b6 = t.roller_radius_m
-    reach = b6 + 10.0 * tolerance
+    reach = b6 + REACH_TOLERANCES * tolerance
     lo, hi = max(t.roller_span_m[0], t.groove_bottom_m) + tolerance, t.roller_span_m[1]
     along = np.linspace(lo, hi, AXIS_POINTS)
     beta = np.linspace(0.0, 2.0 * math.pi, RAYS, endpoint=False)
@@ -104,6 +120,8 @@ def simulate(vertices: np.ndarray, faces: np.ndarray, turret: Turret, tolerance:
     step = 1e-4  # of cam angle, for the roller's direction of motion
     for theta in np.linspace(0.0, 2.0 * math.pi, positions, endpoint=False):
         C, d = roller_axes(t, theta)
+        tau = roller_angles(t, theta)
+        carrier = int(np.argmin(np.abs(np.remainder(tau + math.pi, 2.0 * math.pi) - math.pi)))
         ahead, d_ahead = roller_axes(t, theta + step)
         a = np.cross(d, [1.0, 0.0, 0.0])
         a /= np.linalg.norm(a)
@@ -129,16 +147,32 @@ def simulate(vertices: np.ndarray, faces: np.ndarray, turret: Turret, tolerance:
                     if not t.groove_bottom_m + tolerance < r < t.outer_radius_m - tolerance:
                         continue  # no flank there: above the cam or below the groove
                     hit = _first_hit(cam, O, e, reach)
+                    if hit is None and k != carrier:
+                        continue  # no flank on this side: the groove beside it took it away
                     gap = max(gap, (hit[0] if hit is not None else reach) - b6)
                     met[side] = met[side] or hit is not None
             contacts += all(met)
     return SimulationReport(gap, depth, positions, contacts)
 
 
+#: Hits along a ray this close together [m] are one: a ray grazing an edge of the mesh meets it as
+#: an entry and an exit at the same point, which cancel.
+GRAZE_M = 1e-9
+
+
 def _first_hit(cam, origin: np.ndarray, direction: np.ndarray, reach: float) -> tuple[float, int] | None:
-    """(distance, crossing) of the first surface a ray from `origin` meets within `reach`."""
-    hits = cam.ray_cast(origin.tolist(), (origin + reach * direction).tolist())
-    if not hits:
-        return None
-    h = hits[0]
-    return float(np.linalg.norm(np.asarray(h.position) - origin)), int(h.crossing)
+    """(distance, crossing) of the first surface a ray from `origin` meets within `reach`: +1 where
+    it enters the material, -1 where it leaves it; a graze (an entry and an exit at one point) is
+    no surface."""
+    hits = sorted((float(np.linalg.norm(np.asarray(h.position) - origin)), int(h.crossing))
+                  for h in cam.ray_cast(origin.tolist(), (origin + reach * direction).tolist()))
+    i = 0
+    while i < len(hits):
+        j = i
+        while j + 1 < len(hits) and hits[j + 1][0] - hits[i][0] <= GRAZE_M:
+            j += 1
+        crossing = sum(c for _, c in hits[i:j + 1])
+        if crossing:
+            return hits[i][0], (1 if crossing > 0 else -1)
+        i = j + 1
+    return None
