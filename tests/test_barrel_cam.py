@@ -387,6 +387,20 @@ def test_a_carrying_roller_without_a_land_beside_it_is_infeasible():
     assert any("finds no flank within reach on one side" in f for f in r.failures), r.failures
 
 
+@pytest.mark.slow
+def test_a_solid_with_a_roller_in_it_is_not_written(runner, cli, tmp_path):
+    """The cycloid on specs/barrel-6stop.yaml's cam, beyond the pressure-angle limit (51.6 deg):
+    where the third roller leaves the cam its pressing flank's envelope folds over, the envelope
+    solid is not the swept groove there and the simulation finds that roller in material. The
+    design is infeasible; with --allow-infeasible the drawing is written, the solid is not."""
+    spec = tmp_path / "cycloid.yaml"
+    spec.write_text(SPEC.read_text().replace("motion: {law: modified_sine}", "motion: {law: cycloid}"))
+    stl, dxf = tmp_path / "cam.stl", tmp_path / "groove.dxf"
+    r = runner.invoke(cli, ["profile", str(spec), "--stl", str(stl), "--dxf", str(dxf), "--allow-infeasible"])
+    assert r.exit_code == 3 and "--stl: the solid is not written" in r.output and "envelope folds" in r.output
+    assert not stl.exists() and not dxf.exists()
+
+
 def test_a_many_stop_turret_has_more_rollers_in_the_groove():
     """Eq 3-9 numbers Gm + 2 rollers about an index; on 11.1's 18-stop turret (tau_h = 20 deg,
     c = R0 cos 10 deg) rollers further off the middle still reach into the cam, numbered on from

@@ -19,6 +19,7 @@ if TYPE_CHECKING:
     from ..life.analysis import LifeAnalysis
     from ..life.load import PressureAngle
     from ..spec.model import Spec
+    from ..verify.barrel_sim import SimulationReport
 
 
 def _computed(spec: SpecLike, base_dir, compute):
@@ -54,7 +55,7 @@ def _barrel_result(barrel: BarrelDesign, solid: bool, step: bool) -> BarrelProfi
     design lets it close (an undercut flank folds over), and with `step` its B-rep as well."""
     from .. import progress
     from ..geometry.barrel_body import cam_body
-    from ..verify.barrel_sim import REACH_TOLERANCES, Turret, simulate
+    from ..verify.barrel_sim import Turret, simulate
 
     d = barrel.as_dict()
     failures = list(barrel.failures)
@@ -65,19 +66,7 @@ def _barrel_result(barrel: BarrelDesign, solid: bool, step: bool) -> BarrelProfi
             body = cam_body(g, barrel.mesh_tolerance_m)
             report = simulate(body.vertices, body.faces, Turret.of(g), body.tolerance_m)
         tol_mm = body.tolerance_m * 1000.0
-        reach = REACH_TOLERANCES * body.tolerance_m * (1.0 - 1e-9)  # no flank found within the rays' reach
-        for what, value, why in (
-                ("gap between a flank and a roller", report.max_gap_m,
-                 "; the roller nearest the line of centres, which carries the load, finds no flank within reach on one "
-                 "side, where the groove beside it has taken the land between them (space the rollers wider or make "
-                 "them smaller)"),
-                # the groove is what the rollers sweep: a roller in material is the solid's fault
-                ("penetration of a roller", report.max_penetration_m,
-                 "; the solid, bounded by the flanks' envelope, is not the volume the rollers sweep here (the "
-                 "envelope folds over itself: a known limit, docs/barrel.md)")):
-            if not value <= body.tolerance_m:
-                failures.append(f"the simulated rollers against the solid: the largest {what} is {value * 1000:.4f} mm, "
-                                f"beyond cam.mesh_tolerance_mm = {tol_mm:g}{why if value >= reach else ''}")
+        failures += _simulation_failures(report, body.tolerance_m)
         d["solid"] = {"volume_mm3": body.volume_m3 * 1e9, "triangles": int(len(body.faces)),
                       "mesh_tolerance_mm": tol_mm, "x_range_mm": [v * 1000.0 for v in body.x_range_m],
                       "simulation": report.as_dict()}
@@ -89,6 +78,25 @@ def _barrel_result(barrel: BarrelDesign, solid: bool, step: bool) -> BarrelProfi
     d["feasible"] = not failures
     return BarrelProfileResult(failures=tuple(failures), warnings=tuple(d["warnings"]), document=jsonable(d),
                                design=barrel, body=body, simulation=report, brep=brep)
+
+
+def _simulation_failures(report: SimulationReport, tolerance_m: float) -> list[str]:
+    """What the rollers carried through a cam turn found beyond the solid's tolerance, with the
+    reason when they found no flank within the rays' reach or a roller in material."""
+    from ..verify.barrel_sim import REACH_TOLERANCES
+
+    reach = REACH_TOLERANCES * tolerance_m * (1.0 - 1e-9)
+    found = [("gap between a flank and a roller", report.max_gap_m,
+              "the roller nearest the line of centres, which carries the load, finds no flank within reach on one "
+              "side, where the groove beside it has taken the land between them (space the rollers wider or make "
+              "them smaller)"),
+             # the groove is what the rollers sweep: a roller in material is the solid's fault
+             ("penetration of a roller", report.max_penetration_m,
+              "the solid, bounded by the flanks' envelope, is not the volume the rollers sweep here (the envelope "
+              "folds over itself: a known limit, docs/barrel.md)")]
+    return [f"the simulated rollers against the solid: the largest {what} is {value * 1000:.4f} mm, beyond "
+            f"cam.mesh_tolerance_mm = {tolerance_m * 1000:g}" + (f"; {why}" if value >= reach else "")
+            for what, value, why in found if not value <= tolerance_m]
 
 
 def _brep(g: BarrelGeometry, body: BodyMesh) -> tuple[StepSolid | None, dict, list[str]]:

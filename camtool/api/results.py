@@ -110,6 +110,13 @@ class BarrelProfileResult(JobResult):
             raise ValueError("the solid was not made (api.profile(..., solid=True))")
         return stl_bytes(self.body.vertices, self.body.faces, "barrel cam")
 
+    @property
+    def solid_is_the_groove(self) -> bool:
+        """Whether the simulated rollers found the solid right where they run: no roller in its
+        material beyond the tolerance (a solid with a roller in it is not written, even with
+        --allow-infeasible; docs/barrel.md)."""
+        return self.body is not None and self.simulation.max_penetration_m <= self.body.tolerance_m
+
     @cached_property
     def flanks_stl(self) -> bytes:
         """Both flanks of every groove on the cam, index and dwell, as an open binary STL in mm,

@@ -160,6 +160,9 @@ def profile(spec: str, dxf_path: str | None, csv_path: str | None, plot_path: st
         if (result.passed or allow_infeasible) and result.body is None:
             raise CheckFailed(f"{'--stl' if stl_path else '--step'}: the solid cannot be made: a flank of the groove "
                               "is undercut (folds over itself)")
+        if (result.passed or allow_infeasible) and not result.solid_is_the_groove:
+            raise CheckFailed(f"{'--stl' if stl_path else '--step'}: the solid is not written: "
+                              + next(f for f in result.failures if "penetration of a roller" in f))
         if step_path and (result.passed or allow_infeasible) and result.brep is None:
             raise CheckFailed(next(f for f in result.failures if "B-rep" in f))
         solid = result

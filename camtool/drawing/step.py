@@ -80,8 +80,8 @@ def geom_surface(s: BSplineSurface) -> Any:
     return Geom_BSplineSurface(poles, UK, VK, UM, VM, DEGREE, DEGREE)
 
 
-def _groove_shell(chain: list, dwell_angle_rad: float) -> tuple[Any, int]:
-    """One thread's groove as a closed solid and its face count."""
+def _groove_shell(chain: list, dwell_angle_rad: float) -> Any:
+    """One thread's groove as a closed solid."""
     from OCP.BRepBuilderAPI import (BRepBuilderAPI_MakeEdge, BRepBuilderAPI_MakeFace, BRepBuilderAPI_MakeSolid,
                                     BRepBuilderAPI_Sewing)
     from OCP.BRepPrimAPI import BRepPrimAPI_MakeRevol
@@ -121,7 +121,7 @@ def _groove_shell(chain: list, dwell_angle_rad: float) -> tuple[Any, int]:
                          f"{sewing.NbFreeEdges()} free edges)")
     fix = ShapeFix_Solid(BRepBuilderAPI_MakeSolid(shells[0]).Solid())
     fix.Perform()  # outward normals
-    return fix.Solid(), len(faces)
+    return fix.Solid()
 
 
 def barrel_step(surfaces: GrooveSurfaces, outer_radius_m: float, x_range_m: tuple[float, float],
@@ -151,7 +151,7 @@ def barrel_step(surfaces: GrooveSurfaces, outer_radius_m: float, x_range_m: tupl
     # would spend minutes on intersections that the blank takes away anyway
     shape = cylinder(radius, x_lo, x_hi)
     for chain in surfaces.chains:
-        groove = BRepAlgoAPI_Common(_groove_shell(chain, surfaces.dwell_angle_rad)[0],
+        groove = BRepAlgoAPI_Common(_groove_shell(chain, surfaces.dwell_angle_rad),
                                     cylinder(radius + TRIM_MM, x_lo - TRIM_MM, x_hi + TRIM_MM))
         cut = BRepAlgoAPI_Cut(shape, groove.Shape())
         if not (groove.IsDone() and cut.IsDone()):
