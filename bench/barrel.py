@@ -17,26 +17,17 @@ grid gives. Medians of 5 runs.
 """
 
 import math
-import statistics
 import time
 from pathlib import Path
 
 import numpy as np
+from timing import median_time
 
 from camtool.geometry import barrel as b
 from camtool.geometry.barrel_design import barrel_geometry
 from camtool.spec.load import load_spec
 
 SPEC = Path(__file__).resolve().parent.parent / "specs" / "barrel-6stop.yaml"
-
-
-def median_time(f, runs=5):
-    times = []
-    for _ in range(runs):
-        t = time.perf_counter()
-        f()
-        times.append(time.perf_counter() - t)
-    return statistics.median(times)
 
 
 def main() -> None:

@@ -26,8 +26,10 @@ from dataclasses import dataclass
 import numpy as np
 
 from ..arrays import Floats
-from ..search import bisect_roots
 from ..motion.laws import MotionLaw
+from ..search import bisect_roots
+from . import indexing
+from .indexing import Follower, index_step, start_angle, to_cam_frame, vec, wrap_angle
 
 #: Flanks of the groove (Eq 3-21): the one the roller presses during the index, and the other.
 PRESSING, RELEASING = +1, -1
@@ -53,7 +55,7 @@ class BarrelGeometry:
     @property
     def tau_h(self) -> float:
         """Signed turret angle of one index, 2 pi / n (Eq 3-8; + right hand, - left hand)."""
-        return (2.0 * math.pi / self.stops) * (1.0 if self.hand == "right" else -1.0)
+        return index_step(self.stops, self.hand)
 
     @property
     def rollers(self) -> int:
@@ -90,7 +92,7 @@ class BarrelGeometry:
 
     def start_angle(self, Gn: Floats) -> Floats:
         """tau_0 of roller Gn [rad] (Eq 3-9, Eq 3-13): tau_h / Gm (Gn - 2.5)."""
-        return self.tau_h / self.threads * (np.asarray(Gn, dtype=float) - 2.5)
+        return start_angle(self.tau_h, self.threads, Gn)
 
     @property
     def contact_band_m(self) -> tuple[float, float]:
@@ -113,11 +115,6 @@ def main_grooves(threads: int) -> np.ndarray:
     Gn = np.arange(1, threads + 3)
     share = (Gn - 2.5) / threads  # tau_0 / tau_h
     return Gn[(share <= 0.0) & (share >= -1.0)]
-
-
-def wrap_angle(angle: Floats) -> np.ndarray:
-    """An angle between two directions, in [-pi, pi)."""
-    return np.remainder(np.asarray(angle, dtype=float) + math.pi, 2.0 * math.pi) - math.pi
 
 
 # The planar approximation (3.3.2) ---------------------------------------------------------------
@@ -197,37 +194,16 @@ def effective_radius_for(law: MotionLaw, pressure_angle_rad: float, stops: int, 
 # The exact solution (3.3.4) ---------------------------------------------------------------------
 
 
-@dataclass(frozen=True)
-class Follower:
-    """tau_p and its T-derivatives tau' = tau_h v, tau'' = tau_h a (Eq 3-13, Eq 3-20)."""
-
-    tau_p: np.ndarray
-    rate: np.ndarray
-    accel: np.ndarray
-
-
 def follower(g: BarrelGeometry, T: Floats, tau_0: Floats) -> Follower:
     """The turret angle of the roller starting at tau_0, over the cam turn (dwell for T > 1)."""
-    k = g.law(np.asarray(T, dtype=float))
-    return Follower(tau_0 + g.tau_h * k.S, g.tau_h * k.v, g.tau_h * k.a)
-
-
-def _vec(x: Floats, y: Floats, z: Floats) -> np.ndarray:
-    x, y, z = np.broadcast_arrays(x, y, z)
-    return np.stack([x, y, z], -1)
+    return indexing.follower(g.law, g.tau_h, T, tau_0)
 
 
 def roller_centre(g: BarrelGeometry, T: Floats, l3: Floats, tau_0: Floats) -> np.ndarray:
     """R4 = L3 + B2 + C1 = (-b2 sin tau_p, b2 cos tau_p - c, l3), moving frame (Eq 3-15)."""
     f = follower(g, T, tau_0)
     b2, c = g.pitch_radius_m, g.center_distance_m
-    return _vec(-b2 * np.sin(f.tau_p), b2 * np.cos(f.tau_p) - c, np.asarray(l3, dtype=float))
-
-
-def to_cam_frame(theta: Floats, P: np.ndarray) -> np.ndarray:
-    """E^{i(-theta)} P: points of the frame turned by theta, in the cam frame at theta = 0."""
-    c, s = np.cos(theta), np.sin(theta)
-    return _vec(P[..., 0], c * P[..., 1] + s * P[..., 2], -s * P[..., 1] + c * P[..., 2])
+    return vec(-b2 * np.sin(f.tau_p), b2 * np.cos(f.tau_p) - c, np.asarray(l3, dtype=float))
 
 
 def path_velocity(g: BarrelGeometry, T: Floats, l3: Floats, tau_0: Floats) -> np.ndarray:
@@ -238,7 +214,7 @@ def path_velocity(g: BarrelGeometry, T: Floats, l3: Floats, tau_0: Floats) -> np
     b2 = g.pitch_radius_m
     x2, y2 = -b2 * np.sin(f.tau_p), b2 * np.cos(f.tau_p)
     th = g.index_angle_rad
-    return _vec(-f.rate * y2, th * R4[..., 2] + f.rate * x2, -th * R4[..., 1])
+    return vec(-f.rate * y2, th * R4[..., 2] + f.rate * x2, -th * R4[..., 1])
 
 
 def path_acceleration(g: BarrelGeometry, T: Floats, l3: Floats, tau_0: Floats) -> np.ndarray:
@@ -248,11 +224,11 @@ def path_acceleration(g: BarrelGeometry, T: Floats, l3: Floats, tau_0: Floats) -
     R4 = roller_centre(g, T, l3, tau_0)
     b2, th = g.pitch_radius_m, g.index_angle_rad
     x2, y2 = -b2 * np.sin(f.tau_p), b2 * np.cos(f.tau_p)
-    dR4 = _vec(-f.rate * y2, f.rate * x2, 0.0)  # J3^k B2 tau'
-    J2i_R4 = _vec(0.0, R4[..., 1], R4[..., 2])  # the part of R4 across the cam axis
-    J3i_dR4 = _vec(0.0, -dR4[..., 2], dR4[..., 1])  # i x dR4
-    J3k_B2 = _vec(-y2, x2, 0.0)
-    J2k_B2 = _vec(x2, y2, 0.0)
+    dR4 = vec(-f.rate * y2, f.rate * x2, 0.0)  # J3^k B2 tau'
+    J2i_R4 = vec(0.0, R4[..., 1], R4[..., 2])  # the part of R4 across the cam axis
+    J3i_dR4 = vec(0.0, -dR4[..., 2], dR4[..., 1])  # i x dR4
+    J3k_B2 = vec(-y2, x2, 0.0)
+    J2k_B2 = vec(x2, y2, 0.0)
     return (-th**2 * J2i_R4 - 2.0 * th * J3i_dR4 + f.accel[..., None] * J3k_B2
             - (f.rate**2)[..., None] * J2k_B2)
 
@@ -271,7 +247,7 @@ def contact_offset(g: BarrelGeometry, T: Floats, l3: Floats, tau_0: Floats, flan
     """+B6 on the pressing flank, -B6 on the releasing one (Eq 3-18, 3-21), moving frame."""
     phi = contact_angle(g, T, l3, tau_0)
     b6 = g.roller_radius_m * flank
-    return _vec(b6 * np.cos(phi), b6 * np.sin(phi), 0.0)
+    return vec(b6 * np.cos(phi), b6 * np.sin(phi), 0.0)
 
 
 def flank_points(g: BarrelGeometry, T: Floats, l3: Floats, tau_0: Floats, flank: int) -> np.ndarray:
@@ -354,7 +330,7 @@ def flank_section_radius(g: BarrelGeometry, T: Floats, l3: Floats, tau_0: Floats
     along = np.asarray(l3, dtype=float)
     T, l3 = np.broadcast_arrays(np.asarray(T, dtype=float), along)
     R_T, R_l, R_TT, R_Tl, R_ll, d_hat = _flank_derivatives(g, T, l3, tau_0, flank)
-    k = to_cam_frame(g.index_angle_rad * T, _vec(0.0, 0.0, np.ones_like(T)))
+    k = to_cam_frame(g.index_angle_rad * T, vec(0.0, 0.0, np.ones_like(T)))
     w = np.cross(d_hat, k)
     # w = alpha R_T + beta R_l3 (w lies in the tangent plane), from the 2x2 normal equations
     E, F, G = (np.sum(a * b, -1) for a, b in ((R_T, R_T), (R_T, R_l), (R_l, R_l)))

@@ -1,0 +1,123 @@
+"""The roller-gear (globoidal) cam: the approximation of 3.3.5 and the exact solution of 3.3.6
+(Eq 3-29..3-38), against finite differences, the book's own identities and hand arithmetic."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+
+from camtool.geometry import roller_gear as rg
+from camtool.motion.characteristics import characteristics
+from camtool.motion.laws import get_law
+
+#: The issue's example: 8 stops, theta_h 120 deg, c1 130 mm, l 65 mm, b6 12 mm, rollers 14 mm long.
+BASE = dict(stops=8, threads=1, index_angle_rad=math.radians(120.0), center_distance_m=0.130, pitch_radius_m=0.065,
+            roller_radius_m=0.012, roller_length_m=0.014, outer_radius_m=0.130 - 0.058, law=get_law("modified_sine"))
+
+
+def geometry(**changes) -> rg.RollerGearGeometry:
+    return rg.RollerGearGeometry(**{**BASE, **changes})
+
+
+def test_eq_3_30_by_hand_for_the_issue_example():
+    """Eq 3-30 for n = 8, theta_h = 120 deg, l / c = 0.5, modified sine (v_m = Cv = 1.76):
+    tan psi_m = 65 / (130 - 65) x 45 / 120 x 1.76 = 0.66, psi_m = 33.4 deg; the largest psi of Eq
+    3-29 over the main rib's index (Gn = 2, tau_0 = -tau_h / 2) is it, at T = 0.5."""
+    g = geometry()
+    v_m = characteristics(g.law).Cv
+    assert v_m == pytest.approx(1.76, abs=0.005)
+    by_hand = math.atan(0.065 / (0.130 - 0.065) * (45.0 / 120.0) * v_m)
+    T = np.linspace(0.0, 1.0, 2001)
+    psi = rg.approximate_pressure_angle(g, T, float(g.start_angle(2)))
+    assert float(np.max(psi)) == pytest.approx(by_hand, abs=1e-12)
+    assert T[np.argmax(psi)] == 0.5
+    assert math.degrees(by_hand) == pytest.approx(33.4, abs=0.05)
+
+
+@pytest.mark.parametrize("law", ["modified_sine", "cycloid", "modified_trapezoid"])
+@pytest.mark.parametrize("limit_deg", [30.0, 40.0, 50.0])
+def test_sizing_by_eq_3_30_meets_the_limit(law, limit_deg):
+    """l / c from Eq 3-30 for a limit: the main rib of a single-thread cam of that l and c1
+    reaches the limit, at T = 0.5 (symmetric laws); size_for gives (l, c1) from either."""
+    g0 = geometry(law=get_law(law))
+    v_m = characteristics(g0.law).Cv
+    ratio = rg.l_over_c_for(math.radians(limit_deg), abs(g0.tau_h), g0.index_angle_rad, v_m)
+    l, c1 = rg.size_for(math.radians(limit_deg), 8, g0.index_angle_rad, v_m, center_distance_m=0.130)
+    assert (l / c1, c1) == pytest.approx((ratio, 0.130), rel=1e-12)
+    assert rg.size_for(math.radians(limit_deg), 8, g0.index_angle_rad, v_m, pitch_radius_m=l) == pytest.approx((l, c1))
+    g = geometry(law=g0.law, pitch_radius_m=l)
+    psi = rg.approximate_pressure_angle(g, np.linspace(0.0, 1.0, 2001), float(g.start_angle(2)))
+    assert math.degrees(float(np.max(psi))) == pytest.approx(limit_deg, abs=1e-9)
+    with pytest.raises(ValueError):
+        rg.size_for(math.radians(limit_deg), 8, g0.index_angle_rad, v_m)
+
+
+@pytest.mark.parametrize("hand", ["right", "left"])
+@pytest.mark.parametrize("law,threads", [("modified_sine", 1), ("cycloid", 2), ("modified_trapezoid", 1)])
+def test_exact_pressure_angle_is_eq_3_29_with_r2_for_l(hand, law, threads):
+    """The book's remark after Eq 3-38: the exact psi at r2 along the roller is Eq 3-29 with r2
+    in place of l, over the index, on every rib (Eq 3-32's Gn); a left-hand cam is the mirror."""
+    g = geometry(hand=hand, law=get_law(law), threads=threads)
+    T = np.linspace(0.0, 1.0, 401)[:, None]
+    lo, hi = g.roller_span_m
+    for Gn in range(1, threads + 3):
+        tau_0 = float(g.start_angle(Gn))
+        for r2 in np.linspace(lo, hi, 5):
+            exact = rg.pressure_angle(g, T, r2, tau_0)
+            approx = rg.approximate_pressure_angle(geometry(hand=hand, law=g.law, threads=threads, pitch_radius_m=r2),
+                                                   T, tau_0)
+            assert np.max(np.abs(exact - approx)) < 1e-12
+    right = geometry(law=g.law, threads=threads)
+    mirrored = rg.pressure_angle(right, T, 0.065, float(right.start_angle(2)))
+    assert np.allclose(rg.pressure_angle(g, T, 0.065, float(g.start_angle(2))), mirrored * (1 if hand == "right" else -1),
+                       atol=1e-12)
+
+
+@pytest.mark.parametrize("hand", ["right", "left"])
+def test_kinematics_against_finite_differences_and_the_contact_normal(hand):
+    """Eq 3-35 is the T-derivative of R5 = E^{i(-theta)} R4 turned back by theta (central
+    differences); B6 is b6 long, normal to the roller axis (in the roller's section) and to that
+    velocity (Eq 3-36), and phi keeps to the quadrant of its hand over the index."""
+    g = geometry(hand=hand, law=get_law("cycloid"))
+    tau_0 = float(g.start_angle(2))
+    T = np.linspace(0.01, 0.99, 99)
+    r2 = 0.068
+    h = 1e-6
+
+    def R5(t):
+        return rg.to_cam_frame(g.index_angle_rad * t, rg.roller_point(g, t, r2, tau_0))
+
+    dR5 = (R5(T + h) - R5(T - h)) / (2 * h)
+    back = rg.to_cam_frame(-g.index_angle_rad * T, dR5)  # E^{i theta}
+    assert np.max(np.abs(back - rg.path_velocity(g, T, r2, tau_0))) < 1e-6
+    B6 = rg.contact_offset(g, T, r2, tau_0, rg.PRESSING)
+    tau_p = rg.follower(g, T, tau_0).tau_p
+    u2 = np.stack([-np.sin(tau_p), np.cos(tau_p), 0 * tau_p], -1)
+    assert np.allclose(np.linalg.norm(B6, axis=-1), g.roller_radius_m, rtol=1e-12)
+    assert np.max(np.abs(np.sum(B6 * u2, -1))) < 1e-15
+    assert np.max(np.abs(np.sum(B6 * rg.path_velocity(g, T, r2, tau_0), -1))) < 1e-15
+    phi = rg.contact_angle(g, T, r2, tau_0)
+    lo, hi = (0.0, math.pi / 2) if hand == "right" else (-math.pi / 2, 0.0)
+    assert np.all((phi >= lo) & (phi <= hi))
+    # the two flanks lie either side of the roller axis, b6 away
+    gap = rg.flank_points(g, T, r2, tau_0, rg.PRESSING) - rg.flank_points(g, T, r2, tau_0, rg.RELEASING)
+    assert np.allclose(np.linalg.norm(gap, axis=-1), 2 * g.roller_radius_m, rtol=1e-12)
+
+
+def test_outer_edge_lies_on_the_outer_radius():
+    """Eq 3-37: where the contact line leaves the cam, the contact point is r_c from the cam
+    axis; where it stays inside over the roller's length there is no edge."""
+    g = geometry()
+    T = np.linspace(0.0, 1.0, 101)
+    found = 0
+    for Gn in (1, 2, 3):
+        tau_0 = float(g.start_angle(Gn))
+        for f in (rg.PRESSING, rg.RELEASING):
+            r2 = rg.outer_edge_r2(g, T, tau_0, f)
+            ok = np.isfinite(r2)
+            found += int(ok.sum())
+            R7 = rg.roller_point(g, T[ok], r2[ok], tau_0) + rg.contact_offset(g, T[ok], r2[ok], tau_0, f)
+            assert np.hypot(R7[:, 1], R7[:, 2]) == pytest.approx(g.outer_radius_m, abs=1e-10)
+    assert found > 100
