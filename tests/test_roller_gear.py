@@ -121,3 +121,107 @@ def test_outer_edge_lies_on_the_outer_radius():
             R7 = rg.roller_point(g, T[ok], r2[ok], tau_0) + rg.contact_offset(g, T[ok], r2[ok], tau_0, f)
             assert np.hypot(R7[:, 1], R7[:, 2]) == pytest.approx(g.outer_radius_m, abs=1e-10)
     assert found > 100
+
+
+def test_path_acceleration_and_the_flank_radius():
+    """Eq 3-39 against central differences of Eq 3-35 turned into the cam frame and back; the
+    flank's radius in the roller's section (the normal curvature of the surface) against the
+    circle through three points of the exact flank in that plane, 0.2 mm apart, found by solving
+    for their (T, r2): in the index and in the dwell."""
+    g = geometry(law=get_law("cycloid"))
+    tau_0 = float(g.start_angle(2))
+    T = np.linspace(0.05, 0.95, 19)
+    r2 = 0.066
+    h = 1e-6
+
+    def R5_dot_cam(t):  # R5' in the cam frame
+        return rg.to_cam_frame(g.index_angle_rad * t, rg.path_velocity(g, t, r2, tau_0))
+
+    a_cam = (R5_dot_cam(T + h) - R5_dot_cam(T - h)) / (2 * h)
+    a = rg.to_cam_frame(-g.index_angle_rad * T, a_cam)
+    assert np.max(np.abs(a - rg.path_acceleration(g, T, r2, tau_0))) < 1e-5 * np.max(np.abs(a))
+    # the flank's section radius against a circle through three nearby points of the section
+    for T0 in (0.3, 0.5, 0.7, 1.5):
+        got = float(rg.flank_section_radius(g, np.array(T0), r2, tau_0, rg.PRESSING).radius_m)
+        P0 = rg.flank_points(g, np.array(T0), r2, tau_0, rg.PRESSING)
+        d = rg.to_cam_frame(g.index_angle_rad * T0, rg.contact_offset(g, np.array(T0), r2, tau_0, rg.PRESSING))
+        tau_p = float(rg.follower(g, np.array(T0), tau_0).tau_p)
+        u = rg.to_cam_frame(g.index_angle_rad * T0, np.array([-math.sin(tau_p), math.cos(tau_p), 0.0]))
+        w = np.cross(d / np.linalg.norm(d), u)
+        # points of the flank in the plane through P0 normal to u: solve for (T, r2) near the contact
+        from scipy.optimize import least_squares
+
+        pts = []
+        for step in (-2e-4, 0.0, 2e-4):
+            target = P0 + step * w
+
+            def miss(p):
+                q = rg.flank_points(g, np.array(p[0]), p[1], tau_0, rg.PRESSING)
+                return [np.dot(q - P0, u), np.dot(q - target, w), 0.0]
+
+            sol = least_squares(lambda p: miss(p)[:2], x0=[T0, r2], xtol=1e-15, ftol=1e-15, gtol=1e-15)
+            pts.append(rg.flank_points(g, np.array(sol.x[0]), sol.x[1], tau_0, rg.PRESSING))
+        A, B, C = pts
+        a_, b_, c_ = np.linalg.norm(B - C), np.linalg.norm(A - C), np.linalg.norm(A - B)
+        area = np.linalg.norm(np.cross(B - A, C - A)) / 2
+        circle = a_ * b_ * c_ / (4 * area)
+        assert abs(got) == pytest.approx(circle, rel=2e-3), T0
+
+
+# the spec and the command -------------------------------------------------------------------------
+
+import json  # noqa: E402
+
+from conftest import SPECS  # noqa: E402
+
+SPEC = SPECS / "roller-gear-8stop.yaml"
+
+
+def test_profile_checks_the_ribs_with_the_numbers_by_hand(runner, cli):
+    """specs/roller-gear-8stop.yaml: l/c1 = 0.5, Eq 3-29 and 3-30 at the pitch point 33.42 deg;
+    exactly (Eq 3-38) the largest is at the roller's outer end (r2 = 72 mm, r = 130 - 72 = 58 mm
+    from the cam axis on the line of centres, T = 0.5): atan(72/58 x 45/120 x 1.76) = 39.32 deg."""
+    r = runner.invoke(cli, ["profile", str(SPEC), "--json"])
+    assert r.exit_code == 0, r.output
+    d = json.loads(r.stdout)
+    v_m = characteristics(get_law("modified_sine")).Cv
+    psi = d["max_pressure_angle_deg"]
+    assert psi["approximate"] == pytest.approx(math.degrees(math.atan(45 / 120 * v_m)), abs=1e-9)
+    assert psi["eq_3_30"] == pytest.approx(psi["approximate"], abs=1e-9)
+    assert psi["exact"] == pytest.approx(math.degrees(math.atan(72 / 58 * 45 / 120 * v_m)), abs=1e-9)
+    assert round(psi["exact"], 2) == 39.32
+    assert d["l_over_c"] == 0.5 and d["outer_radius_mm"] == 72.0 and d["undercut"] is False
+    assert d["failures"] == [] and d["warnings"] == [] and d["feasible"]
+    assert d["min_flank_curvature_radius_mm"] > 12.0  # the flank's radius in the roller's section, beyond b6
+    assert [rib["rib"] for rib in d["ribs"]] == [1, 2, 3] and [rib["main"] for rib in d["ribs"]] == [False, True, False]
+    table = runner.invoke(cli, ["profile", str(SPEC)])
+    assert table.exit_code == 0 and "39.32°" in table.output and "33.42° / 33.42°" in table.output
+
+
+def test_a_rib_beyond_the_limit_is_infeasible_with_eq_3_30s_way_out(runner, cli, tmp_path):
+    spec = tmp_path / "steep.yaml"
+    spec.write_text(SPEC.read_text().replace("roller_pitch_radius_mm: 65", "roller_pitch_radius_mm: 95"))
+    r = runner.invoke(cli, ["profile", str(spec)])
+    assert r.exit_code == 3 and "main rib" in r.output and "l / c1 = 0.6436" in r.output, r.output
+
+
+@pytest.mark.parametrize("old, new, field", [
+    ("roller_radius_mm: 12", "roller_radius_mm: 30", "roller_radius_mm"),
+    ("roller_length_mm: 14", "roller_length_mm: 140", "roller_length_mm"),
+    ("center_distance_mm: 130", "center_distance_mm: 70", "center_distance_mm"),
+    ("hand: right", "hand: right\n  outer_radius_mm: 90", "outer_radius_mm"),
+])
+def test_impossible_roller_gear_cams_are_bad_input(runner, cli, tmp_path, old, new, field):
+    """Rollers overlapping on the turret, reaching past its axis or the cam's, an outer radius the
+    rollers do not reach: one line naming the field, exit 2."""
+    spec = tmp_path / "bad.yaml"
+    spec.write_text(SPEC.read_text().replace(old, new))
+    r = runner.invoke(cli, ["profile", str(spec)])
+    assert r.exit_code == 2 and f"cam.{field}" in r.output and len(r.output.strip().splitlines()) == 1, r.output
+
+
+@pytest.mark.parametrize("option", ["--stl", "--dxf", "--plot", "--step"])
+def test_roller_gear_outputs_are_refused_until_built(runner, cli, tmp_path, option):
+    out = tmp_path / ("out.png" if option == "--plot" else "out")
+    r = runner.invoke(cli, ["profile", str(SPEC), option, str(out)])
+    assert r.exit_code == 2 and "not built yet" in r.output and not out.exists(), r.output

@@ -217,7 +217,7 @@ def test_old_barrel_key_names_the_new_one(runner, cli, tmp_path):
 
 
 def test_cam_and_machining_branch_by_kind():
-    """cam is a union on kind (parallel, barrel; roller_gear is a slot); machining is a plate job
+    """cam is a union on kind (parallel, barrel, roller_gear); machining is a plate job
     or a barrel cam's groove, each with only its own fields."""
     from camtool.spec.model import BarrelCam, BarrelMachining, ParallelCam, PlateMachining
 
@@ -225,8 +225,9 @@ def test_cam_and_machining_branch_by_kind():
     assert isinstance(load_spec(SPECS / "book-11.2-example1.yaml").machining, PlateMachining)
     assert isinstance(load_spec(SPECS / "book-11.1-barrel-cam.yaml").machining, BarrelMachining)
     assert isinstance(load_spec(SPECS / "barrel-6stop.yaml").cam, BarrelCam)
-    s = validate({"name": "r", "cam": {"kind": "roller_gear", "stops": 8, "index_angle_deg": 120}})
-    assert not hasattr(s.cam, "roller_pitch_radius_mm") and not hasattr(s.cam, "cam_rotation")
+    s = validate({"name": "r", "cam": {"kind": "roller_gear", "stops": 8, "index_angle_deg": 120, "center_distance_mm": 130,
+                                       "roller_pitch_radius_mm": 65, "roller_radius_mm": 12, "roller_length_mm": 14}})
+    assert not hasattr(s.cam, "effective_radius_mm") and not hasattr(s.cam, "cam_rotation")
     with pytest.raises(BadInput, match=r"cam\.rollers_per_index: unknown key"):
         barrel = load_spec(SPECS / "barrel-6stop.yaml").cam.model_dump()
         validate({"name": "b", "cam": {**barrel, "rollers_per_index": 2}})

@@ -8,7 +8,7 @@ import os
 from pathlib import Path
 from typing import TYPE_CHECKING
 
-from .results import BarrelProfileResult, LifeResult, ProfileResult, SizeResult, jsonable
+from .results import BarrelProfileResult, LifeResult, ProfileResult, RollerGearProfileResult, SizeResult, jsonable
 from .source import SpecLike, about, open_spec
 
 if TYPE_CHECKING:
@@ -130,6 +130,8 @@ def _step_possible(kind: str) -> None:
     from ..drawing.step import available
     from ..errors import BadInput
 
+    if kind == "roller_gear":
+        raise BadInput("--step: a roller-gear cam's solid is not built yet; camtool profile checks its ribs")
     if kind != "barrel":
         raise BadInput("--step: the B-rep solid is made for barrel cams; a parallel cam's plates are drawn with --dxf")
     if not available():
@@ -151,9 +153,9 @@ def life_of_spec(spec: Spec, base_dir: Path | None) -> LifeAnalysis:
 
 
 def profile(spec: SpecLike, base_dir: str | os.PathLike[str] | None = None,
-            solid: bool = True, step: bool = False) -> ProfileResult | BarrelProfileResult:
-    """Synthesise, check and verify by simulation the plates of the cam section (3.3.1), or
-    check the groove of a barrel cam (3.3.2-3.3.4) and, with `solid`, make its solid and verify
+            solid: bool = True, step: bool = False) -> ProfileResult | BarrelProfileResult | RollerGearProfileResult:
+    """Synthesise, check and verify by simulation the plates of the cam section (3.3.1), check
+    the ribs of a roller-gear cam (3.3.5-3.3.6), or check the groove of a barrel cam (3.3.2-3.3.4) and, with `solid`, make its solid and verify
     it by carrying the rollers through a cam turn against it; with `step`, also its B-rep for a
     STEP file (needs camtool[cad]), checked against the mesh."""
     import dataclasses
@@ -174,6 +176,14 @@ def profile(spec: SpecLike, base_dir: str | os.PathLike[str] | None = None,
             with progress.task("checking the barrel groove"):
                 barrel = design_barrel(cam)
             return _barrel_result(barrel, solid, step)
+        if cam.kind == "roller_gear":
+            from ..geometry.roller_gear_design import design_roller_gear
+
+            with progress.task("checking the roller-gear ribs"):
+                ribs = design_roller_gear(cam)
+            d = ribs.as_dict()
+            return RollerGearProfileResult(failures=tuple(ribs.failures), warnings=tuple(ribs.warnings),
+                                           document=jsonable(d), design=ribs)
         design = design_parallel(src.spec, src.base_dir)
     with progress.task("simulating the mechanism"):
         design = dataclasses.replace(design, conjugacy=simulate_design(design))

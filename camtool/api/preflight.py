@@ -34,7 +34,7 @@ def preflight(spec: Spec, base_dir: Path | None = None) -> list[str]:
         from .jobs import life_of_spec
 
         run(lambda: life_of_spec(spec, base_dir))
-    if spec.cam is not None and spec.cam.kind != "barrel":  # a barrel cam's rules are all in its model
+    if spec.cam is not None and spec.cam.kind == "parallel":  # barrel and roller-gear rules are all in their models
         from ..geometry.design import geometry_from_spec
 
         run(lambda: geometry_from_spec(spec.cam))

@@ -169,3 +169,11 @@ class GcodeResult(JobResult):
     program: str
     job: Any  # nc.plate.PlateJob or nc.barrel.BarrelJob
     node_table_csv: str | None = None  # a barrel cam's node table (Table 11-1)
+
+
+@dataclass(frozen=True, kw_only=True)
+class RollerGearProfileResult(JobResult):
+    """`profile` of a roller-gear cam: its ribs checked (3.3.5-3.3.6). Its solid, drawing and NC
+    program are still to be built."""
+
+    design: Any  # geometry.roller_gear_design.RollerGearDesign

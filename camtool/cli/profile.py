@@ -1,5 +1,5 @@
-"""`camtool profile`: synthesise, check and verify the plate cams of a parallel indexer, or the
-groove of a barrel cam."""
+"""`camtool profile`: synthesise, check and verify the plate cams of a parallel indexer, the
+groove of a barrel cam, or the ribs of a roller-gear cam."""
 
 from __future__ import annotations
 
@@ -44,15 +44,52 @@ def _barrel_report(job, out) -> None:
         out.print(f"[yellow]warning[/yellow]: {w}")
 
 
+def _roller_gear_report(job, out) -> None:
+    from rich.table import Table
+
+    d = job.design.as_dict()
+    out.print(f"roller-gear cam: n = {d['stops']}, Gm = {d['threads']}, θh = {d['index_angle_deg']:g}°, {d['hand']} "
+              f"hand, l/c1 = {d['l_over_c']:.4f}, law {d['motion_law']}")
+    psi = d["max_pressure_angle_deg"]
+    rows = [
+        ("largest pressure angle, main rib (exact, Eq 3-38)", f"{psi['exact']:.2f}°"),
+        ("  at the pitch point (Eq 3-29) / Eq 3-30", f"{psi['approximate']:.2f}° / {psi['eq_3_30']:.2f}°"),
+        ("pressure angle limit", f"{d['pressure_angle_limit_deg']:g}°"),
+        ("l/c1 for the limit (Eq 3-30)", fmt(d["l_over_c_for_limit"])),
+        ("outer radius; roller from the turret axis", f"{d['outer_radius_mm']:.3f}; "
+         f"{d['roller_span_mm'][0]:.3f} .. {d['roller_span_mm'][1]:.3f} mm"),
+        ("smallest flank radius in the roller's section", f"{d['min_flank_curvature_radius_mm']:.3f} mm"),
+        ("undercut", "YES" if d["undercut"] else "no"),
+    ]
+    out.print(key_value_table("Design checks", rows))
+    t = Table(title="Ribs (Eq 3-32): where each roller meets the cam")
+    for col in ("rib", "τ0", "max ψ exact", "at T, r2", "max ψ Eq 3-29", "min flank radius", "undercut"):
+        t.add_column(col, justify="right")
+    for r in d["ribs"]:
+        at = r["max_pressure_angle_at"]
+        t.add_row(f"{r['rib']}{' (main)' if r['main'] else ''}", f"{r['tau_0_deg']:.2f}°",
+                  f"{fmt(r['max_pressure_angle_deg']['exact'])}°", f"{at['T']:.3f}, {at['r2_mm']:.2f} mm" if at else "-",
+                  f"{fmt(r['max_pressure_angle_deg']['approximate'])}°", f"{fmt(r['min_flank_curvature_radius_mm'])} mm",
+                  "YES" if r["undercut"] else "no")
+    out.print(t)
+    for p in d["failures"]:
+        out.print(f"[red]infeasible[/red]: {p}")
+    for w in d["warnings"]:
+        out.print(f"[yellow]warning[/yellow]: {w}")
+
+
 def _report(job, out) -> None:
     import math
 
     from rich.table import Table
 
-    from ..api.results import BarrelProfileResult
+    from ..api.results import BarrelProfileResult, RollerGearProfileResult
 
     if isinstance(job, BarrelProfileResult):
         _barrel_report(job, out)
+        return
+    if isinstance(job, RollerGearProfileResult):
+        _roller_gear_report(job, out)
         return
     d = job.design.as_dict()  # the numbers as computed (an unbounded radius is inf, not JSON's null)
     g = job.design.geometry
@@ -137,7 +174,7 @@ def profile(spec: str, dxf_path: str | None, csv_path: str | None, plot_path: st
       camtool profile specs/barrel-6stop.yaml --step cam.step --flanks-stl flanks.stl
     """
     from ..api import profile as profile_job
-    from ..api.results import BarrelProfileResult
+    from ..api.results import BarrelProfileResult, RollerGearProfileResult
     from ..atomic import Outputs
     from ..errors import EXIT_CHECK_FAILED, BadInput, CheckFailed
 
@@ -151,6 +188,12 @@ def profile(spec: str, dxf_path: str | None, csv_path: str | None, plot_path: st
 
         figure_fmt = figure_format(plot_path)
     result = profile_job(spec, step=bool(step_path))
+    if isinstance(result, RollerGearProfileResult):
+        asked = [name for name, path in (("--dxf", dxf_path), ("--csv", csv_path), ("--plot", plot_path),
+                                         ("--stl", stl_path), ("--flanks-stl", flanks_path)) if path]
+        if asked:
+            raise BadInput(f"{asked[0]}: a roller-gear cam's drawings and solids are not built yet; camtool profile "
+                           "checks its ribs (--json for the numbers)")
     if flanks_path and not isinstance(result, BarrelProfileResult):
         raise BadInput("--flanks-stl: the flanks are a barrel cam's; a parallel cam's plates are drawn with --dxf")
     solid = None
@@ -166,7 +209,7 @@ def profile(spec: str, dxf_path: str | None, csv_path: str | None, plot_path: st
         if step_path and (result.passed or allow_infeasible) and result.brep is None:
             raise CheckFailed(next(f for f in result.failures if "B-rep" in f))
         solid = result
-    if result.passed or allow_infeasible:
+    if (result.passed or allow_infeasible) and not isinstance(result, RollerGearProfileResult):
         contents = {"--dxf": result.dxf if dxf_path else None, "--csv": result.csv if csv_path else None,
                     "--plot": result.figure(figure_fmt) if figure_fmt else None,
                     "--stl": solid.stl if solid is not None and stl_path else None,

@@ -29,7 +29,8 @@ from ..arrays import Floats
 from ..motion.laws import MotionLaw
 from ..search import bisect_roots
 from . import indexing
-from .indexing import Follower, index_step, start_angle, to_cam_frame, vec, wrap_angle
+from .indexing import (FlankCurvature, Follower, index_step, section_curvature, start_angle, to_cam_frame, vec,
+                       wrap_angle)
 
 #: Flanks of the groove (Eq 3-21): the one the roller presses during the index, and the other.
 PRESSING, RELEASING = +1, -1
@@ -270,13 +271,7 @@ def path_curvature(g: BarrelGeometry, T: Floats, l3: Floats, tau_0: Floats) -> t
     """(rho, n): the radius of curvature of the roller-centre path against the cam and the unit
     normal towards its centre, C_v = 1/rho = |J2^v E^{i theta} R5''| / |E^{i theta} R5'|^2
     (Eq 3-26, 3-27), moving frame."""
-    v = path_velocity(g, T, l3, tau_0)
-    a = path_acceleration(g, T, l3, tau_0)
-    speed2 = np.sum(v * v, -1)
-    a_across = a - (np.sum(a * v, -1) / speed2)[..., None] * v
-    size = np.linalg.norm(a_across, axis=-1)
-    with np.errstate(divide="ignore", invalid="ignore"):
-        return speed2 / size, a_across / size[..., None]
+    return indexing.path_curvature(path_velocity(g, T, l3, tau_0), path_acceleration(g, T, l3, tau_0))
 
 
 def book_flank_radius(g: BarrelGeometry, T: Floats, l3: Floats, tau_0: Floats, flank: int) -> np.ndarray:
@@ -289,65 +284,20 @@ def book_flank_radius(g: BarrelGeometry, T: Floats, l3: Floats, tau_0: Floats, f
     return np.hypot(v[..., 0], v[..., 1])
 
 
-#: Steps of the central differences of the flank surface: in T, and in l3 [m].
-_DT, _DL = 1e-4, 1e-5
-
-
-@dataclass(frozen=True)
-class FlankCurvature:
-    """A flank's curvature in the roller's section, for Hertz and for undercut."""
-
-    radius_m: np.ndarray  # signed: + convex towards the roller, - concave (hugging it)
-    undercut: np.ndarray  # the envelope folds over itself here: the roller cannot pass
-
-
-def _flank_derivatives(g: BarrelGeometry, T: np.ndarray, l3: np.ndarray, tau_0: Floats,
-                       flank: int) -> tuple[np.ndarray, ...]:
-    """R8_T, R8_l3, R8_TT, R8_Tl3, R8_l3l3 by central differences of the exact flank, and the
-    unit contact normal B6 / b6 (from the roller centre to the flank), cam frame."""
-
-    def R(dT: float, dl: float) -> np.ndarray:
-        return flank_points(g, T + dT, l3 + dl, tau_0, flank)
-
-    R0 = R(0.0, 0.0)
-    R_T = (R(_DT, 0.0) - R(-_DT, 0.0)) / (2 * _DT)
-    R_l = (R(0.0, _DL) - R(0.0, -_DL)) / (2 * _DL)
-    R_TT = (R(_DT, 0.0) - 2 * R0 + R(-_DT, 0.0)) / _DT**2
-    R_ll = (R(0.0, _DL) - 2 * R0 + R(0.0, -_DL)) / _DL**2
-    R_Tl = (R(_DT, _DL) - R(_DT, -_DL) - R(-_DT, _DL) + R(-_DT, -_DL)) / (4 * _DT * _DL)
-    d = to_cam_frame(g.index_angle_rad * T, contact_offset(g, T, l3, tau_0, flank))
-    return R_T, R_l, R_TT, R_Tl, R_ll, d / g.roller_radius_m
-
-
 def flank_section_radius(g: BarrelGeometry, T: Floats, l3: Floats, tau_0: Floats, flank: int) -> FlankCurvature:
     """The flank's radius of curvature in the roller's section (the plane normal to the roller
-    axis through the contact point). That plane holds the contact normal (B6 is normal to k),
-    so it cuts a normal section, whose curvature is the normal curvature II(w, w) / I(w, w) of
-    the flank surface R8(T, l3) in the direction w = B6 x k (Euler, Meusnier). The surface's
-    derivatives are central differences of the exact R8 (Eq 3-21). Undercut is where the
-    parametrisation's orientation (R8_T x R8_l3) . B6 turns against that of the dwell, where
-    the flank is a plain circle about the cam axis: the envelope has a cusp."""
-    along = np.asarray(l3, dtype=float)
-    T, l3 = np.broadcast_arrays(np.asarray(T, dtype=float), along)
-    R_T, R_l, R_TT, R_Tl, R_ll, d_hat = _flank_derivatives(g, T, l3, tau_0, flank)
-    k = to_cam_frame(g.index_angle_rad * T, vec(0.0, 0.0, np.ones_like(T)))
-    w = np.cross(d_hat, k)
-    # w = alpha R_T + beta R_l3 (w lies in the tangent plane), from the 2x2 normal equations
-    E, F, G = (np.sum(a * b, -1) for a, b in ((R_T, R_T), (R_T, R_l), (R_l, R_l)))
-    p, q = np.sum(w * R_T, -1), np.sum(w * R_l, -1)
-    det = E * G - F * F
-    alpha, beta = (G * p - F * q) / det, (E * q - F * p) / det
-    alpha, beta = alpha[..., None], beta[..., None]
-    second = alpha**2 * R_TT + 2 * alpha * beta * R_Tl + beta**2 * R_ll
-    kappa = np.sum(second * d_hat, -1) / np.sum(w * w, -1)
-    with np.errstate(divide="ignore"):
-        radius = 1.0 / kappa
-    orientation = np.sign(np.sum(np.cross(R_T, R_l) * d_hat, -1))
-    # the same roller in the middle of the dwell that follows, at each l3: a regular stretch
-    T_dwell = np.full_like(along, 0.5 * (1.0 + g.turn_T))
-    D_T, D_l, *_, D_hat = _flank_derivatives(g, T_dwell, along, tau_0, flank)
-    regular = np.sign(np.sum(np.cross(D_T, D_l) * D_hat, -1))
-    return FlankCurvature(radius, orientation != regular)
+    axis k through the contact point), and undercut (`indexing.section_curvature`), of the exact
+    flank R8(T, l3) (Eq 3-21); the regular stretch compared with is the middle of the dwell."""
+    T, l3 = np.broadcast_arrays(np.asarray(T, dtype=float), np.asarray(l3, dtype=float))
+
+    def normal(t: np.ndarray, s: np.ndarray) -> np.ndarray:
+        return to_cam_frame(g.index_angle_rad * t, contact_offset(g, t, s, tau_0, flank)) / g.roller_radius_m
+
+    def axis(t: np.ndarray, s: np.ndarray) -> np.ndarray:
+        return to_cam_frame(g.index_angle_rad * t, vec(0.0, 0.0, np.ones_like(t + s)))
+
+    return section_curvature(lambda t, s: flank_points(g, t, s, tau_0, flank), normal, axis, T, l3,
+                             0.5 * (1.0 + g.turn_T))
 
 
 def outer_edge_l3(g: BarrelGeometry, T: Floats, tau_0: Floats, flank: int) -> np.ndarray:

@@ -14,6 +14,7 @@ from ..arrays import Floats
 from ..motion.characteristics import characteristics
 from ..motion.laws import law_of
 from . import barrel as b
+from .flank_checks import CheckedFlanks, FlankReport, flank_figures, largest
 
 if TYPE_CHECKING:
     from ..spec.model import BarrelCam
@@ -51,64 +52,31 @@ def contacts_on_cam(g: b.BarrelGeometry, T: Floats, l3: Floats, tau_0: float) ->
     return {b.PRESSING: on_cam(g, centre + B6), b.RELEASING: on_cam(g, centre - B6)}
 
 
-@dataclass(kw_only=True)
-class GrooveReport:
-    """One roller's groove Gn over the index: what its flanks do where they are on the cam."""
+class GrooveReport(FlankReport):
+    """One roller's groove Gn over the index (Eq 3-10 approximate at R_c, Eq 3-23 exact, Eq 3-28
+    as printed)."""
 
-    Gn: int
-    main: bool  # its roller crosses the line of centres during the index (BarrelGeometry.main_grooves)
-    tau_0_rad: float
-    approximate_max_rad: float  # largest |psi| of Eq 3-10 at R_c
-    exact_max_rad: float  # largest |psi| of Eq 3-23 along the roller, on the cam (nan: never on it)
-    exact_max_at: tuple[float, float] | None  # (T, l3 [m])
-    min_flank_radius_m: float  # smallest |radius| of either flank in the roller's section
-    book_min_flank_radius_m: float  # the same by Eq 3-28 as printed
-    undercut: bool
-
-    def as_dict(self) -> dict:
-        return {
-            "groove": self.Gn, "main": self.main, "tau_0_deg": math.degrees(self.tau_0_rad),
-            "max_pressure_angle_deg": {"exact": math.degrees(self.exact_max_rad),
-                                       "approximate": math.degrees(self.approximate_max_rad)},
-            "max_pressure_angle_at": None if self.exact_max_at is None else
-            {"T": self.exact_max_at[0], "l3_mm": self.exact_max_at[1] * 1000.0},
-            "min_flank_curvature_radius_mm": self.min_flank_radius_m * 1000.0,
-            "book_min_flank_curvature_radius_mm": self.book_min_flank_radius_m * 1000.0,
-            "undercut": self.undercut,
-        }
+    LABEL, ALONG = "groove", "l3_mm"
 
 
 def _groove(g: b.BarrelGeometry, Gn: int, T: np.ndarray, l3: np.ndarray) -> GrooveReport:
     tau_0 = float(g.start_angle(Gn))
     TT, LL = T[:, None], l3[None, :]
-    psi = b.pressure_angle(g, TT, LL, tau_0)
-    inside = contacts_on_cam(g, TT, LL, tau_0)
-    contact = inside[b.PRESSING] | inside[b.RELEASING]
-    where = np.abs(np.where(contact, psi, np.nan))
-    exact, at = math.nan, None
-    if np.any(contact):
-        i, j = np.unravel_index(np.nanargmax(where), where.shape)
-        exact, at = float(where[i, j]), (float(T[i]), float(l3[j]))
-    radii, book, undercut = [math.inf], [math.inf], False
-    for f in (b.PRESSING, b.RELEASING):
-        if not np.any(inside[f]):
-            continue
-        c = b.flank_section_radius(g, TT, LL, tau_0, f)
-        radii.append(float(np.nanmin(np.abs(c.radius_m[inside[f]]))))
-        book.append(float(np.nanmin(b.book_flank_radius(g, TT, LL, tau_0, f)[inside[f]])))
-        undercut = undercut or bool(np.any(c.undercut[inside[f]]))
+    found = flank_figures(T, l3, b.pressure_angle(g, TT, LL, tau_0), contacts_on_cam(g, TT, LL, tau_0),
+                          lambda f: b.flank_section_radius(g, TT, LL, tau_0, f),
+                          lambda f: b.book_flank_radius(g, TT, LL, tau_0, f))
     # Eq 3-10, where the roller meets the cam at R_c
-    approx = b.groove_approximation(g, Gn, T)
     at_R_c = contacts_on_cam(g, T, g.effective_radius_m, tau_0)
-    approx = np.where(at_R_c[b.PRESSING] | at_R_c[b.RELEASING], np.abs(approx), np.nan)
     return GrooveReport(Gn=Gn, main=bool(Gn in g.main_grooves), tau_0_rad=tau_0,
-                        approximate_max_rad=float(np.nanmax(approx)) if np.any(np.isfinite(approx)) else math.nan,
-                        exact_max_rad=exact, exact_max_at=at,
-                        min_flank_radius_m=min(radii), book_min_flank_radius_m=min(book), undercut=undercut)
+                        approximate_max_rad=largest(b.groove_approximation(g, Gn, T),
+                                                    at_R_c[b.PRESSING] | at_R_c[b.RELEASING]),
+                        exact_max_rad=found.exact_max_rad, exact_max_at=found.exact_max_at,
+                        min_flank_radius_m=found.min_flank_radius_m,
+                        book_min_flank_radius_m=found.book_min_flank_radius_m, undercut=found.undercut)
 
 
 @dataclass(kw_only=True)
-class BarrelDesign:
+class BarrelDesign(CheckedFlanks):
     """A barrel cam's groove, checked (book 3.3.2-3.3.4)."""
 
     geometry: b.BarrelGeometry
@@ -122,26 +90,8 @@ class BarrelDesign:
     warnings: list[str] = field(default_factory=list)
 
     @property
-    def main(self) -> list[GrooveReport]:
-        return [r for r in self.grooves if r.main]
-
-    @property
-    def max_pressure_angle_rad(self) -> float:
-        """The largest exact pressure angle on the main grooves (Eq 3-23), where they are on the cam."""
-        return max(r.exact_max_rad for r in self.main)
-
-    @property
-    def approximate_max_rad(self) -> float:
-        """psi_m: Eq 3-10's largest on the main grooves (Fig 3-20)."""
-        return max(r.approximate_max_rad for r in self.main)
-
-    @property
-    def min_flank_radius_m(self) -> float:
-        return min(r.min_flank_radius_m for r in self.grooves)
-
-    @property
-    def undercut(self) -> bool:
-        return any(r.undercut for r in self.grooves)
+    def reports(self) -> list[FlankReport]:
+        return list(self.grooves)
 
     @property
     def failures(self) -> list[str]:
@@ -153,15 +103,7 @@ class BarrelDesign:
                        + (f" (at least {self.effective_radius_for_limit_m[1] * 1000:.1f} mm, where the roller's "
                           "inner end meets the limit)" if self.effective_radius_for_limit_m else "")
                        + " or a larger index_angle_deg")
-        for r in self.grooves:
-            if r.undercut:
-                out.append(f"groove {r.Gn}: a flank is undercut (the roller cannot pass); use a larger effective "
-                           "radius or index angle, or a smaller roller")
-        return out
-
-    @property
-    def feasible(self) -> bool:
-        return not self.failures
+        return out + self.undercut_failures("use a larger effective radius or index angle, or a smaller roller")
 
     def as_dict(self) -> dict:
         g = self.geometry

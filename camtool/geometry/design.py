@@ -101,8 +101,8 @@ class ParallelDesign:
 def geometry_from_spec(cam: Cam) -> ParallelGeometry:
     """The parallel geometry of a cam section (its fit is checked by the spec model)."""
     if cam.kind != "parallel":
-        raise BadInput(f"cam.kind: {cam.kind} cams are not synthesised yet; camtool profile handles parallel and "
-                       "barrel cams")
+        raise BadInput(f"cam.kind: {cam.kind} cams have no plates; this needs a parallel cam (camtool profile "
+                       "checks barrel and roller_gear cams)")
     return ParallelGeometry(
         cam.stops, cam.rollers_per_index, math.radians(cam.index_angle_deg), cam.center_distance_mm / 1000.0,
         cam.roller_pitch_radius_mm / 1000.0, cam.roller_radius_mm / 1000.0, law_of(cam.motion),

@@ -10,6 +10,7 @@ E^{i(-theta)} P in the cam frame at theta = 0 (Eq 3-21, 3-33). SI, vectorised ov
 from __future__ import annotations
 
 import math
+from collections.abc import Callable
 from dataclasses import dataclass
 
 import numpy as np
@@ -59,3 +60,68 @@ def to_cam_frame(theta: Floats, P: np.ndarray) -> np.ndarray:
 def wrap_angle(angle: Floats) -> np.ndarray:
     """An angle between two directions, in [-pi, pi)."""
     return np.remainder(np.asarray(angle, dtype=float) + math.pi, 2.0 * math.pi) - math.pi
+
+
+#: Steps of the central differences of a flank surface: in T, and along the roller [m].
+_DT, _DL = 1e-4, 1e-5
+
+#: A flank, or a unit vector field over it, as a function of (T, the place along the roller).
+Surface = Callable[[np.ndarray, np.ndarray], np.ndarray]
+
+
+@dataclass(frozen=True)
+class FlankCurvature:
+    """A flank's curvature in the roller's section, for Hertz and for undercut."""
+
+    radius_m: np.ndarray  # signed: + convex towards the roller, - concave (hugging it)
+    undercut: np.ndarray  # the envelope folds over itself here: the roller cannot pass
+
+
+def _derivatives(R: Surface, T: np.ndarray, s: np.ndarray) -> tuple[np.ndarray, ...]:
+    """R_T, R_s, R_TT, R_Ts, R_ss by central differences."""
+    R0 = R(T, s)
+    R_T = (R(T + _DT, s) - R(T - _DT, s)) / (2 * _DT)
+    R_s = (R(T, s + _DL) - R(T, s - _DL)) / (2 * _DL)
+    R_TT = (R(T + _DT, s) - 2 * R0 + R(T - _DT, s)) / _DT**2
+    R_ss = (R(T, s + _DL) - 2 * R0 + R(T, s - _DL)) / _DL**2
+    R_Ts = (R(T + _DT, s + _DL) - R(T + _DT, s - _DL) - R(T - _DT, s + _DL) + R(T - _DT, s - _DL)) / (4 * _DT * _DL)
+    return R_T, R_s, R_TT, R_Ts, R_ss
+
+
+def section_curvature(flank: Surface, normal: Surface, axis: Surface, T: np.ndarray, s: np.ndarray,
+                      T_regular: float) -> FlankCurvature:
+    """The radius of curvature of a flank R(T, s) (cam frame) in the roller's section, the plane
+    normal to the roller axis through the contact point. That plane holds the contact normal
+    (B6, normal to the axis), so it cuts a normal section, whose curvature is the normal
+    curvature II(w, w) / I(w, w) of the flank surface in the direction w = B6 x axis (Euler,
+    Meusnier); the surface's derivatives are central differences of the exact flank. Undercut is
+    where the parametrisation's orientation (R_T x R_s) . B6 turns against that at T_regular (a
+    dwell, where the flank is a plain surface of revolution about the cam axis): the envelope
+    has a cusp there. `normal` is the unit contact normal from the roller axis to the flank."""
+    R_T, R_s, R_TT, R_Ts, R_ss = _derivatives(flank, T, s)
+    d_hat = normal(T, s)
+    w = np.cross(d_hat, axis(T, s))
+    # w = alpha R_T + beta R_s (w lies in the tangent plane), from the 2x2 normal equations
+    E, F, G = (np.sum(a * b, -1) for a, b in ((R_T, R_T), (R_T, R_s), (R_s, R_s)))
+    p, q = np.sum(w * R_T, -1), np.sum(w * R_s, -1)
+    det = E * G - F * F
+    alpha, beta = ((G * p - F * q) / det)[..., None], ((E * q - F * p) / det)[..., None]
+    second = alpha**2 * R_TT + 2 * alpha * beta * R_Ts + beta**2 * R_ss
+    kappa = np.sum(second * d_hat, -1) / np.sum(w * w, -1)
+    with np.errstate(divide="ignore"):
+        radius = 1.0 / kappa
+    orientation = np.sign(np.sum(np.cross(R_T, R_s) * d_hat, -1))
+    T_dwell = np.full_like(T, T_regular)
+    D_T, D_s, *_ = _derivatives(flank, T_dwell, s)
+    regular = np.sign(np.sum(np.cross(D_T, D_s) * normal(T_dwell, s), -1))
+    return FlankCurvature(radius, orientation != regular)
+
+
+def path_curvature(v: np.ndarray, a: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """(rho, n) of a path with velocity v and acceleration a: the radius of curvature
+    |v|^2 / |a across v| and the unit normal towards its centre (Eq 3-26/3-27, 3-40/3-41)."""
+    speed2 = np.sum(v * v, -1)
+    a_across = a - (np.sum(a * v, -1) / speed2)[..., None] * v
+    size = np.linalg.norm(a_across, axis=-1)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        return speed2 / size, a_across / size[..., None]

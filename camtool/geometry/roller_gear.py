@@ -25,7 +25,7 @@ from ..arrays import Floats
 from ..motion.laws import MotionLaw
 from ..search import bisect_roots
 from . import indexing
-from .indexing import Follower, index_step, start_angle, to_cam_frame, vec, wrap_angle
+from .indexing import FlankCurvature, Follower, index_step, section_curvature, start_angle, to_cam_frame, vec, wrap_angle
 
 #: The flanks (Eq 3-33): IW = 2, the one the roller presses during the index, and IW = 1.
 PRESSING, RELEASING = +1, -1
@@ -177,3 +177,55 @@ def outer_edge_r2(g: RollerGearGeometry, T: Floats, tau_0: Floats, flank: int) -
     # f falls over the roller's length, from outside the cam at the inner end to inside it
     lo, hi = g.roller_span_m
     return bisect_roots(f, np.full_like(T, lo), np.full_like(T, hi), tol=1e-13)
+
+
+def path_acceleration(g: RollerGearGeometry, T: Floats, r2: Floats, tau_0: Floats) -> np.ndarray:
+    """E^{i theta} d2R5/dT2 = -theta'^2 J2^i R4 - 2 theta' tau' J3^i J3^k R2 + tau'' J3^k R2
+    - tau'^2 J2^k R2 (Eq 3-39, theta'' = 0), moving frame."""
+    f = follower(g, T, tau_0)
+    r2 = np.asarray(r2, dtype=float)
+    th = g.index_angle_rad
+    x2, y2 = -r2 * np.sin(f.tau_p), r2 * np.cos(f.tau_p)
+    y4 = y2 - g.center_distance_m
+    J2i_R4 = vec(0.0, y4, 0.0)  # the part of R4 across the cam axis (z4 = 0)
+    JiJk_R2 = vec(0.0, 0.0, x2)  # i x (k x R2)
+    Jk_R2, J2k_R2 = vec(-y2, x2, 0.0), vec(x2, y2, 0.0)
+    return (-th**2 * J2i_R4 - 2.0 * th * f.rate[..., None] * JiJk_R2 + f.accel[..., None] * Jk_R2
+            - (f.rate**2)[..., None] * J2k_R2)
+
+
+def path_curvature(g: RollerGearGeometry, T: Floats, r2: Floats, tau_0: Floats) -> tuple[np.ndarray, np.ndarray]:
+    """(rho, n): the radius of curvature of the roller axis point's path against the cam and the
+    unit normal towards its centre, C_v = 1/rho = a / |S|^2 with a n = J2^v E^{i theta} R5''
+    (Eq 3-40, 3-41), moving frame."""
+    return indexing.path_curvature(path_velocity(g, T, r2, tau_0), path_acceleration(g, T, r2, tau_0))
+
+
+def book_flank_radius(g: RollerGearGeometry, T: Floats, r2: Floats, tau_0: Floats, flank: int) -> np.ndarray:
+    """rho_p = |J2^{u2}(-rho n) -/+ B6| (Eq 3-42 as printed, as Eq 3-28 of the barrel cam): the
+    path's centre of curvature seen from the contact point, projected into the roller's section.
+    Shown beside `flank_section_radius`, the flank's own radius there (docs/errata.md, Eq 3-28)."""
+    rho, n = path_curvature(g, T, r2, tau_0)
+    w = rho[..., None] * n - contact_offset(g, T, r2, tau_0, flank)
+    tau_p = follower(g, T, tau_0).tau_p
+    u2 = vec(-np.sin(tau_p), np.cos(tau_p), 0.0)
+    w = w - np.sum(w * u2, -1)[..., None] * u2
+    return np.linalg.norm(w, axis=-1)
+
+
+def flank_section_radius(g: RollerGearGeometry, T: Floats, r2: Floats, tau_0: Floats, flank: int) -> FlankCurvature:
+    """The flank's radius of curvature in the roller's section (the plane normal to the roller
+    axis u2 through the contact point), and undercut (`indexing.section_curvature`), of the exact
+    flank R8(T, r2) (Eq 3-33); the regular stretch compared with is the middle of the dwell."""
+    T, r2 = np.broadcast_arrays(np.asarray(T, dtype=float), np.asarray(r2, dtype=float))
+
+    def normal(t: np.ndarray, s: np.ndarray) -> np.ndarray:
+        return to_cam_frame(g.index_angle_rad * t, contact_offset(g, t, s, tau_0, flank)) / g.roller_radius_m
+
+    def axis(t: np.ndarray, s: np.ndarray) -> np.ndarray:
+        tau_p = follower(g, t, tau_0).tau_p + 0.0 * s
+        return to_cam_frame(g.index_angle_rad * t, vec(-np.sin(tau_p), np.cos(tau_p), 0.0))
+
+    turn_T = 2.0 * math.pi / g.index_angle_rad
+    return section_curvature(lambda t, s: flank_points(g, t, s, tau_0, flank), normal, axis, T, r2,
+                             0.5 * (1.0 + turn_T))

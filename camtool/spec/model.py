@@ -454,9 +454,64 @@ class BarrelCam(_CamCommon):
 
 
 class RollerGearCam(_CamCommon):
-    """A roller-gear (globoidal) cam indexer (book 3.3.3): its synthesis is not in camtool yet."""
+    """A roller-gear (globoidal) cam driving a turret whose rollers stand radially on it, the
+    turret's axis perpendicular to the cam's (book 3.3.5-3.3.6, frames of Fig 3-27): one index per
+    cam turn."""
 
     kind: Literal["roller_gear"] = Field(description="the indexer family: roller_gear (a globoidal cam)")
+    stops: Annotated[int, Field(ge=2, le=60)] = Field(description="n, stops per turret turn: tau_h = 360/n (Eq 3-32)")
+    threads: Annotated[int, Field(ge=1, le=4)] = Field(
+        1, description="Gm, ribs of the cam (1 single, 2 double, ...): rollers = Gm x stops (Eq 3-32)"
+    )
+    center_distance_mm: CamLength = Field(description="c1, from the cam axis to the turret axis (mm)")
+    roller_pitch_radius_mm: CamLength = Field(
+        description="l, from the turret axis to the rollers' pitch points, their mid-lengths (mm) (Eq 3-29)"
+    )
+    roller_radius_mm: CamLength = Field(description="b6, roller radius (mm)")
+    roller_length_mm: CamLength = Field(description="roller length along its (radial) axis, centred on the pitch point (mm)")
+    outer_radius_mm: CamLength | None = Field(
+        None, description="r_c, the cam's outer radius (mm); default where the rollers' inner ends (nearest the "
+        "turret axis) pass the cam axis on the line of centres, c1 - (l - length/2)"
+    )
+    hand: Literal["right", "left"] = Field(
+        "right", description="right (LH = 0): tau_h > 0, the turret turns counter-clockwise seen from +z; left "
+        "(LH = 1): its mirror (Eq 3-32)"
+    )
+    pressure_angle_limit_deg: Annotated[float, Field(gt=0, lt=90)] = Field(
+        50.0, description="largest pressure angle allowed on the main rib (deg), as for the barrel cam (3.3.2)"
+    )
+
+    @property
+    def outer_radius(self) -> float:
+        """r_c [mm], given or where the rollers' inner ends pass on the line of centres."""
+        if self.outer_radius_mm is not None:
+            return self.outer_radius_mm
+        return self.center_distance_mm - (self.roller_pitch_radius_mm - self.roller_length_mm / 2.0)
+
+    @model_validator(mode="after")
+    def _geometry(self):
+        """The turret's rollers fit side by side, stop short of the cam axis, and meet a rib
+        between the cam's outer radius and its root (book 3.3.5, 3.3.6)."""
+        rollers = self.threads * self.stops
+        inner = self.roller_pitch_radius_mm - self.roller_length_mm / 2.0
+        outer = self.roller_pitch_radius_mm + self.roller_length_mm / 2.0
+        if inner <= 0:
+            raise ValueError(f"roller_length_mm: {self.roller_length_mm:g} mm reaches past the turret axis from the pitch "
+                             f"radius {self.roller_pitch_radius_mm:g} mm; use shorter rollers")
+        if self.roller_radius_mm >= inner * math.sin(math.pi / rollers):
+            raise ValueError(f"roller_radius_mm: neighbouring rollers of the turret ({rollers}) overlap at their inner "
+                             f"ends ({inner:g} mm from the turret axis); use smaller or shorter rollers, or a larger "
+                             "roller_pitch_radius_mm")
+        if outer >= self.center_distance_mm:
+            raise ValueError(f"center_distance_mm: the rollers' outer ends ({outer:g} mm from the turret axis) reach the "
+                             f"cam axis ({self.center_distance_mm:g} mm away); use a larger centre distance or shorter "
+                             "rollers")
+        r_c, root = self.outer_radius, self.center_distance_mm - outer
+        if not root < r_c <= self.center_distance_mm - inner:
+            raise ValueError(f"outer_radius_mm: {r_c:g} mm lies outside the rollers' reach on the line of centres "
+                             f"({root:g} .. {self.center_distance_mm - inner:g} mm from the cam axis); leave it out for "
+                             "the rollers' inner ends")
+        return self
 
 
 def _cam_kind(value) -> str:
@@ -883,7 +938,7 @@ class Spec(Section):
         None, description="required life L in hours (Table 5-1)"
     )
     catalogue: str | None = Field(None, description="built-in catalogue name, or a path to a catalogue YAML")
-    cam: Cam | None = Field(None, description="the cam, by kind (parallel, barrel; roller_gear to come)")
+    cam: Cam | None = Field(None, description="the cam, by kind (parallel, barrel, roller_gear)")
     machining: Machining | None = Field(
         None, description="the NC job: a plate cam's contour or a barrel cam's groove (chapter 11)"
     )

@@ -1,0 +1,177 @@
+"""From a roller-gear cam section to its checked ribs (book 3.3.5-3.3.6): the pressure angle of
+every roller that meets the cam, by the approximation (Eq 3-29, 3-30) and exactly along the
+roller (Eq 3-38), the flanks' curvature in the roller's section and undercut."""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+from typing import TYPE_CHECKING
+
+import numpy as np
+
+from ..motion.characteristics import characteristics
+from ..motion.laws import law_of
+from . import roller_gear as rg
+from .flank_checks import CheckedFlanks, FlankReport, flank_figures, largest
+
+if TYPE_CHECKING:
+    from ..spec.model import RollerGearCam
+
+#: Samples of T over the index, and of r2 along the roller.
+INDEX_SAMPLES = 721
+ROLLER_SAMPLES = 9
+
+
+def roller_gear_geometry(cam: RollerGearCam) -> rg.RollerGearGeometry:
+    """The roller-gear geometry of a cam section, in SI (its fit is checked by the spec model)."""
+    return rg.RollerGearGeometry(
+        stops=cam.stops, threads=cam.threads, index_angle_rad=math.radians(cam.index_angle_deg),
+        center_distance_m=cam.center_distance_mm / 1000.0, pitch_radius_m=cam.roller_pitch_radius_mm / 1000.0,
+        roller_radius_m=cam.roller_radius_mm / 1000.0, roller_length_m=cam.roller_length_mm / 1000.0,
+        outer_radius_m=cam.outer_radius / 1000.0, law=law_of(cam.motion), hand=cam.hand)
+
+
+def main_ribs(threads: int) -> np.ndarray:
+    """The ribs whose roller crosses the line of centres (tau_p = 0) in the index: tau_0 between
+    -tau_h and 0 (Eq 3-32); Gn = 2 of a single thread."""
+    Gn = np.arange(1, threads + 3)
+    share = (Gn - 2.5) / threads
+    return Gn[(share <= 0.0) & (share >= -1.0)]
+
+
+def on_cam(g: rg.RollerGearGeometry, P: np.ndarray) -> np.ndarray:
+    """Whether contact points (either frame: the distance from the cam axis is the same) lie
+    within the cam's outer radius."""
+    return np.hypot(P[..., 1], P[..., 2]) <= g.outer_radius_m
+
+
+def meets_cam(g: rg.RollerGearGeometry, Gn: int) -> bool:
+    """Whether roller Gn's side comes within the cam's outer radius during its index: its outer
+    end is nearest the cam axis, c1 - r2 cos tau_p - b6 away at the most."""
+    tau_p = g.start_angle(Gn) + g.tau_h * np.linspace(0.0, 1.0, 91)
+    nearest = g.center_distance_m - g.roller_span_m[1] * np.cos(tau_p) - g.roller_radius_m
+    return bool(np.any((nearest < g.outer_radius_m) & (np.cos(tau_p) > 0.0)))
+
+
+def ribs(g: rg.RollerGearGeometry) -> list[int]:
+    """The rollers that meet the cam in one index: Gn = 1 .. Gm + 2 of Eq 3-32, and beyond on
+    either side while a roller still reaches the cam."""
+    lo, hi = 1, g.threads + 2
+    while meets_cam(g, lo - 1):
+        lo -= 1
+    while meets_cam(g, hi + 1):
+        hi += 1
+    return list(range(lo, hi + 1))
+
+
+class RibReport(FlankReport):
+    """One roller's rib Gn over the index (Eq 3-29 at the pitch point, Eq 3-38 exact, Eq 3-42 as
+    printed)."""
+
+    LABEL, ALONG = "rib", "r2_mm"
+
+
+def _contacts(g: rg.RollerGearGeometry, T: np.ndarray, r2: np.ndarray | float, tau_0: float) -> dict[int, np.ndarray]:
+    """For each flank: whether its contact point R4 +/- B6 lies within the cam's outer radius."""
+    centre, B6 = rg.roller_point(g, T, r2, tau_0), rg.contact_offset(g, T, r2, tau_0, rg.PRESSING)
+    return {rg.PRESSING: on_cam(g, centre + B6), rg.RELEASING: on_cam(g, centre - B6)}
+
+
+def _rib(g: rg.RollerGearGeometry, Gn: int, T: np.ndarray, r2: np.ndarray) -> RibReport:
+    tau_0 = float(g.start_angle(Gn))
+    TT, RR = T[:, None], r2[None, :]
+    found = flank_figures(T, r2, rg.pressure_angle(g, TT, RR, tau_0), _contacts(g, TT, RR, tau_0),
+                          lambda f: rg.flank_section_radius(g, TT, RR, tau_0, f),
+                          lambda f: rg.book_flank_radius(g, TT, RR, tau_0, f))
+    # Eq 3-29 at the pitch point, where it meets the cam
+    at_l = _contacts(g, T, g.pitch_radius_m, tau_0)
+    return RibReport(Gn=Gn, main=bool(Gn in main_ribs(g.threads)), tau_0_rad=tau_0,
+                     approximate_max_rad=largest(rg.approximate_pressure_angle(g, T, tau_0),
+                                                 at_l[rg.PRESSING] | at_l[rg.RELEASING]),
+                     exact_max_rad=found.exact_max_rad, exact_max_at=found.exact_max_at,
+                     min_flank_radius_m=found.min_flank_radius_m,
+                     book_min_flank_radius_m=found.book_min_flank_radius_m, undercut=found.undercut)
+
+
+@dataclass
+class RollerGearDesign(CheckedFlanks):
+    """A roller-gear cam's ribs, checked (book 3.3.5-3.3.6)."""
+
+    geometry: rg.RollerGearGeometry
+    pressure_angle_limit_rad: float
+    ribs: list[RibReport]
+    eq_3_30_rad: float  # psi_m of Eq 3-30 for this l / c and law
+    l_over_c_for_limit: float | None  # Eq 3-30 read the other way
+    warnings: list[str] = field(default_factory=list)
+
+    @property
+    def reports(self) -> list[FlankReport]:
+        return list(self.ribs)
+
+    @property
+    def failures(self) -> list[str]:
+        out = []
+        g = self.geometry
+        if not self.max_pressure_angle_rad <= self.pressure_angle_limit_rad:
+            hint = ""
+            if self.l_over_c_for_limit is not None:
+                hint = (f" (Eq 3-30: l / c1 = {self.l_over_c_for_limit:.4f}, l = "
+                        f"{self.l_over_c_for_limit * g.center_distance_m * 1000:.1f} mm at this c1, at the pitch point)")
+            out.append(f"the largest pressure angle on the main rib is {math.degrees(self.max_pressure_angle_rad):.1f} "
+                       f"deg, above cam.pressure_angle_limit_deg = {math.degrees(self.pressure_angle_limit_rad):g}; "
+                       f"use a smaller roller_pitch_radius_mm against center_distance_mm{hint}, or a larger "
+                       "index_angle_deg")
+        return out + self.undercut_failures("use a larger index angle or centre distance, or a smaller roller")
+
+    def as_dict(self) -> dict:
+        g = self.geometry
+        return {
+            "kind": "roller_gear",
+            "stops": g.stops, "threads": g.threads, "rollers": g.threads * g.stops, "hand": g.hand,
+            "index_angle_deg": math.degrees(g.index_angle_rad), "motion_law": g.law.label(),
+            "l_over_c": g.l_over_c,
+            "max_pressure_angle_deg": {
+                "exact": math.degrees(self.max_pressure_angle_rad),
+                "approximate": math.degrees(self.approximate_max_rad),
+                "eq_3_30": math.degrees(self.eq_3_30_rad),
+            },
+            "pressure_angle_limit_deg": math.degrees(self.pressure_angle_limit_rad),
+            "l_over_c_for_limit": self.l_over_c_for_limit,
+            "outer_radius_mm": g.outer_radius_m * 1000.0,
+            "roller_span_mm": [v * 1000.0 for v in g.roller_span_m],
+            "min_flank_curvature_radius_mm": self.min_flank_radius_m * 1000.0,
+            "undercut": self.undercut,
+            "ribs": [r.as_dict() for r in self.ribs],
+            "feasible": self.feasible,
+            "failures": self.failures,
+            "warnings": self.warnings,
+        }
+
+
+def design_roller_gear(cam: RollerGearCam) -> RollerGearDesign:
+    """Check the ribs of a roller-gear cam section: every roller that meets the cam over the index
+    (Gn = 1 .. Gm + 2 of Eq 3-32, and beyond on a turret of many stops), along its length."""
+    g = roller_gear_geometry(cam)
+    T = np.linspace(0.0, 1.0, INDEX_SAMPLES)
+    r2 = np.linspace(*g.roller_span_m, ROLLER_SAMPLES)
+    eq_3_9 = range(1, g.threads + 3)
+    reports = [r for r in (_rib(g, Gn, T, r2) for Gn in ribs(g)) if r.Gn in eq_3_9 or math.isfinite(r.exact_max_rad)]
+    limit = math.radians(cam.pressure_angle_limit_deg)
+    v_m = characteristics(g.law).Cv
+    tau_h = abs(g.tau_h)
+    l_c = g.l_over_c
+    eq_3_30 = math.atan(l_c / (1.0 - l_c) * tau_h / g.index_angle_rad * v_m)
+    warnings = []
+    try:
+        for_limit: float | None = rg.l_over_c_for(limit, tau_h, g.index_angle_rad, v_m)
+    except ValueError as exc:
+        for_limit = None
+        warnings.append(f"cam.pressure_angle_limit_deg: {exc}")
+    for r in reports:
+        if not r.main and r.exact_max_at is not None and r.exact_max_rad > limit:
+            warnings.append(f"rib {r.Gn} (a secondary rib, where a roller enters or leaves the cam) reaches "
+                            f"{math.degrees(r.exact_max_rad):.1f} deg at T = {r.exact_max_at[0]:.3f}; it carries load "
+                            "only beside the main rib")
+    return RollerGearDesign(geometry=g, pressure_angle_limit_rad=limit, ribs=reports, eq_3_30_rad=eq_3_30,
+                            l_over_c_for_limit=for_limit, warnings=warnings)
