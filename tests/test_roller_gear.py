@@ -220,8 +220,21 @@ def test_impossible_roller_gear_cams_are_bad_input(runner, cli, tmp_path, old, n
     assert r.exit_code == 2 and f"cam.{field}" in r.output and len(r.output.strip().splitlines()) == 1, r.output
 
 
-@pytest.mark.parametrize("option", ["--stl", "--dxf", "--plot", "--step"])
+@pytest.mark.parametrize("option", ["--stl", "--dxf", "--csv", "--flanks-stl", "--step"])
 def test_roller_gear_outputs_are_refused_until_built(runner, cli, tmp_path, option):
-    out = tmp_path / ("out.png" if option == "--plot" else "out")
+    out = tmp_path / "out"
     r = runner.invoke(cli, ["profile", str(SPEC), option, str(out)])
     assert r.exit_code == 2 and "not built yet" in r.output and not out.exists(), r.output
+
+
+def test_plot_shows_the_ribs(runner, cli, tmp_path):
+    """--plot: the pressure angle of each rib over T (Eq 3-29, and Eq 3-38 at both ends of the
+    roller) and the main rib's largest along the roller: a PNG, written only by a passing run."""
+    png = tmp_path / "ribs.png"
+    r = runner.invoke(cli, ["profile", str(SPEC), "--plot", str(png)])
+    assert r.exit_code == 0, r.output
+    assert png.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n" and png.stat().st_size > 20_000
+    steep = tmp_path / "steep.yaml"
+    steep.write_text(SPEC.read_text().replace("roller_pitch_radius_mm: 65", "roller_pitch_radius_mm: 95"))
+    r = runner.invoke(cli, ["profile", str(steep), "--plot", str(tmp_path / "no.png")])
+    assert r.exit_code == 3 and not (tmp_path / "no.png").exists()

@@ -177,3 +177,10 @@ class RollerGearProfileResult(JobResult):
     program are still to be built."""
 
     design: Any  # geometry.roller_gear_design.RollerGearDesign
+
+    def figure(self, fmt: str = "png") -> bytes:
+        """The pressure angle of each rib over the index and along the roller (png, jpg, svg or
+        pdf; needs matplotlib)."""
+        from ..plots.profile import plot_roller_gear
+
+        return plot_roller_gear(self.design, fmt)

@@ -189,11 +189,13 @@ def profile(spec: str, dxf_path: str | None, csv_path: str | None, plot_path: st
         figure_fmt = figure_format(plot_path)
     result = profile_job(spec, step=bool(step_path))
     if isinstance(result, RollerGearProfileResult):
-        asked = [name for name, path in (("--dxf", dxf_path), ("--csv", csv_path), ("--plot", plot_path),
-                                         ("--stl", stl_path), ("--flanks-stl", flanks_path)) if path]
+        asked = [name for name, path in (("--dxf", dxf_path), ("--csv", csv_path), ("--stl", stl_path),
+                                         ("--flanks-stl", flanks_path)) if path]
         if asked:
             raise BadInput(f"{asked[0]}: a roller-gear cam's drawings and solids are not built yet; camtool profile "
-                           "checks its ribs (--json for the numbers)")
+                           "checks its ribs (--json for the numbers, --plot for the pressure angles)")
+        if figure_fmt and (result.passed or allow_infeasible):
+            outputs.write({"--plot": result.figure(figure_fmt)})
     if flanks_path and not isinstance(result, BarrelProfileResult):
         raise BadInput("--flanks-stl: the flanks are a barrel cam's; a parallel cam's plates are drawn with --dxf")
     solid = None

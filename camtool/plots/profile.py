@@ -1,5 +1,5 @@
 """Figures of a cam design: a parallel indexer's plates with their rollers and pressure angle, and a
-barrel cam's pressure angles over the index and along the roller."""
+barrel or roller-gear cam's pressure angles over the index and along the roller."""
 
 from __future__ import annotations
 
@@ -7,6 +7,7 @@ import numpy as np
 
 from ..geometry.barrel_design import BarrelDesign
 from ..geometry.design import ParallelDesign
+from ..geometry.roller_gear_design import RollerGearDesign
 from . import pyplot, render
 
 
@@ -64,25 +65,66 @@ def plot_barrel(result: BarrelDesign, fmt: str = "png") -> bytes:
         ax.plot(T, np.degrees(approx), color=f"C{k}", label=f"groove {Gn} ({kind}), Eq 3-10 at R_c")
         for l3, ls in ((lo, ":"), (hi, "--")):
             ax.plot(T, np.degrees(b.pressure_angle(g, T, l3, tau_0)), color=f"C{k}", ls=ls, lw=0.8)
-    ax.axhline(np.degrees(result.pressure_angle_limit_rad), color="0.4", lw=0.8)
-    ax.axhline(-np.degrees(result.pressure_angle_limit_rad), color="0.4", lw=0.8)
-    ax.set_ylim(-95, 95)
-    ax.set_xlim(0, 1)
-    ax.set_xlabel("T")
-    ax.set_ylabel("pressure angle (deg)")
-    ax.set_title(f"kp = {g.kp:.3f}; dotted, dashed: exact at l3 = {lo * 1000:.1f}, {hi * 1000:.1f} mm")
-    ax.grid(True, alpha=0.3)
-    ax.legend(fontsize=7)
+    _over_the_index(ax, result.pressure_angle_limit_rad,
+                    f"kp = {g.kp:.3f}; dotted, dashed: exact at l3 = {lo * 1000:.1f}, {hi * 1000:.1f} mm")
     along = np.linspace(lo, hi, 41)
     for k, Gn in enumerate(g.main_grooves):
         psi = b.pressure_angle(g, T[:, None], along[None, :], float(g.start_angle(Gn)))
         bx.plot(along * 1000.0, np.degrees(np.max(np.abs(psi), axis=0)), color=f"C{k + 1}", label=f"groove {Gn}")
-    bx.axhline(np.degrees(result.pressure_angle_limit_rad), color="0.4", lw=0.8, label="limit")
-    bx.axvline(g.effective_radius_m * 1000.0, color="0.6", ls=":", label="R_c")
-    bx.set_xlabel("l3, along the roller (mm)")
-    bx.set_ylabel("largest pressure angle over the index (deg)")
-    bx.set_title("main groove along the roller (Eq 3-23)")
-    bx.grid(True, alpha=0.3)
-    bx.legend(fontsize=8)
+    _along_the_roller(bx, result.pressure_angle_limit_rad, (g.effective_radius_m, "R_c"), "l3, along the roller (mm)",
+                      "main groove along the roller (Eq 3-23)")
     fig.tight_layout()
     return render(fig, fmt)
+
+
+def plot_roller_gear(result: RollerGearDesign, fmt: str = "png") -> bytes:
+    """The pressure angle of each rib over the index (Eq 3-29 at the pitch point, with the exact
+    Eq 3-38 at both ends of the roller), and the main rib's largest along the roller."""
+    from ..geometry import roller_gear as rg
+
+    plt = pyplot()
+    g = result.geometry
+    fig, (ax, bx) = plt.subplots(1, 2, figsize=(12, 5))
+    T = np.linspace(0.0, 1.0, 401)
+    lo, hi = g.roller_span_m
+    for k, rib in enumerate(result.ribs):
+        kind = "main" if rib.main else "secondary"
+        ax.plot(T, np.degrees(rg.approximate_pressure_angle(g, T, rib.tau_0_rad)), color=f"C{k}",
+                label=f"rib {rib.Gn} ({kind}), Eq 3-29 at l")
+        for r2, ls in ((lo, ":"), (hi, "--")):
+            ax.plot(T, np.degrees(rg.pressure_angle(g, T, r2, rib.tau_0_rad)), color=f"C{k}", ls=ls, lw=0.8)
+    _over_the_index(ax, result.pressure_angle_limit_rad,
+                    f"l/c1 = {g.l_over_c:.3f}; dotted, dashed: exact at r2 = {lo * 1000:.1f}, {hi * 1000:.1f} mm")
+    along = np.linspace(lo, hi, 41)
+    for k, main in enumerate(result.main):
+        psi = rg.pressure_angle(g, T[:, None], along[None, :], main.tau_0_rad)
+        bx.plot(along * 1000.0, np.degrees(np.max(np.abs(psi), axis=0)), color=f"C{k + 1}", label=f"rib {main.Gn}")
+    _along_the_roller(bx, result.pressure_angle_limit_rad, (g.pitch_radius_m, "pitch point l"),
+                      "r2, along the roller from the turret axis (mm)", "main rib along the roller (Eq 3-38)")
+    fig.tight_layout()
+    return render(fig, fmt)
+
+
+def _over_the_index(ax, limit_rad: float, title: str) -> None:
+    """The axes of the pressure angles over the index, with the limit both ways."""
+    for sign in (1, -1):
+        ax.axhline(sign * np.degrees(limit_rad), color="0.4", lw=0.8)
+    ax.set_ylim(-95, 95)
+    ax.set_xlim(0, 1)
+    ax.set_xlabel("T")
+    ax.set_ylabel("pressure angle (deg)")
+    ax.set_title(title)
+    ax.grid(True, alpha=0.3)
+    ax.legend(fontsize=7)
+
+
+def _along_the_roller(bx, limit_rad: float, mark: tuple[float, str], xlabel: str, title: str) -> None:
+    """The axes of the largest pressure angle along the roller, with the limit and a place marked
+    (its place [m] and name)."""
+    bx.axhline(np.degrees(limit_rad), color="0.4", lw=0.8, label="limit")
+    bx.axvline(mark[0] * 1000.0, color="0.6", ls=":", label=mark[1])
+    bx.set_xlabel(xlabel)
+    bx.set_ylabel("largest pressure angle over the index (deg)")
+    bx.set_title(title)
+    bx.grid(True, alpha=0.3)
+    bx.legend(fontsize=8)
