@@ -29,8 +29,8 @@ from ..arrays import Floats
 from ..motion.laws import MotionLaw
 from ..search import bisect_roots
 from . import indexing
-from .indexing import (FlankCurvature, Follower, index_step, section_curvature, start_angle, to_cam_frame, vec,
-                       wrap_angle)
+from .indexing import (FlankCurvature, Follower, index_step, main_rollers, section_curvature, start_angle, to_cam_frame,
+                       vec, wrap_angle)
 
 #: Flanks of the groove (Eq 3-21): the one the roller presses during the index, and the other.
 PRESSING, RELEASING = +1, -1
@@ -111,11 +111,8 @@ class BarrelGeometry:
 
 def main_grooves(threads: int) -> np.ndarray:
     """The grooves whose roller crosses the middle (tau_p = 0, the line of centres) during the
-    index: tau_0 <= 0 <= tau_0 + tau_h, tau_0 of Eq 3-9. Gn = 2 of a single groove (3.3.2: roller
-    II's groove is the main groove, the others are secondary)."""
-    Gn = np.arange(1, threads + 3)
-    share = (Gn - 2.5) / threads  # tau_0 / tau_h
-    return Gn[(share <= 0.0) & (share >= -1.0)]
+    index (`indexing.main_rollers`): Gn = 2 of a single groove (3.3.2)."""
+    return main_rollers(threads)
 
 
 # The planar approximation (3.3.2) ---------------------------------------------------------------

@@ -30,6 +30,15 @@ def start_angle(tau_h: float, threads: int, Gn: Floats) -> Floats:
     return tau_h / threads * (np.asarray(Gn, dtype=float) - 2.5)
 
 
+def main_rollers(threads: int) -> np.ndarray:
+    """The rollers Gn (of Eq 3-9's 1 .. Gm + 2) that cross the line of centres (tau_p = 0) during
+    the index: tau_0 <= 0 <= tau_0 + tau_h. Gn = 2 of a single thread (3.3.2: roller II's groove,
+    or rib, is the main one, the others secondary)."""
+    Gn = np.arange(1, threads + 3)
+    share = (Gn - 2.5) / threads  # tau_0 / tau_h
+    return Gn[(share <= 0.0) & (share >= -1.0)]
+
+
 @dataclass(frozen=True)
 class Follower:
     """tau_p and its T-derivatives tau' = tau_h v, tau'' = tau_h a (Eq 3-13, 3-20, 3-32)."""

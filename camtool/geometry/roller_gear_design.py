@@ -14,6 +14,7 @@ from ..motion.characteristics import characteristics
 from ..motion.laws import law_of
 from . import roller_gear as rg
 from .flank_checks import CheckedFlanks, FlankReport, flank_figures, largest
+from .indexing import main_rollers
 
 if TYPE_CHECKING:
     from ..spec.model import RollerGearCam
@@ -30,14 +31,6 @@ def roller_gear_geometry(cam: RollerGearCam) -> rg.RollerGearGeometry:
         center_distance_m=cam.center_distance_mm / 1000.0, pitch_radius_m=cam.roller_pitch_radius_mm / 1000.0,
         roller_radius_m=cam.roller_radius_mm / 1000.0, roller_length_m=cam.roller_length_mm / 1000.0,
         outer_radius_m=cam.outer_radius / 1000.0, law=law_of(cam.motion), hand=cam.hand)
-
-
-def main_ribs(threads: int) -> np.ndarray:
-    """The ribs whose roller crosses the line of centres (tau_p = 0) in the index: tau_0 between
-    -tau_h and 0 (Eq 3-32); Gn = 2 of a single thread."""
-    Gn = np.arange(1, threads + 3)
-    share = (Gn - 2.5) / threads
-    return Gn[(share <= 0.0) & (share >= -1.0)]
 
 
 def on_cam(g: rg.RollerGearGeometry, P: np.ndarray) -> np.ndarray:
@@ -86,7 +79,7 @@ def _rib(g: rg.RollerGearGeometry, Gn: int, T: np.ndarray, r2: np.ndarray) -> Ri
                           lambda f: rg.book_flank_radius(g, TT, RR, tau_0, f))
     # Eq 3-29 at the pitch point, where it meets the cam
     at_l = _contacts(g, T, g.pitch_radius_m, tau_0)
-    return RibReport(Gn=Gn, main=bool(Gn in main_ribs(g.threads)), tau_0_rad=tau_0,
+    return RibReport(Gn=Gn, main=bool(Gn in main_rollers(g.threads)), tau_0_rad=tau_0,
                      approximate_max_rad=largest(rg.approximate_pressure_angle(g, T, tau_0),
                                                  at_l[rg.PRESSING] | at_l[rg.RELEASING]),
                      exact_max_rad=found.exact_max_rad, exact_max_at=found.exact_max_at,
