@@ -284,17 +284,10 @@ def book_flank_radius(g: BarrelGeometry, T: Floats, l3: Floats, tau_0: Floats, f
 def flank_section_radius(g: BarrelGeometry, T: Floats, l3: Floats, tau_0: Floats, flank: int) -> FlankCurvature:
     """The flank's radius of curvature in the roller's section (the plane normal to the roller
     axis k through the contact point), and undercut (`indexing.section_curvature`), of the exact
-    flank R8(T, l3) (Eq 3-21); the regular stretch compared with is the middle of the dwell."""
-    T, l3 = np.broadcast_arrays(np.asarray(T, dtype=float), np.asarray(l3, dtype=float))
-
-    def normal(t: np.ndarray, s: np.ndarray) -> np.ndarray:
-        return to_cam_frame(g.index_angle_rad * t, contact_offset(g, t, s, tau_0, flank)) / g.roller_radius_m
-
-    def axis(t: np.ndarray, s: np.ndarray) -> np.ndarray:
-        return to_cam_frame(g.index_angle_rad * t, vec(0.0, 0.0, np.ones_like(t + s)))
-
-    return section_curvature(lambda t, s: flank_points(g, t, s, tau_0, flank), normal, axis, T, l3,
-                             0.5 * (1.0 + g.turn_T))
+    flank R8(T, l3) (Eq 3-21)."""
+    return section_curvature(g.index_angle_rad, lambda t, s: roller_centre(g, t, s, tau_0),
+                             lambda t, s: contact_offset(g, t, s, tau_0, flank),
+                             lambda t, s: vec(0.0, 0.0, np.ones_like(t + s)), np.asarray(T), np.asarray(l3))
 
 
 def outer_edge_l3(g: BarrelGeometry, T: Floats, tau_0: Floats, flank: int) -> np.ndarray:

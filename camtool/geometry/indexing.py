@@ -97,19 +97,30 @@ def _derivatives(R: Surface, T: np.ndarray, s: np.ndarray) -> tuple[np.ndarray, 
     return R_T, R_s, R_TT, R_Ts, R_ss
 
 
-def section_curvature(flank: Surface, normal: Surface, axis: Surface, T: np.ndarray, s: np.ndarray,
-                      T_regular: float) -> FlankCurvature:
-    """The radius of curvature of a flank R(T, s) (cam frame) in the roller's section, the plane
-    normal to the roller axis through the contact point. That plane holds the contact normal
-    (B6, normal to the axis), so it cuts a normal section, whose curvature is the normal
+def section_curvature(theta_h: float, axis_point: Surface, offset: Surface, axis: Surface, T: np.ndarray,
+                      s: np.ndarray) -> FlankCurvature:
+    """The radius of curvature in the roller's section of the flank R8 = E^{i(-theta)} (R4 + B6)
+    over (T, s), s the place along the roller, given in the turned frame by its roller axis point
+    R4(T, s), the contact offset +/-B6(T, s) and the roller axis direction (Eq 3-21, 3-33). The
+    section, the plane normal to the roller axis through the contact point, holds the contact
+    normal (B6 is normal to the axis), so it cuts a normal section, whose curvature is the normal
     curvature II(w, w) / I(w, w) of the flank surface in the direction w = B6 x axis (Euler,
     Meusnier); the surface's derivatives are central differences of the exact flank. Undercut is
-    where the parametrisation's orientation (R_T x R_s) . B6 turns against that at T_regular (a
-    dwell, where the flank is a plain surface of revolution about the cam axis): the envelope
-    has a cusp there. `normal` is the unit contact normal from the roller axis to the flank."""
+    where the parametrisation's orientation (R_T x R_s) . B6 turns against that in the middle of
+    the dwell, where the flank is a plain surface of revolution about the cam axis: the envelope
+    has a cusp there."""
+    T, s = np.broadcast_arrays(np.asarray(T, dtype=float), np.asarray(s, dtype=float))
+
+    def flank(t: np.ndarray, x: np.ndarray) -> np.ndarray:
+        return to_cam_frame(theta_h * t, axis_point(t, x) + offset(t, x))
+
+    def normal(t: np.ndarray, x: np.ndarray) -> np.ndarray:
+        B6 = offset(t, x)
+        return to_cam_frame(theta_h * t, B6 / np.linalg.norm(B6, axis=-1, keepdims=True))
+
     R_T, R_s, R_TT, R_Ts, R_ss = _derivatives(flank, T, s)
     d_hat = normal(T, s)
-    w = np.cross(d_hat, axis(T, s))
+    w = np.cross(d_hat, to_cam_frame(theta_h * T, axis(T, s)))
     # w = alpha R_T + beta R_s (w lies in the tangent plane), from the 2x2 normal equations
     E, F, G = (np.sum(a * b, -1) for a, b in ((R_T, R_T), (R_T, R_s), (R_s, R_s)))
     p, q = np.sum(w * R_T, -1), np.sum(w * R_s, -1)
@@ -120,7 +131,7 @@ def section_curvature(flank: Surface, normal: Surface, axis: Surface, T: np.ndar
     with np.errstate(divide="ignore"):
         radius = 1.0 / kappa
     orientation = np.sign(np.sum(np.cross(R_T, R_s) * d_hat, -1))
-    T_dwell = np.full_like(T, T_regular)
+    T_dwell = np.full_like(T, 0.5 * (1.0 + 2.0 * math.pi / theta_h))
     D_T, D_s, *_ = _derivatives(flank, T_dwell, s)
     regular = np.sign(np.sum(np.cross(D_T, D_s) * normal(T_dwell, s), -1))
     return FlankCurvature(radius, orientation != regular)

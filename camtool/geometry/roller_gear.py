@@ -216,16 +216,12 @@ def book_flank_radius(g: RollerGearGeometry, T: Floats, r2: Floats, tau_0: Float
 def flank_section_radius(g: RollerGearGeometry, T: Floats, r2: Floats, tau_0: Floats, flank: int) -> FlankCurvature:
     """The flank's radius of curvature in the roller's section (the plane normal to the roller
     axis u2 through the contact point), and undercut (`indexing.section_curvature`), of the exact
-    flank R8(T, r2) (Eq 3-33); the regular stretch compared with is the middle of the dwell."""
-    T, r2 = np.broadcast_arrays(np.asarray(T, dtype=float), np.asarray(r2, dtype=float))
+    flank R8(T, r2) (Eq 3-33)."""
 
-    def normal(t: np.ndarray, s: np.ndarray) -> np.ndarray:
-        return to_cam_frame(g.index_angle_rad * t, contact_offset(g, t, s, tau_0, flank)) / g.roller_radius_m
-
-    def axis(t: np.ndarray, s: np.ndarray) -> np.ndarray:
+    def u2(t: np.ndarray, s: np.ndarray) -> np.ndarray:
         tau_p = follower(g, t, tau_0).tau_p + 0.0 * s
-        return to_cam_frame(g.index_angle_rad * t, vec(-np.sin(tau_p), np.cos(tau_p), 0.0))
+        return vec(-np.sin(tau_p), np.cos(tau_p), 0.0)
 
-    turn_T = 2.0 * math.pi / g.index_angle_rad
-    return section_curvature(lambda t, s: flank_points(g, t, s, tau_0, flank), normal, axis, T, r2,
-                             0.5 * (1.0 + turn_T))
+    return section_curvature(g.index_angle_rad, lambda t, s: roller_point(g, t, s, tau_0),
+                             lambda t, s: contact_offset(g, t, s, tau_0, flank), u2, np.asarray(T), np.asarray(r2))
+
