@@ -194,8 +194,6 @@ def profile(spec: str, dxf_path: str | None, csv_path: str | None, plot_path: st
         if asked:
             raise BadInput(f"{asked[0]}: a roller-gear cam's drawings and solids are not built yet; camtool profile "
                            "checks its ribs (--json for the numbers, --plot for the pressure angles)")
-        if figure_fmt and (result.passed or allow_infeasible):
-            outputs.write({"--plot": result.figure(figure_fmt)})
     if flanks_path and not isinstance(result, BarrelProfileResult):
         raise BadInput("--flanks-stl: the flanks are a barrel cam's; a parallel cam's plates are drawn with --dxf")
     solid = None
@@ -211,12 +209,14 @@ def profile(spec: str, dxf_path: str | None, csv_path: str | None, plot_path: st
         if step_path and (result.passed or allow_infeasible) and result.brep is None:
             raise CheckFailed(next(f for f in result.failures if "B-rep" in f))
         solid = result
-    if (result.passed or allow_infeasible) and not isinstance(result, RollerGearProfileResult):
-        contents = {"--dxf": result.dxf if dxf_path else None, "--csv": result.csv if csv_path else None,
-                    "--plot": result.figure(figure_fmt) if figure_fmt else None,
-                    "--stl": solid.stl if solid is not None and stl_path else None,
-                    "--step": solid.step if solid is not None and step_path else None,
-                    "--flanks-stl": result.flanks_stl if flanks_path and isinstance(result, BarrelProfileResult) else None}
+    if result.passed or allow_infeasible:
+        contents: dict[str, bytes | str | None] = {"--plot": result.figure(figure_fmt) if figure_fmt else None}
+        if not isinstance(result, RollerGearProfileResult):  # its other outputs were refused above
+            contents |= {"--dxf": result.dxf if dxf_path else None, "--csv": result.csv if csv_path else None,
+                         "--stl": solid.stl if solid is not None and stl_path else None,
+                         "--step": solid.step if solid is not None and step_path else None,
+                         "--flanks-stl": result.flanks_stl if flanks_path and isinstance(result, BarrelProfileResult)
+                         else None}
         outputs.write({k: v for k, v in contents.items() if v is not None})
     if as_json:
         emit_json(result.to_dict())
