@@ -91,15 +91,15 @@ def roller_angles(t: Turret, theta: float) -> np.ndarray:
     return tau_h / t.threads * (roller_numbers(t) - 2.5) + tau_h * float(t.law(np.array([T])).S[0])
 
 
-def roller_axes(t: Turret, theta: float) -> tuple[np.ndarray, np.ndarray]:
+def roller_axes(t: Turret, theta: float) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """Every roller's axis point in the turret's plane and the axis direction, cam frame, at cam
-    angle theta (one index over theta_h from theta = 0, then the dwell)."""
+    angle theta (one index over theta_h from theta = 0, then the dwell), and its turret angle."""
     tau = roller_angles(t, theta)
     centre = np.stack([-t.pitch_radius_m * np.sin(tau), t.pitch_radius_m * np.cos(tau) - t.center_distance_m,
                        np.zeros_like(tau)], -1)
     c, s = math.cos(theta), math.sin(theta)
     turn = np.array([[1.0, 0.0, 0.0], [0.0, c, s], [0.0, -s, c]])  # the cam turned back by theta
-    return centre @ turn.T, turn @ np.array([0.0, 0.0, 1.0])
+    return centre @ turn.T, turn @ np.array([0.0, 0.0, 1.0]), tau
 
 
 def simulate(vertices: np.ndarray, faces: np.ndarray, turret: Turret, tolerance: float,
@@ -119,10 +119,9 @@ def simulate(vertices: np.ndarray, faces: np.ndarray, turret: Turret, tolerance:
     contacts = 0
     step = 1e-4  # of cam angle, for the roller's direction of motion
     for theta in np.linspace(0.0, 2.0 * math.pi, positions, endpoint=False):
-        C, d = roller_axes(t, theta)
-        tau = roller_angles(t, theta)
+        C, d, tau = roller_axes(t, theta)
         carrier = int(np.argmin(np.abs(np.remainder(tau + math.pi, 2.0 * math.pi) - math.pi)))
-        ahead, d_ahead = roller_axes(t, theta + step)
+        ahead, d_ahead, _ = roller_axes(t, theta + step)
         a = np.cross(d, [1.0, 0.0, 0.0])
         a /= np.linalg.norm(a)
         b = np.cross(d, a)
