@@ -58,7 +58,8 @@ def main() -> None:
         print(f"  {name:42s} {s * 1000:8.1f} ms   {loop / s:8.0f}x the baseline's speed")
     from camtool.geometry.barrel_body import cam_body
     from camtool.geometry.barrel_design import design_barrel
-    from camtool.verify.barrel_sim import Turret, simulate
+    from camtool.verify.barrel_sim import Turret
+    from camtool.verify.roller_sim import simulate
 
     cam = load_spec(SPEC).cam
     tol = design_barrel(cam).mesh_tolerance_m
@@ -70,13 +71,14 @@ def main() -> None:
     print(f"solid at {tol * 1000:g} mm: {len(body.faces)} triangles in {t1 - t0:.2f} s; simulation of "
           f"{r.positions} cam angles in {t2 - t1:.2f} s: gap {r.max_gap_m * 1000:.4f} mm, "
           f"penetration {r.max_penetration_m * 1000:.4f} mm")
-    from camtool.drawing.step import available, barrel_step
+    from camtool.drawing.step import available, cam_step, cylinder_blank
+    from camtool.geometry.barrel_body import groove_model
     from camtool.fitting.groove_surfaces import FLANK_FIT_SHARE, groove_surfaces
 
     if available():
-        surfaces = groove_surfaces(g, tol / FLANK_FIT_SHARE)
+        surfaces = groove_surfaces(groove_model(g), tol / FLANK_FIT_SHARE)
         t3 = time.perf_counter()
-        solid = barrel_step(surfaces, g.outer_radius_m, body.x_range_m)
+        solid = cam_step(surfaces, cylinder_blank(g.outer_radius_m, body.x_range_m), "barrel cam")
         t4 = time.perf_counter()
         print(f"B-rep (--step): flanks fitted within {surfaces.flank_deviation_m * 1000:.5f} mm in {t3 - t2:.2f} s; "
               f"the kernel's solid ({solid.faces} faces, {'valid' if solid.valid else 'INVALID'}) in {t4 - t3:.2f} s, "

@@ -22,7 +22,7 @@ from camtool.motion.laws import get_law
 def main() -> None:
     g = rg.RollerGearGeometry(stops=8, threads=1, index_angle_rad=math.radians(120.0), center_distance_m=0.130,
                               pitch_radius_m=0.065, roller_radius_m=0.012, roller_length_m=0.014,
-                              outer_radius_m=0.072, law=get_law("modified_sine"))
+                              outer_radius_m=0.072, length_m=2 * 0.058 * math.sin(math.pi / 4), law=get_law("modified_sine"))
     tau_0 = float(g.start_angle(2))
     lo, hi = g.roller_span_m
     T = np.linspace(0.0, 1.0, 1000)[:, None]

@@ -15,3 +15,18 @@ cam:
   motion: {law: modified_sine}
   hand: right
   pressure_angle_limit_deg: 50
+# The cam generated on a 4-axis machine, the cutter playing the roller (docs/roller-gear.md):
+#   camtool gcode specs/roller-gear-8stop.yaml
+machining:
+  dialect: fanuc
+  cutter_diameter_mm: 24      # the rollers' diameter: one pass cuts both flanks
+  feed_mm_min: 300
+  spindle_rpm: 800
+  program_number: 15
+  tolerance_mm: 0.01          # the cut on the pitch surface, and the flanks it leaves
+  backlash_takeup_mm: {rotary_deg: 0.5}   # A
+  takeup_b_deg: 0.5
+  roller_gear:
+    node_step: chord
+    a_pulses_per_deg: 1000
+    b_pulses_per_deg: 1000

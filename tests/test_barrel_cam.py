@@ -264,7 +264,8 @@ def test_solid_is_closed_and_the_rollers_fit_it():
     import trimesh
 
     from camtool.geometry.barrel_body import cam_body
-    from camtool.verify.barrel_sim import Turret, simulate
+    from camtool.verify.barrel_sim import Turret
+    from camtool.verify.roller_sim import simulate
 
     g = geometry()
     body = cam_body(g, 2e-5)
@@ -289,7 +290,8 @@ def test_simulation_finds_a_groove_too_narrow_or_too_wide(error_mm):
     import dataclasses
 
     from camtool.geometry.barrel_body import cam_body
-    from camtool.verify.barrel_sim import Turret, simulate
+    from camtool.verify.barrel_sim import Turret
+    from camtool.verify.roller_sim import simulate
 
     g = geometry()
     wrong = cam_body(dataclasses.replace(g, roller_radius_m=g.roller_radius_m + error_mm / 1000.0), 2e-5)
@@ -321,9 +323,9 @@ def test_profile_writes_the_solid(runner, cli, tmp_path):
 def test_stl_is_for_barrel_cams_and_needs_a_solid(runner, cli, tmp_path):
     stl = tmp_path / "cam.stl"
     r = runner.invoke(cli, ["profile", str(SPECS / "parallel-4stop.yaml"), "--stl", str(stl)])
-    assert r.exit_code == 2 and "--stl: the solid is made for barrel cams" in r.output and not stl.exists()
+    assert r.exit_code == 2 and "--stl: the solid is made for barrel and roller-gear cams" in r.output and not stl.exists()
     r = runner.invoke(cli, ["profile", str(SPECS / "parallel-4stop.yaml"), "--flanks-stl", str(stl)])
-    assert r.exit_code == 2 and "--flanks-stl: the flanks are a barrel cam's" in r.output and not stl.exists()
+    assert r.exit_code == 2 and "--flanks-stl: the flanks are a barrel or roller-gear cam's" in r.output and not stl.exists()
     spec = tmp_path / "s.yaml"
     spec.write_text(SPEC.read_text().replace("index_angle_deg: 150", "index_angle_deg: 60")
                     .replace("effective_radius_mm: 64", "effective_radius_mm: 30").replace("roller_length_mm: 16",
@@ -340,12 +342,13 @@ def test_on_a_triple_groove_the_entering_rollers_lose_a_flank_to_the_groove_besi
     not in contact on that side, and is no gap; the roller nearest the line of centres touches
     both flanks at every cam angle, within the tolerance."""
     from camtool.geometry.barrel_body import cam_body
-    from camtool.verify.barrel_sim import Turret, roller_angles, simulate
+    from camtool.verify.barrel_sim import Turret
+    from camtool.verify.roller_sim import simulate
 
     g = geometry(stops=8, threads=3, index_angle_deg=172.3, center_distance_mm=91.6, roller_pitch_radius_mm=104.5,
                  roller_radius_mm=6.8, roller_length_mm=13.6, effective_radius_mm=65.8, motion={"law": "cycloid"})
     t = Turret.of(g)
-    spacing = np.diff(np.sort(roller_angles(t, 0.0)))
+    spacing = np.diff(np.sort(t.roller_angles(0.0)))
     assert spacing == pytest.approx(np.full(23, math.radians(15.0)))  # tau_h / Gm (Eq 3-9)
     body = cam_body(g, 2e-5)
     r = simulate(body.vertices, body.faces, t, body.tolerance_m)
@@ -359,7 +362,8 @@ def test_a_ray_grazing_an_edge_of_the_solid_is_no_surface():
     axis grazes an edge of the mesh, met as an entry and an exit at one point. Taken for the
     axis inside material, it made a penetration of a whole roller radius; it is no surface."""
     from camtool.geometry.barrel_body import cam_body
-    from camtool.verify.barrel_sim import Turret, simulate
+    from camtool.verify.barrel_sim import Turret
+    from camtool.verify.roller_sim import simulate
 
     g = barrel_geometry(BarrelCam(
         kind="barrel", stops=12, threads=1, index_angle_deg=151.33797084656504, center_distance_mm=102.6892729413757,

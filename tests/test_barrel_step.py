@@ -11,6 +11,7 @@ import pytest
 
 from camtool.fitting.bspline_surface import interpolate_surface
 from camtool.geometry import barrel as b
+from camtool.geometry.barrel_body import groove_model
 from camtool.geometry.barrel_design import barrel_geometry
 from camtool.spec.load import load_spec
 from conftest import SPECS, freecad_reads_step
@@ -69,7 +70,7 @@ def test_step_flanks_lie_within_the_fit_tolerance_of_the_exact_flanks():
 
     g = barrel_geometry(load_spec(SPEC).cam)
     tolerance = 0.02e-3 / FLANK_FIT_SHARE
-    surfaces = groove_surfaces(g, tolerance)
+    surfaces = groove_surfaces(groove_model(g), tolerance)
     rng = np.random.default_rng(7)
     worst, checked = 0.0, 0
     for chain in surfaces.chains:
@@ -135,7 +136,7 @@ def test_step_is_one_valid_solid_in_freecad_with_the_mesh_volume(runner, cli, tm
 def test_step_is_for_barrel_cams_and_needs_the_kernel(runner, cli, tmp_path, monkeypatch):
     step = tmp_path / "cam.step"
     r = runner.invoke(cli, ["profile", str(SPECS / "parallel-4stop.yaml"), "--step", str(step)])
-    assert r.exit_code == 2 and "--step: the B-rep solid is made for barrel cams" in r.output and not step.exists()
+    assert r.exit_code == 2 and "--step: the B-rep solid is made for barrel and roller-gear cams" in r.output and not step.exists()
     import camtool.drawing.step as step_module
 
     monkeypatch.setattr(step_module, "available", lambda: False)
@@ -158,14 +159,14 @@ def test_a_step_solid_that_fails_its_checks_is_not_written(runner, cli, tmp_path
 
     import camtool.drawing.step as step_module
 
-    real = step_module.barrel_step
+    real = step_module.cam_step
 
     def kernel_says(*args, **kwargs):
         solid = real(*args, **kwargs)
         return dataclasses.replace(solid, solids=made["solids"], valid=made["valid"],
                                    volume_m3=solid.volume_m3 * made["volume_scale"])
 
-    monkeypatch.setattr(step_module, "barrel_step", kernel_says)
+    monkeypatch.setattr(step_module, "cam_step", kernel_says)
     step = tmp_path / "cam.step"
     r = runner.invoke(cli, ["profile", str(SPEC), "--step", str(step), "--allow-infeasible"])
     assert r.exit_code == 3 and message in r.output and not step.exists(), r.output

@@ -14,7 +14,8 @@ from camtool.motion.laws import get_law
 
 #: The issue's example: 8 stops, theta_h 120 deg, c1 130 mm, l 65 mm, b6 12 mm, rollers 14 mm long.
 BASE = dict(stops=8, threads=1, index_angle_rad=math.radians(120.0), center_distance_m=0.130, pitch_radius_m=0.065,
-            roller_radius_m=0.012, roller_length_m=0.014, outer_radius_m=0.130 - 0.058, law=get_law("modified_sine"))
+            roller_radius_m=0.012, roller_length_m=0.014, outer_radius_m=0.130 - 0.058,
+            length_m=2 * 0.058 * math.sin(math.pi / 4), law=get_law("modified_sine"))
 
 
 def geometry(**changes) -> rg.RollerGearGeometry:
@@ -106,10 +107,13 @@ def test_kinematics_against_finite_differences_and_the_contact_normal(hand):
     assert np.allclose(np.linalg.norm(gap, axis=-1), 2 * g.roller_radius_m, rtol=1e-12)
 
 
-def test_outer_edge_lies_on_the_outer_radius():
-    """Eq 3-37: where the contact line leaves the cam, the contact point is r_c from the cam
-    axis; where it stays inside over the roller's length there is no edge."""
-    g = geometry()
+def test_outer_edge_lies_on_the_globoid():
+    """Eq 3-37: where the contact line leaves the cam, the contact point lies on the globoid, the
+    waist circle of radius c1 - r_c about the turret axis turned about the cam axis (so r_c from
+    the cam axis only on the turret's plane); where it stays inside over the roller's length there
+    is no edge. The waist circle at the middle of the rollers (62 mm), so that the edge crosses
+    them."""
+    g = geometry(outer_radius_m=0.130 - 0.062)
     T = np.linspace(0.0, 1.0, 101)
     found = 0
     for Gn in (1, 2, 3):
@@ -119,7 +123,12 @@ def test_outer_edge_lies_on_the_outer_radius():
             ok = np.isfinite(r2)
             found += int(ok.sum())
             R7 = rg.roller_point(g, T[ok], r2[ok], tau_0) + rg.contact_offset(g, T[ok], r2[ok], tau_0, f)
-            assert np.hypot(R7[:, 1], R7[:, 2]) == pytest.approx(g.outer_radius_m, abs=1e-10)
+            R = np.hypot(R7[:, 1], R7[:, 2])
+            assert np.hypot(R7[:, 0], g.center_distance_m - R) == pytest.approx(0.062, abs=1e-10)
+            on = np.abs(R7[:, 0]) <= g.length_m / 2
+            nearer, further = R7 * [1, 1 - 1e-9, 1 - 1e-9], R7 * [1, 1 + 1e-9, 1 + 1e-9]  # towards, from the cam axis
+            assert np.all(g.inside_blank(nearer[on])) and not np.any(g.inside_blank(further))
+            assert not np.any(g.inside_blank(nearer[~on]))
     assert found > 100
 
 
@@ -220,7 +229,7 @@ def test_impossible_roller_gear_cams_are_bad_input(runner, cli, tmp_path, old, n
     assert r.exit_code == 2 and f"cam.{field}" in r.output and len(r.output.strip().splitlines()) == 1, r.output
 
 
-@pytest.mark.parametrize("option", ["--stl", "--dxf", "--csv", "--flanks-stl", "--step"])
+@pytest.mark.parametrize("option", ["--dxf", "--csv"])
 def test_roller_gear_outputs_are_refused_until_built(runner, cli, tmp_path, option):
     out = tmp_path / "out"
     r = runner.invoke(cli, ["profile", str(SPEC), option, str(out)])

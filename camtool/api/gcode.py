@@ -1,6 +1,8 @@
 """The `gcode` job: from the machining section to a verified NC program. A plate cam (11.2):
 its contour, the fitted job, the program in the dialect and its reading back; a barrel cam's
-groove (machining.barrel, 11.1): the node table, the program and its closure."""
+groove (machining.barrel, 11.1): the node table, the program and its closure; a roller-gear
+cam (machining.roller_gear): the 4-axis generating program, its nodes, its deviation on the
+pitch surface and the flanks its cutter leaves."""
 
 from __future__ import annotations
 
@@ -8,7 +10,7 @@ import math
 import os
 
 from ..errors import BadInput
-from ..spec.model import BarrelMachining
+from ..spec.model import BarrelMachining, RollerGearMachining
 from .results import GcodeResult, jsonable
 from .source import SpecLike, about, open_spec
 
@@ -47,9 +49,13 @@ def gcode(spec: SpecLike, *, dialect: str | None = None, arc_format: str = "ij",
         m = src.spec.require("machining", command="gcode")
     name = dialect or m.dialect
     barrel = isinstance(m, BarrelMachining)
+    generating = isinstance(m, RollerGearMachining)
     # the options' own faults (not the spec's): named by the option
     if not barrel and node_table:
-        raise BadInput("--table: node tables are for barrel cams (machining.barrel); this spec mills a plate cam")
+        raise BadInput("--table: node tables are for barrel cams (machining.barrel); this spec mills "
+                       + ("a roller-gear cam" if generating else "a plate cam"))
+    if generating and integer_units:
+        raise BadInput("--integer-units: the roller-gear program writes decimal words (degrees on A and B)")
     problem = m.dialect_problem(name)
     if problem:
         who = "--dialect" if dialect and dialect != m.dialect else f"{src.label}: machining.dialect"
@@ -57,6 +63,8 @@ def gcode(spec: SpecLike, *, dialect: str | None = None, arc_format: str = "ij",
     with about(src.label):
         if barrel:
             return _barrel(src.spec, m, name, integer_units, node_table)
+        if generating:
+            return _roller_gear(src.spec, m)
         return _plate(src, m, name, arc_format, integer_units)
 
 
@@ -122,3 +130,24 @@ def _barrel(spec, m, name: str, integer_units: float | None, node_table: bool) -
     }
     return GcodeResult(failures=tuple(failures), document=jsonable(document), program=text, job=job,
                        node_table_csv=node_table_csv(job.table.rows) if node_table else None)
+
+
+def _roller_gear(spec, m: RollerGearMachining) -> GcodeResult:
+    from ..dialects.base import count_blocks, get_dialect
+    from ..geometry.roller_gear_design import roller_gear_geometry
+    from ..nc.roller_gear import build_roller_gear_job
+    from ..verify.roller_gear_cut import roller_gear_failures, verify_roller_gear
+
+    g = roller_gear_geometry(spec.cam)  # the spec model holds a roller-gear cam beside this section
+    job = build_roller_gear_job(spec.name, m, g)
+    text = _render(get_dialect("fanuc"), job.program)
+    report = verify_roller_gear(text, job, g)
+    failures = roller_gear_failures(report, m.tolerance_mm, m.cutter_diameter_mm, 2000.0 * g.roller_radius_m)
+    document = {
+        "dialect": "fanuc", "blocks": count_blocks(text), "tolerance_mm": m.tolerance_mm,
+        "cutter_diameter_mm": m.cutter_diameter_mm,
+        "passes": [{"flank": p.flank} for p in job.passes],
+        "threads": [{"rollers": chain} for chain in job.chains],
+        "rounding_mm": job.rounding_mm, **report, "failures": failures,
+    }
+    return GcodeResult(failures=tuple(failures), document=jsonable(document), program=text, job=job)

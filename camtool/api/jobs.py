@@ -5,6 +5,7 @@ frozen result whose `failures` say whether the required checks pass (exit 0 or 3
 from __future__ import annotations
 
 import os
+from collections.abc import Callable
 from pathlib import Path
 from typing import TYPE_CHECKING
 
@@ -12,14 +13,15 @@ from .results import BarrelProfileResult, LifeResult, ProfileResult, RollerGearP
 from .source import SpecLike, about, open_spec
 
 if TYPE_CHECKING:
-    from ..drawing.step import StepSolid
-    from ..geometry.barrel import BarrelGeometry
-    from ..geometry.barrel_body import BodyMesh
+    from ..drawing.step import Blank, StepSolid
+    from ..geometry.solid_mesh import BodyMesh
     from ..geometry.barrel_design import BarrelDesign
+    from ..geometry.roller_gear_design import RollerGearDesign
+    from ..geometry.solid_mesh import GrooveModel
     from ..life.analysis import LifeAnalysis
     from ..life.load import PressureAngle
     from ..spec.model import Spec
-    from ..verify.barrel_sim import SimulationReport
+    from ..verify.roller_sim import SimulationReport, Turret
 
 
 def _computed(spec: SpecLike, base_dir, compute):
@@ -51,39 +53,87 @@ STEP_VOLUME_AGREEMENT = 0.005
 
 
 def _barrel_result(barrel: BarrelDesign, solid: bool, step: bool) -> BarrelProfileResult:
-    """The barrel design's result, with its solid made and simulated when asked for and the
-    design lets it close (an undercut flank folds over), and with `step` its B-rep as well."""
-    from .. import progress
-    from ..geometry.barrel_body import cam_body
-    from ..verify.barrel_sim import Turret, simulate
+    """The barrel design's result, with its solid made and simulated when asked for, and with
+    `step` its B-rep as well."""
+    from ..geometry.barrel_body import cam_body, groove_model
+    from ..verify.barrel_sim import Turret
 
-    d = barrel.as_dict()
-    failures = list(barrel.failures)
-    body = report = brep = None
     g = barrel.geometry
-    if (solid or step) and not barrel.undercut:
+
+    def brep(body: BodyMesh) -> tuple[StepSolid | None, dict, list[str]]:
+        from ..drawing.step import cylinder_blank
+
+        return _brep(groove_model(g), cylinder_blank(g.outer_radius_m, body.x_range_m), "barrel cam", body)
+
+    parts = _solid(barrel, solid or step, lambda: cam_body(g, barrel.mesh_tolerance_m), lambda: Turret.of(g),
+                   brep if step else None)
+    return BarrelProfileResult(design=barrel, **parts)
+
+
+def _roller_gear_result(ribs: RollerGearDesign, solid: bool, step: bool) -> RollerGearProfileResult:
+    """The roller-gear design's result, with its solid made and simulated when asked for."""
+    from ..geometry.roller_gear_body import cam_body, groove_model
+    from ..verify.roller_gear_sim import GloboidTurret
+
+    g = ribs.geometry
+
+    def brep(body: BodyMesh) -> tuple[StepSolid | None, dict, list[str]]:
+        from ..drawing.step import globoid_blank
+
+        return _brep(groove_model(g), globoid_blank(g.center_distance_m, g.waist_radius_m, g.length_m),
+                     "roller-gear cam", body)
+
+    parts = _solid(ribs, solid or step, lambda: cam_body(g, ribs.mesh_tolerance_m), lambda: GloboidTurret.of(g),
+                   brep if step else None)
+    return RollerGearProfileResult(design=ribs, **parts)
+
+
+def _solid(design, wanted: bool, make_body: Callable[[], BodyMesh], turret: Callable[[], Turret],
+           make_brep: Callable[[BodyMesh], tuple[StepSolid | None, dict, list[str]]] | None) -> dict:
+    """The fields of a right-angle cam's result (api.results.SolidCamResult): the design's
+    document and failures, with, when `wanted` and the design lets it close (an undercut flank
+    folds over), its solid made, the rollers simulated against it (verify.roller_sim), and its
+    B-rep (`make_brep`), each with why it is not to be written."""
+    from .. import progress
+    from ..verify.roller_sim import simulate
+
+    d = design.as_dict()
+    failures = list(design.failures)
+    body = report = brep = None
+    solid_problem = step_problem = None
+    if wanted and design.undercut:
+        solid_problem = "the solid cannot be made: a flank of the groove is undercut (folds over itself)"
+    elif wanted:
         with progress.task("making the cam's solid and simulating the rollers"):
-            body = cam_body(g, barrel.mesh_tolerance_m)
-            report = simulate(body.vertices, body.faces, Turret.of(g), body.tolerance_m)
-        tol_mm = body.tolerance_m * 1000.0
+            try:
+                body = make_body()
+            except ValueError as exc:
+                solid_problem = f"the solid cannot be made: {exc}"
+                failures.append(solid_problem)
+            else:
+                report = simulate(body.vertices, body.faces, turret(), body.tolerance_m)
+    if body is not None and report is not None:
         failures += _simulation_failures(report, body.tolerance_m)
+        if report.max_penetration_m > body.tolerance_m:
+            solid_problem = "the solid is not written: " + _simulation_failures(report, body.tolerance_m)[-1]
         d["solid"] = {"volume_mm3": body.volume_m3 * 1e9, "triangles": int(len(body.faces)),
-                      "mesh_tolerance_mm": tol_mm, "x_range_mm": [v * 1000.0 for v in body.x_range_m],
-                      "simulation": report.as_dict()}
-        if step:
+                      "mesh_tolerance_mm": body.tolerance_m * 1000.0,
+                      "x_range_mm": [v * 1000.0 for v in body.x_range_m], "simulation": report.as_dict()}
+        if make_brep is not None:
             with progress.task("making the cam's B-rep solid"):
-                brep, d["solid"]["step"], problems = _brep(g, body)
+                brep, d["solid"]["step"], problems = make_brep(body)
             failures += problems
+            step_problem = problems[0] if problems else None
     d["failures"] = failures
     d["feasible"] = not failures
-    return BarrelProfileResult(failures=tuple(failures), warnings=tuple(d["warnings"]), document=jsonable(d),
-                               design=barrel, body=body, simulation=report, brep=brep)
+    return dict(failures=tuple(failures), warnings=tuple(d["warnings"]), document=jsonable(d), body=body,
+                simulation=report, brep=brep, solid_problem=solid_problem, step_problem=step_problem)
 
 
 def _simulation_failures(report: SimulationReport, tolerance_m: float) -> list[str]:
     """What the rollers carried through a cam turn found beyond the solid's tolerance, with the
     reason when they found no flank within the rays' reach or a roller in material."""
-    from ..verify.barrel_sim import REACH_TOLERANCES
+    from ..verify.roller_sim import REACH_TOLERANCES
 
     reach = REACH_TOLERANCES * tolerance_m * (1.0 - 1e-9)
     found = [("gap between a flank and a roller", report.max_gap_m,
@@ -99,16 +149,16 @@ def _simulation_failures(report: SimulationReport, tolerance_m: float) -> list[s
             for what, value, why in found if not value <= tolerance_m]
 
 
-def _brep(g: BarrelGeometry, body: BodyMesh) -> tuple[StepSolid | None, dict, list[str]]:
+def _brep(model: GrooveModel, blank: Blank, name: str, body: BodyMesh) -> tuple[StepSolid | None, dict, list[str]]:
     """The cam as a B-rep (drawing.step) with the flanks fitted within the solid's tolerance over
     FLANK_FIT_SHARE, checked: one valid solid whose volume agrees with the mesh's."""
-    from ..drawing.step import barrel_step
+    from ..drawing.step import cam_step
     from ..fitting.groove_surfaces import FLANK_FIT_SHARE, groove_surfaces
 
     fit = body.tolerance_m / FLANK_FIT_SHARE
     try:
-        surfaces = groove_surfaces(g, fit)
-        brep = barrel_step(surfaces, g.outer_radius_m, body.x_range_m)
+        surfaces = groove_surfaces(model, fit)
+        brep = cam_step(surfaces, blank, name)
     except ValueError as exc:
         return None, {"flank_fit_tolerance_mm": fit * 1000.0}, [f"the B-rep solid (--step) cannot be made: {exc}"]
     agreement = brep.volume_m3 / body.volume_m3 - 1.0
@@ -126,14 +176,14 @@ def _brep(g: BarrelGeometry, body: BodyMesh) -> tuple[StepSolid | None, dict, li
 
 
 def _step_possible(kind: str) -> None:
-    """BadInput unless a STEP solid can be made: a barrel cam, and the CAD kernel installed."""
+    """BadInput unless a STEP solid can be made: a barrel or roller-gear cam, and the CAD kernel
+    installed."""
     from ..drawing.step import available
     from ..errors import BadInput
 
-    if kind == "roller_gear":
-        raise BadInput("--step: a roller-gear cam's solid is not built yet; camtool profile checks its ribs")
-    if kind != "barrel":
-        raise BadInput("--step: the B-rep solid is made for barrel cams; a parallel cam's plates are drawn with --dxf")
+    if kind not in ("barrel", "roller_gear"):
+        raise BadInput("--step: the B-rep solid is made for barrel and roller-gear cams; a parallel cam's plates are "
+                       "drawn with --dxf")
     if not available():
         raise BadInput("--step needs the CAD kernel OCP: pip install 'camtool[cad]'")
 
@@ -181,9 +231,7 @@ def profile(spec: SpecLike, base_dir: str | os.PathLike[str] | None = None,
 
             with progress.task("checking the roller-gear ribs"):
                 ribs = design_roller_gear(cam)
-            d = ribs.as_dict()
-            return RollerGearProfileResult(failures=tuple(ribs.failures), warnings=tuple(ribs.warnings),
-                                           document=jsonable(d), design=ribs)
+            return _roller_gear_result(ribs, solid, step)
         design = design_parallel(src.spec, src.base_dir)
     with progress.task("simulating the mechanism"):
         design = dataclasses.replace(design, conjugacy=simulate_design(design))

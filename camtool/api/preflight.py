@@ -44,9 +44,15 @@ def preflight(spec: Spec, base_dir: Path | None = None) -> list[str]:
 
 
 def _machining(spec, base_dir) -> None:
-    from ..spec.model import BarrelMachining
+    from ..spec.model import BarrelMachining, RollerGearMachining
 
     m = spec.machining
+    if isinstance(m, RollerGearMachining):
+        from ..geometry.roller_gear_design import roller_gear_geometry
+        from ..nc.roller_gear import build_roller_gear_job
+
+        build_roller_gear_job(spec.name, m, roller_gear_geometry(spec.cam))
+        return
     if isinstance(m, BarrelMachining):
         from ..motion.laws import law_of
         from ..nc.barrel import build_barrel_job

@@ -92,23 +92,28 @@ class ProfileResult(JobResult):
 
 
 @dataclass(frozen=True, kw_only=True)
-class BarrelProfileResult(JobResult):
-    """`profile` of a barrel cam: its groove checked (3.3.2-3.3.4). The developed drawing, the
-    machining coordinates and the figure are made when first asked for."""
+class SolidCamResult(JobResult):
+    """`profile` of a right-angle cam made as a solid (barrel, roller gear): its design, and, when
+    asked for, its solid, the rollers simulated against it and its B-rep, with why any of them
+    is not to be written."""
 
-    design: Any  # geometry.barrel_design.BarrelDesign
-    body: Any = None  # geometry.barrel_body.BodyMesh, when the solid was made
-    simulation: Any = None  # verify.barrel_sim.SimulationReport of the rollers against the body
+    design: Any  # geometry.barrel_design.BarrelDesign or geometry.roller_gear_design.RollerGearDesign
+    body: Any = None  # geometry.solid_mesh.BodyMesh, when the solid was made
+    simulation: Any = None  # verify.roller_sim.SimulationReport of the rollers against the body
     brep: Any = None  # drawing.step.StepSolid, when the B-rep was asked for and passed its checks
+    solid_problem: str | None = None  # why the solid is not written (None: it may be)
+    step_problem: str | None = None  # why the B-rep is not written
+
+    LABEL = "cam"
 
     @cached_property
     def stl(self) -> bytes:
-        """The cam's solid, the blank less the groove, as a binary STL file in mm."""
+        """The cam's solid, the blank less the grooves, as a binary STL file in mm."""
         from ..drawing.stl import stl_bytes
 
         if self.body is None:
             raise ValueError("the solid was not made (api.profile(..., solid=True))")
-        return stl_bytes(self.body.vertices, self.body.faces, "barrel cam")
+        return stl_bytes(self.body.vertices, self.body.faces, self.LABEL)
 
     @property
     def solid_is_the_groove(self) -> bool:
@@ -117,15 +122,18 @@ class BarrelProfileResult(JobResult):
         --allow-infeasible; docs/barrel.md)."""
         return self.body is not None and self.simulation.max_penetration_m <= self.body.tolerance_m
 
+    def flank_mesh(self) -> Any:
+        """geometry.solid_mesh.FlankMesh of the cam's flanks."""
+        raise NotImplementedError
+
     @cached_property
     def flanks_stl(self) -> bytes:
         """Both flanks of every groove on the cam, index and dwell, as an open binary STL in mm,
-        the facets' normals out of the material (geometry.barrel_body.flank_mesh)."""
+        the facets' normals out of the material."""
         from ..drawing.stl import stl_bytes
-        from ..geometry.barrel_body import flank_mesh
 
-        mesh = flank_mesh(self.design.geometry, self.design.mesh_tolerance_m)
-        return stl_bytes(mesh.vertices, mesh.faces, "barrel cam flanks")
+        mesh = self.flank_mesh()
+        return stl_bytes(mesh.vertices, mesh.faces, f"{self.LABEL} flanks")
 
     @property
     def step(self) -> bytes:
@@ -133,6 +141,18 @@ class BarrelProfileResult(JobResult):
         if self.brep is None:
             raise ValueError("the B-rep was not made, or failed its checks (api.profile(..., step=True))")
         return self.brep.data
+
+
+@dataclass(frozen=True, kw_only=True)
+class BarrelProfileResult(SolidCamResult):
+    """`profile` of a barrel cam: its groove checked (3.3.2-3.3.4), and its solid."""
+
+    LABEL = "barrel cam"
+
+    def flank_mesh(self) -> Any:
+        from ..geometry.barrel_body import flank_mesh
+
+        return flank_mesh(self.design.geometry, self.design.mesh_tolerance_m)
 
     @cached_property
     def dxf(self) -> bytes:
@@ -172,11 +192,15 @@ class GcodeResult(JobResult):
 
 
 @dataclass(frozen=True, kw_only=True)
-class RollerGearProfileResult(JobResult):
-    """`profile` of a roller-gear cam: its ribs checked (3.3.5-3.3.6). Its solid, drawing and NC
-    program are still to be built."""
+class RollerGearProfileResult(SolidCamResult):
+    """`profile` of a roller-gear cam: its ribs checked (3.3.5-3.3.6), and its solid."""
 
-    design: Any  # geometry.roller_gear_design.RollerGearDesign
+    LABEL = "roller-gear cam"
+
+    def flank_mesh(self) -> Any:
+        from ..geometry.roller_gear_body import flank_mesh
+
+        return flank_mesh(self.design.geometry, self.design.mesh_tolerance_m)
 
     def figure(self, fmt: str = "png") -> bytes:
         """The pressure angle of each rib over the index and along the roller (png, jpg, svg or

@@ -3,6 +3,8 @@ back (the job is `camtool.api.gcode`)."""
 
 from __future__ import annotations
 
+import math
+
 import click
 
 from .options import emit_program, fixed, force_option, json_option, rs274_line, spec_argument
@@ -32,10 +34,12 @@ def _unit(value):
 @force_option
 def gcode(spec: str, output: str | None, dialect: str | None, arc_format: str, integer_units: float | None,
           table_csv: str | None, as_json: bool, force: bool) -> None:
-    """Write the NC program that mills a plate cam (book 11.2) or a barrel cam's groove (11.1), and verify it.
+    """Write the NC program that mills a plate cam (book 11.2), a barrel cam's groove (11.1) or a
+    roller-gear cam's grooves, and verify it.
 
     With a machining.barrel section it mills a barrel cam's groove on X and a rotary
-    table instead (book 11.1): see docs/barrel.md.
+    table instead (book 11.1): see docs/barrel.md. With machining.roller_gear it generates a
+    roller-gear cam on A and B, the cutter playing the roller: see docs/roller-gear.md.
 
     The contour comes from the machining section: the parallel-cam synthesis (source: cam1 or
     cam2), a point list, or lines and arcs. It is fitted within machining.tolerance_mm (machining.fit:
@@ -48,6 +52,7 @@ def gcode(spec: str, output: str | None, dialect: str | None, arc_format: str, i
     Example:
       camtool gcode specs/book-11.2-example1.yaml -o cam.ngc
       camtool gcode specs/book-11.1-barrel-cam.yaml -o groove.bk --table nodes.csv
+      camtool gcode specs/roller-gear-8stop.yaml -o cam.ngc
     """
     from ..api import gcode as gcode_job
     from ..atomic import Outputs
@@ -59,8 +64,10 @@ def gcode(spec: str, output: str | None, dialect: str | None, arc_format: str, i
     result = gcode_job(spec, dialect=dialect, arc_format=arc_format, integer_units=integer_units,
                        node_table=bool(table_csv))
     from ..nc.barrel import BarrelJob
+    from ..nc.roller_gear import RollerGearJob
 
-    summary = _barrel_summary if isinstance(result.job, BarrelJob) else _plate_summary
+    summary = (_barrel_summary if isinstance(result.job, BarrelJob) else
+               _roller_gear_summary if isinstance(result.job, RollerGearJob) else _plate_summary)
     contents: dict[str, bytes | str] = {}
     if table_csv and result.node_table_csv is not None:  # the job refuses a table it cannot make
         contents["--table"] = result.node_table_csv
@@ -75,6 +82,17 @@ def _plate_summary(result, out, headline: str) -> None:
               f"path {fixed(d['path_length_mm'], 1)} mm, {fixed(d['machining_time_s'], 0)} s")
     if d["registers"]:
         out.print("offset registers: " + ", ".join(f"{k} = {v:.4f} mm" for k, v in d["registers"].items()))
+    out.print(rs274_line(d["rs274"]))
+
+
+def _roller_gear_summary(result, out, headline: str) -> None:
+    d = result.document
+    fl = d["flanks"] or {}
+    out.print(f"{headline}: {d['blocks']} blocks, {d['nodes_per_index']} nodes per index, "
+              f"{len(d['passes'])} pass(es) of a {d['cutter_diameter_mm']:g} mm cutter; index "
+              f"{d['index_pulses']['A']} A and {d['index_pulses']['B']} B pulses; deviation on the pitch surface "
+              f"{fixed(d['pitch_deviation_mm'], 4)} mm, flanks {fixed(fl.get('max_stock_mm', math.inf), 4)} mm "
+              f"stock, {fixed(fl.get('max_gouge_mm', math.inf), 4)} mm gouge (tolerance {d['tolerance_mm']:g})")
     out.print(rs274_line(d["rs274"]))
 
 

@@ -56,8 +56,8 @@ def _roller_gear_report(job, out) -> None:
         ("  at the pitch point (Eq 3-29) / Eq 3-30", f"{psi['approximate']:.2f}° / {psi['eq_3_30']:.2f}°"),
         ("pressure angle limit", f"{d['pressure_angle_limit_deg']:g}°"),
         ("l/c1 for the limit (Eq 3-30)", fmt(d["l_over_c_for_limit"])),
-        ("outer radius; roller from the turret axis", f"{d['outer_radius_mm']:.3f}; "
-         f"{d['roller_span_mm'][0]:.3f} .. {d['roller_span_mm'][1]:.3f} mm"),
+        ("outer radius at the waist; cam length", f"{d['outer_radius_mm']:.3f}; {d['length_mm']:.3f} mm"),
+        ("roller from the turret axis", f"{d['roller_span_mm'][0]:.3f} .. {d['roller_span_mm'][1]:.3f} mm"),
         ("smallest flank radius in the roller's section", f"{d['min_flank_curvature_radius_mm']:.3f} mm"),
         ("undercut", "YES" if d["undercut"] else "no"),
     ]
@@ -174,7 +174,7 @@ def profile(spec: str, dxf_path: str | None, csv_path: str | None, plot_path: st
       camtool profile specs/barrel-6stop.yaml --step cam.step --flanks-stl flanks.stl
     """
     from ..api import profile as profile_job
-    from ..api.results import BarrelProfileResult, RollerGearProfileResult
+    from ..api.results import RollerGearProfileResult, SolidCamResult
     from ..atomic import Outputs
     from ..errors import EXIT_CHECK_FAILED, BadInput, CheckFailed
 
@@ -188,35 +188,30 @@ def profile(spec: str, dxf_path: str | None, csv_path: str | None, plot_path: st
 
         figure_fmt = figure_format(plot_path)
     result = profile_job(spec, step=bool(step_path))
-    if isinstance(result, RollerGearProfileResult):
-        asked = [name for name, path in (("--dxf", dxf_path), ("--csv", csv_path), ("--stl", stl_path),
-                                         ("--flanks-stl", flanks_path)) if path]
-        if asked:
-            raise BadInput(f"{asked[0]}: a roller-gear cam's drawings and solids are not built yet; camtool profile "
-                           "checks its ribs (--json for the numbers, --plot for the pressure angles)")
-    if flanks_path and not isinstance(result, BarrelProfileResult):
-        raise BadInput("--flanks-stl: the flanks are a barrel cam's; a parallel cam's plates are drawn with --dxf")
-    solid = None
+    solid = result if isinstance(result, SolidCamResult) else None
+    if isinstance(result, RollerGearProfileResult) and (dxf_path or csv_path):
+        raise BadInput(f"{'--dxf' if dxf_path else '--csv'}: a roller-gear cam's drawing and tables are not built "
+                       "yet; camtool profile checks its ribs and makes its solid (--stl, --flanks-stl)")
+    if flanks_path and solid is None:
+        raise BadInput("--flanks-stl: the flanks are a barrel or roller-gear cam's; a parallel cam's plates are drawn "
+                       "with --dxf")
+    writing = result.passed or allow_infeasible
     if stl_path or step_path:
-        if not isinstance(result, BarrelProfileResult):
-            raise BadInput("--stl: the solid is made for barrel cams; a parallel cam's plates are drawn with --dxf")
-        if (result.passed or allow_infeasible) and result.body is None:
-            raise CheckFailed(f"{'--stl' if stl_path else '--step'}: the solid cannot be made: a flank of the groove "
-                              "is undercut (folds over itself)")
-        if (result.passed or allow_infeasible) and not result.solid_is_the_groove:
-            raise CheckFailed(f"{'--stl' if stl_path else '--step'}: the solid is not written: "
-                              + next(f for f in result.failures if "penetration of a roller" in f))
-        if step_path and (result.passed or allow_infeasible) and result.brep is None:
-            raise CheckFailed(next(f for f in result.failures if "B-rep" in f))
-        solid = result
-    if result.passed or allow_infeasible:
+        option = "--stl" if stl_path else "--step"
+        if solid is None:
+            raise BadInput(f"{option}: the solid is made for barrel and roller-gear cams; a parallel cam's plates are "
+                           "drawn with --dxf")
+        if writing and solid.solid_problem:
+            raise CheckFailed(f"{option}: {solid.solid_problem}")
+        if step_path and writing and solid.step_problem:
+            raise CheckFailed(solid.step_problem)
+    if writing:
         contents: dict[str, bytes | str | None] = {"--plot": result.figure(figure_fmt) if figure_fmt else None}
-        if not isinstance(result, RollerGearProfileResult):  # its other outputs were refused above
-            contents |= {"--dxf": result.dxf if dxf_path else None, "--csv": result.csv if csv_path else None,
-                         "--stl": solid.stl if solid is not None and stl_path else None,
-                         "--step": solid.step if solid is not None and step_path else None,
-                         "--flanks-stl": result.flanks_stl if flanks_path and isinstance(result, BarrelProfileResult)
-                         else None}
+        if not isinstance(result, RollerGearProfileResult):  # its drawing and table were refused above
+            contents |= {"--dxf": result.dxf if dxf_path else None, "--csv": result.csv if csv_path else None}
+        if solid is not None:
+            contents |= {"--stl": solid.stl if stl_path else None, "--step": solid.step if step_path else None,
+                         "--flanks-stl": solid.flanks_stl if flanks_path else None}
         outputs.write({k: v for k, v in contents.items() if v is not None})
     if as_json:
         emit_json(result.to_dict())

@@ -16,7 +16,9 @@ the work offset's.
 
 from __future__ import annotations
 
-from ..nc.blocks import ArcMove, CallSub, Comment, CompOff, CompOn, Coolant, Feed, Program, Rapid, Spindle
+import math
+
+from ..nc.blocks import ArcMove, CallSub, Comment, CompOff, CompOn, Coolant, Feed, Program, Rapid, RotaryMove, Spindle
 from .base import Dialect, comment_text, register
 
 HALF_CIRCLE_GUARD_DEG = 1.0
@@ -60,6 +62,14 @@ class Fanuc(Dialect):
         return f"F{feed:.0f}" if feed >= 100 or float(feed).is_integer() else f"F{feed:.1f}".rstrip("0").rstrip(".")
 
     @staticmethod
+    def inverse_time_word(minutes: float) -> str:
+        """F of an inverse-time block (G93): 1 / minutes, to six significant digits (never an
+        exponent)."""
+        value = 1.0 / minutes
+        decimals = max(0, 5 - math.floor(math.log10(value)))
+        return f"F{value:.{decimals}f}".rstrip("0").rstrip(".")
+
+    @staticmethod
     def speed_word(rpm: float) -> str:
         """S in r/min, a whole number."""
         return f"S{round(rpm):d}"
@@ -101,8 +111,22 @@ class Fanuc(Dialect):
                 pos[k] = t
             return out
 
+        inverse_time = False
         for b in blocks:
-            if isinstance(b, (Rapid, Feed)):
+            if inverse_time and not (isinstance(b, RotaryMove) and b.minutes):
+                lines.append("G94")  # feeds per minute again
+                inverse_time = False
+            if isinstance(b, RotaryMove):
+                if self.incremental:
+                    raise ValueError("incremental FANUC programs here have no A-B moves")
+                words = [self.word("A", b.a), self.word("B", b.b)]
+                if b.minutes:
+                    mode = "" if inverse_time else "G93 "
+                    inverse_time = True
+                    lines.append(f"{mode}G01 {' '.join(w for w in words if w)} {self.inverse_time_word(b.minutes)}")
+                else:
+                    lines.append(" ".join(w for w in ("G00", *words) if w))
+            elif isinstance(b, (Rapid, Feed)):
                 words = [w for w in axes(b) if w]
                 if words or not self.incremental:
                     feed = self.feed_word(b.feed) if not isinstance(b, Rapid) and b.feed else ""
@@ -131,6 +155,8 @@ class Fanuc(Dialect):
                 lines.append(f"({comment_text(b.text)})")
             elif isinstance(b, CallSub):
                 lines.append(f"M98 P{b.number:04d}")
+        if inverse_time:
+            lines.append("G94")
 
     @staticmethod
     def _join_comp(lines):

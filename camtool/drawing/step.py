@@ -1,17 +1,19 @@
-"""A barrel cam as one B-rep solid in a STEP file (AP214, mm), through the OpenCASCADE kernel
-(OCP, the optional extra camtool[cad]).
+"""A right-angle cam (barrel or roller gear) as one B-rep solid in a STEP file (AP214, mm),
+through the OpenCASCADE kernel (OCP, the optional extra camtool[cad]).
 
 The groove of each thread is built as a closed shell: its index faces are the B-spline
 surfaces of fitting.groove_surfaces, each dwell is the last edges of the index before it turned
 about the cam axis (exact surfaces of revolution), and both ends of the chain, off the cam, are
 closed by Coons patches on their four edges. The faces share their edges by construction and are
-sewn; the cylinder blank less every groove, one thread after another, is the cam.
+sewn; the blank (a cylinder, or a globoid) less every groove, one thread after another, is the
+cam.
 """
 
 from __future__ import annotations
 
 import os
 import tempfile
+from collections.abc import Callable
 from dataclasses import dataclass
 from typing import Any
 
@@ -124,35 +126,72 @@ def _groove_shell(chain: list, dwell_angle_rad: float) -> Any:
     return fix.Solid()
 
 
-def barrel_step(surfaces: GrooveSurfaces, outer_radius_m: float, x_range_m: tuple[float, float],
-                name: str = "barrel cam") -> StepSolid:
-    """The cylinder of `outer_radius_m` along x over `x_range_m` less the groove of every thread,
-    as a STEP file in mm."""
+#: A blank as a function of how far [mm] it is grown on every side (the groove is trimmed to the
+#: blank grown by TRIM_MM).
+Blank = Callable[[float], Any]
+
+
+def cylinder_blank(outer_radius_m: float, x_range_m: tuple[float, float]) -> Blank:
+    """A barrel cam's blank: the cylinder of `outer_radius_m` along x over `x_range_m`."""
+    from OCP.BRepPrimAPI import BRepPrimAPI_MakeCylinder
+    from OCP.gp import gp_Ax2, gp_Dir, gp_Pnt
+
+    x_lo, x_hi = (x * MM_PER_M for x in x_range_m)
+    radius = outer_radius_m * MM_PER_M
+
+    def blank(grow: float) -> Any:
+        return BRepPrimAPI_MakeCylinder(gp_Ax2(gp_Pnt(x_lo - grow, 0.0, 0.0), gp_Dir(1.0, 0.0, 0.0)), radius + grow,
+                                        x_hi - x_lo + 2.0 * grow).Shape()
+
+    return blank
+
+
+def globoid_blank(center_distance_m: float, waist_radius_m: float, length_m: float) -> Blank:
+    """A roller-gear cam's blank: between the end faces |x| <= length / 2, outside the torus that
+    the waist circle (radius r2c about the turret axis, c1 from the cam axis) sweeps about x; the
+    profile (an arc of the waist circle, the ends and the axis) revolved about x."""
+    import math
+
+    from OCP.BRepBuilderAPI import BRepBuilderAPI_MakeEdge, BRepBuilderAPI_MakeFace, BRepBuilderAPI_MakeWire
+    from OCP.BRepPrimAPI import BRepPrimAPI_MakeRevol
+    from OCP.GC import GC_MakeArcOfCircle, GC_MakeSegment
+    from OCP.gp import gp_Ax1, gp_Dir, gp_Pnt
+
+    c1, r2c, half = center_distance_m * MM_PER_M, waist_radius_m * MM_PER_M, length_m / 2.0 * MM_PER_M
+
+    def blank(grow: float) -> Any:
+        h, r = half + grow, r2c - grow
+        R_end = c1 - math.sqrt(r * r - h * h)
+        p = [gp_Pnt(-h, 0.0, 0.0), gp_Pnt(h, 0.0, 0.0), gp_Pnt(h, R_end, 0.0), gp_Pnt(0.0, c1 - r, 0.0),
+             gp_Pnt(-h, R_end, 0.0)]
+        wire = BRepBuilderAPI_MakeWire()
+        for curve in (GC_MakeSegment(p[0], p[1]).Value(), GC_MakeSegment(p[1], p[2]).Value(),
+                      GC_MakeArcOfCircle(p[2], p[3], p[4]).Value(), GC_MakeSegment(p[4], p[0]).Value()):
+            wire.Add(BRepBuilderAPI_MakeEdge(curve).Edge())
+        face = BRepBuilderAPI_MakeFace(wire.Wire(), True).Face()
+        return BRepPrimAPI_MakeRevol(face, gp_Ax1(gp_Pnt(0.0, 0.0, 0.0), gp_Dir(1.0, 0.0, 0.0)), 2.0 * math.pi).Shape()
+
+    return blank
+
+
+def cam_step(surfaces: GrooveSurfaces, blank: Blank, name: str) -> StepSolid:
+    """The blank less the groove of every thread, as a STEP file in mm."""
     from OCP.BRepAlgoAPI import BRepAlgoAPI_Common, BRepAlgoAPI_Cut
     from OCP.BRepCheck import BRepCheck_Analyzer
     from OCP.BRepGProp import BRepGProp
-    from OCP.BRepPrimAPI import BRepPrimAPI_MakeCylinder
     from OCP.GProp import GProp_GProps
-    from OCP.gp import gp_Ax2, gp_Dir, gp_Pnt
     from OCP.Interface import Interface_Static
     from OCP.STEPControl import STEPControl_AsIs, STEPControl_Writer
     from OCP.TopAbs import TopAbs_FACE, TopAbs_SOLID
     from OCP.TopExp import TopExp_Explorer
 
     _quiet()
-    x_lo, x_hi = (x * MM_PER_M for x in x_range_m)
-    radius = outer_radius_m * MM_PER_M
-
-    def cylinder(r: float, lo: float, hi: float) -> Any:
-        return BRepPrimAPI_MakeCylinder(gp_Ax2(gp_Pnt(lo, 0.0, 0.0), gp_Dir(1.0, 0.0, 0.0)), r, hi - lo).Shape()
-
-    # each groove trimmed first to a cylinder a little larger than the blank: where the grooves
-    # of two threads run side by side beyond the cam, their shells would meet, and the kernel
-    # would spend minutes on intersections that the blank takes away anyway
-    shape = cylinder(radius, x_lo, x_hi)
+    # each groove trimmed first to the blank grown a little: where the grooves of two threads run
+    # side by side beyond the cam, their shells would meet, and the kernel would spend minutes on
+    # intersections that the blank takes away anyway
+    shape = blank(0.0)
     for chain in surfaces.chains:
-        groove = BRepAlgoAPI_Common(_groove_shell(chain, surfaces.dwell_angle_rad),
-                                    cylinder(radius + TRIM_MM, x_lo - TRIM_MM, x_hi + TRIM_MM))
+        groove = BRepAlgoAPI_Common(_groove_shell(chain, surfaces.dwell_angle_rad), blank(TRIM_MM))
         cut = BRepAlgoAPI_Cut(shape, groove.Shape())
         if not (groove.IsDone() and cut.IsDone()):
             raise ValueError("the CAD kernel could not take the groove from the blank")

@@ -1,10 +1,10 @@
-"""A barrel cam's groove as B-spline surfaces (book 3.3.4): the faces a CAD kernel builds the
-cam's solid from (drawing.step).
+"""A right-angle cam's grooves as B-spline surfaces (book 3.3.4, 3.3.6): the faces a CAD kernel
+builds the cam's solid from (drawing.step).
 
-Each thread's groove is a tube (geometry.barrel_body): per index, four faces over (T, across)
-fitted through the exact section (`geometry.barrel_body.section`) at the same instants T, so
-that they share their edges: the bottom, the pressing flank R8(T, l3) (Eq 3-21), the top and the
-releasing flank. In the dwell that follows, the roller stands still on the turret while the cam
+Each thread's groove is a tube (geometry.barrel_body, geometry.roller_gear_body): per index,
+four faces over (T, across) fitted through the exact section (`GrooveModel.section`) at the same
+instants T, so that they share their edges: the bottom, the pressing flank R8 (Eq 3-21 over
+(T, l3), Eq 3-33 over (T, r2)), the top and the releasing flank. In the dwell that follows, the roller stands still on the turret while the cam
 turns, so the groove there is the index's last section turned about the cam axis: a surface of
 revolution, exact, that the kernel makes from the index faces' last edges. The flanks are fitted
 within a tolerance checked against the exact flank between every pair of samples (where an
@@ -17,8 +17,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ..geometry import barrel as b
-from ..geometry.barrel_body import FLANK_SAMPLES, chord_steps, section, threads
+from ..geometry.indexing import PRESSING, RELEASING
+from ..geometry.solid_mesh import GrooveModel, chord_steps
 from .bspline_surface import BSplineSurface, interpolate_surface
 
 #: The flanks are fitted within the solid's tolerance (cam.mesh_tolerance_mm) over this.
@@ -30,7 +30,7 @@ FIRST_SAMPLES, MOST_SAMPLES = 32, 1024
 @dataclass(frozen=True)
 class IndexFaces:
     """One groove's index: the bottom, pressing flank, top and releasing flank over T in [0, 1]
-    (u = T; v = the rim angle, l3, the rim angle, -l3: `Section.parameters`)."""
+    (u = T; v = the rim angle, along, the rim angle, -along: `Section.parameters`)."""
 
     Gn: int
     faces: tuple[BSplineSurface, BSplineSurface, BSplineSurface, BSplineSurface]
@@ -39,7 +39,7 @@ class IndexFaces:
 
 @dataclass(frozen=True)
 class GrooveSurfaces:
-    """Every thread's chain of indexes (`geometry.barrel_body.threads`), each followed by its dwell
+    """Every thread's chain of indexes (`GrooveModel.chains`), each followed by its dwell
     of `dwell_angle_rad` about the cam axis (x)."""
 
     chains: list[list[IndexFaces]]
@@ -51,23 +51,22 @@ class GrooveSurfaces:
         return max(f.flank_deviation_m for chain in self.chains for f in chain)
 
 
-def index_faces(g: b.BarrelGeometry, Gn: int, tolerance_m: float, rim_steps: int) -> IndexFaces:
-    """Groove Gn's four index faces, with the flanks within `tolerance_m` of Eq 3-21's where they
-    lie within the cam's cylinder (beyond it the boolean takes them away)."""
-    tau_0 = float(g.start_angle(Gn))
-    n, k = FIRST_SAMPLES, FLANK_SAMPLES
+def index_faces(m: GrooveModel, Gn: int, tolerance_m: float, rim_steps: int) -> IndexFaces:
+    """Groove Gn's four index faces, with the flanks within `tolerance_m` of the exact ones where
+    they lie on the cam (beyond it the boolean takes them away)."""
+    tau_0 = m.start_angle(Gn)
+    n, k = FIRST_SAMPLES, m.flank_samples
     while True:
         T = np.linspace(0.0, 1.0, n + 1)
-        sec = section(g, T, tau_0, rim_steps, k)
+        sec = m.section(T, tau_0, rim_steps, k)
         faces = tuple(interpolate_surface(run, T, v) for run, v in zip(sec.runs, sec.parameters))
-        # between every two samples in T and in l3, the fitted flank against the exact one
-        Tm, lm = (T[:-1] + T[1:])[:, None] / 2.0, (sec.l3[:-1] + sec.l3[1:])[None, :] / 2.0
+        # between every two samples in T and across the flank, the fitted flank against the exact one
+        Tm, am = (T[:-1] + T[1:])[:, None] / 2.0, (sec.along[:-1] + sec.along[1:])[None, :] / 2.0
         deviation = 0.0
-        for face, v, flank in ((faces[1], lm, b.PRESSING), (faces[3], -lm, b.RELEASING)):
-            exact = b.flank_points(g, Tm, lm, tau_0, flank)
+        for face, v, flank in ((faces[1], am, PRESSING), (faces[3], -am, RELEASING)):
+            exact = m.flank_points(Tm, am, tau_0, flank)
             off = np.linalg.norm(face(Tm, v) - exact, axis=-1)
-            inside = np.hypot(exact[..., 1], exact[..., 2]) <= g.outer_radius_m
-            deviation = max(deviation, float(np.max(off, where=inside, initial=0.0)))
+            deviation = max(deviation, float(np.max(off, where=m.on_cam(exact), initial=0.0)))
         if deviation <= tolerance_m:
             return IndexFaces(Gn=Gn, faces=faces, flank_deviation_m=deviation)  # type: ignore[arg-type]
         if 2 * n > MOST_SAMPLES:
@@ -76,8 +75,8 @@ def index_faces(g: b.BarrelGeometry, Gn: int, tolerance_m: float, rim_steps: int
         n, k = 2 * n, 2 * k - 1
 
 
-def groove_surfaces(g: b.BarrelGeometry, tolerance_m: float) -> GrooveSurfaces:
+def groove_surfaces(m: GrooveModel, tolerance_m: float) -> GrooveSurfaces:
     """The groove of every thread as B-spline index faces, the flanks within `tolerance_m`."""
-    rim_steps = chord_steps(g.roller_radius_m, np.pi, tolerance_m)
-    chains = [[index_faces(g, Gn, tolerance_m, rim_steps) for Gn in chain] for chain in threads(g)]
-    return GrooveSurfaces(chains=chains, dwell_angle_rad=2.0 * np.pi - g.index_angle_rad, tolerance_m=tolerance_m)
+    rim_steps = chord_steps(m.roller_radius_m, np.pi, tolerance_m)
+    chains = [[index_faces(m, Gn, tolerance_m, rim_steps) for Gn in chain] for chain in m.chains]
+    return GrooveSurfaces(chains=chains, dwell_angle_rad=2.0 * np.pi - m.index_angle_rad, tolerance_m=tolerance_m)

@@ -29,11 +29,11 @@ from ..arrays import Floats
 from ..motion.laws import MotionLaw
 from ..search import bisect_roots
 from . import indexing
-from .indexing import (FlankCurvature, Follower, index_step, main_rollers, section_curvature, start_angle, to_cam_frame,
-                       vec, wrap_angle)
+from .indexing import (FlankCurvature, Follower, index_step, main_rollers, section_curvature,
+                       start_angle, to_cam_frame, vec, wrap_angle)
 
-#: Flanks of the groove (Eq 3-21): the one the roller presses during the index, and the other.
-PRESSING, RELEASING = +1, -1
+#: The flanks, as this module's callers name them (indexing.PRESSING: IW = 2 at +B6, and IW = 1).
+PRESSING, RELEASING = indexing.PRESSING, indexing.RELEASING
 
 
 @dataclass(frozen=True)

@@ -19,6 +19,11 @@ from ..arrays import Floats
 from ..motion.laws import MotionLaw
 
 
+#: The flanks (Eq 3-21, 3-33): the one the roller presses during the index (IW = 2), at +B6, and
+#: the releasing one (IW = 1).
+PRESSING, RELEASING = +1, -1
+
+
 def index_step(stops: int, hand: str) -> float:
     """Signed turret angle of one index tau_h = +/- 2 pi / n [rad] (Eq 3-8, 3-32): + for a
     right-hand cam (LH = 0), - for a left-hand one."""

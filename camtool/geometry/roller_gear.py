@@ -25,10 +25,11 @@ from ..arrays import Floats
 from ..motion.laws import MotionLaw
 from ..search import bisect_roots
 from . import indexing
-from .indexing import FlankCurvature, Follower, index_step, section_curvature, start_angle, to_cam_frame, vec, wrap_angle
+from .indexing import (FlankCurvature, Follower, index_step, section_curvature,
+                       start_angle, to_cam_frame, vec, wrap_angle)
 
-#: The flanks (Eq 3-33): IW = 2, the one the roller presses during the index, and IW = 1.
-PRESSING, RELEASING = +1, -1
+#: The flanks, as this module's callers name them (indexing.PRESSING: IW = 2 at +B6, and IW = 1).
+PRESSING, RELEASING = indexing.PRESSING, indexing.RELEASING
 
 
 @dataclass(frozen=True)
@@ -42,7 +43,8 @@ class RollerGearGeometry:
     pitch_radius_m: float  # l, turret axis to the roller's pitch point (mid-length)
     roller_radius_m: float  # b6
     roller_length_m: float  # along the roller axis, centred on the pitch point
-    outer_radius_m: float  # r_c, the cam's outer radius
+    outer_radius_m: float  # r_c, the globoid's radius at its waist, on the line of centres
+    length_m: float  # the cam's length along its axis, centred on the turret's plane
     law: MotionLaw
     hand: str = "right"  # right: LH = 0, tau_h > 0; left: LH = 1, tau_h < 0
 
@@ -64,6 +66,30 @@ class RollerGearGeometry:
     @property
     def l_over_c(self) -> float:
         return self.pitch_radius_m / self.center_distance_m
+
+    @property
+    def turn_T(self) -> float:
+        """T at the end of the cam's turn, 2 pi / theta_h (the dwell is 1 < T <= turn_T)."""
+        return 2.0 * math.pi / self.index_angle_rad
+
+    @property
+    def waist_radius_m(self) -> float:
+        """r2c = c1 - r_c: the blank's concave surface is the circle of this radius about the turret
+        axis (in the turret's plane) turned about the cam axis, a globoid."""
+        return self.center_distance_m - self.outer_radius_m
+
+    def blank_radius(self, x: Floats) -> np.ndarray:
+        """r_c(x) = c1 - sqrt(r2c^2 - x^2): the cam's outer radius as a function of x, the form Eq
+        3-37 takes it in, the globoid through r_c on the line of centres (beyond the waist circle's
+        reach, |x| > r2c, c1). The cam's end faces are not in it (`inside_blank`)."""
+        x = np.asarray(x, dtype=float)
+        return self.center_distance_m - np.sqrt(np.clip(self.waist_radius_m**2 - x**2, 0.0, None))
+
+    def inside_blank(self, P: np.ndarray) -> np.ndarray:
+        """Whether points (either frame: x and the distance from the cam axis are the same) lie in
+        the cam's blank: between its end faces and within its globoidal surface."""
+        x = P[..., 0]
+        return (np.abs(x) <= self.length_m / 2.0) & (np.hypot(P[..., 1], P[..., 2]) <= self.blank_radius(x))
 
 
 # The approximation (3.3.5) ----------------------------------------------------------------------
@@ -164,14 +190,15 @@ def pressure_angle(g: RollerGearGeometry, T: Floats, r2: Floats, tau_0: Floats) 
 
 
 def outer_edge_r2(g: RollerGearGeometry, T: Floats, tau_0: Floats, flank: int) -> np.ndarray:
-    """r2 of the flank's outer edge: the root of f(r2) = sqrt(y7^2 + z7^2) - r_c (Eq 3-37), where
-    the contact line leaves the cam's outer radius; nan where it does not cross it over the
-    roller's length."""
+    """r2 of the flank's outer edge: the root of f(r2) = sqrt(y7^2 + z7^2) - r_c(x7) (Eq 3-37), where
+    the contact line leaves the cam's globoidal surface (`blank_radius`); nan where it does not
+    cross it over the roller's length. The cam's end faces may cut the flank before it (where
+    |x7| > length / 2 the contact point is off the cam, `inside_blank`)."""
     T = np.asarray(T, dtype=float)
 
     def f(r2: np.ndarray) -> np.ndarray:
         R7 = roller_point(g, T, r2, tau_0) + contact_offset(g, T, r2, tau_0, flank)
-        return np.hypot(R7[..., 1], R7[..., 2]) - g.outer_radius_m
+        return np.hypot(R7[..., 1], R7[..., 2]) - g.blank_radius(R7[..., 0])
 
     # the contact point nears the cam axis as r2 grows (y4 = r2 cos tau_p - c1 rises towards 0):
     # f falls over the roller's length, from outside the cam at the inner end to inside it

@@ -30,21 +30,16 @@ def roller_gear_geometry(cam: RollerGearCam) -> rg.RollerGearGeometry:
         stops=cam.stops, threads=cam.threads, index_angle_rad=math.radians(cam.index_angle_deg),
         center_distance_m=cam.center_distance_mm / 1000.0, pitch_radius_m=cam.roller_pitch_radius_mm / 1000.0,
         roller_radius_m=cam.roller_radius_mm / 1000.0, roller_length_m=cam.roller_length_mm / 1000.0,
-        outer_radius_m=cam.outer_radius / 1000.0, law=law_of(cam.motion), hand=cam.hand)
-
-
-def on_cam(g: rg.RollerGearGeometry, P: np.ndarray) -> np.ndarray:
-    """Whether contact points (either frame: the distance from the cam axis is the same) lie
-    within the cam's outer radius."""
-    return np.hypot(P[..., 1], P[..., 2]) <= g.outer_radius_m
+        outer_radius_m=cam.outer_radius / 1000.0, length_m=cam.length / 1000.0, law=law_of(cam.motion), hand=cam.hand)
 
 
 def meets_cam(g: rg.RollerGearGeometry, Gn: int) -> bool:
-    """Whether roller Gn's side comes within the cam's outer radius during its index: its outer
-    end is nearest the cam axis, c1 - r2 cos tau_p - b6 away at the most."""
+    """Whether roller Gn's side comes between the cam's end faces during its index, on the cam's
+    side of the turret: its outer end (r2 beyond the waist circle, so inside the globoid) is
+    r2 |sin tau_p| - b6 cos tau_p from the turret's plane at the nearest."""
     tau_p = g.start_angle(Gn) + g.tau_h * np.linspace(0.0, 1.0, 91)
-    nearest = g.center_distance_m - g.roller_span_m[1] * np.cos(tau_p) - g.roller_radius_m
-    return bool(np.any((nearest < g.outer_radius_m) & (np.cos(tau_p) > 0.0)))
+    nearest = g.roller_span_m[1] * np.abs(np.sin(tau_p)) - g.roller_radius_m * np.cos(tau_p)
+    return bool(np.any((nearest < g.length_m / 2.0) & (np.cos(tau_p) > 0.0)))
 
 
 def ribs(g: rg.RollerGearGeometry) -> list[int]:
@@ -66,9 +61,9 @@ class RibReport(FlankReport):
 
 
 def _contacts(g: rg.RollerGearGeometry, T: np.ndarray, r2: np.ndarray | float, tau_0: float) -> dict[int, np.ndarray]:
-    """For each flank: whether its contact point R4 +/- B6 lies within the cam's outer radius."""
+    """For each flank: whether its contact point R4 +/- B6 lies on the cam (in its blank)."""
     centre, B6 = rg.roller_point(g, T, r2, tau_0), rg.contact_offset(g, T, r2, tau_0, rg.PRESSING)
-    return {rg.PRESSING: on_cam(g, centre + B6), rg.RELEASING: on_cam(g, centre - B6)}
+    return {rg.PRESSING: g.inside_blank(centre + B6), rg.RELEASING: g.inside_blank(centre - B6)}
 
 
 def _rib(g: rg.RollerGearGeometry, Gn: int, T: np.ndarray, r2: np.ndarray) -> RibReport:
@@ -96,6 +91,7 @@ class RollerGearDesign(CheckedFlanks):
     ribs: list[RibReport]
     eq_3_30_rad: float  # psi_m of Eq 3-30 for this l / c and law
     l_over_c_for_limit: float | None  # Eq 3-30 read the other way
+    mesh_tolerance_m: float  # how far the solid may lie from the true surfaces
     warnings: list[str] = field(default_factory=list)
 
     @property
@@ -132,9 +128,12 @@ class RollerGearDesign(CheckedFlanks):
             "pressure_angle_limit_deg": math.degrees(self.pressure_angle_limit_rad),
             "l_over_c_for_limit": self.l_over_c_for_limit,
             "outer_radius_mm": g.outer_radius_m * 1000.0,
+            "length_mm": g.length_m * 1000.0,
+            "end_radius_mm": float(g.blank_radius(g.length_m / 2.0)) * 1000.0,
             "roller_span_mm": [v * 1000.0 for v in g.roller_span_m],
             "min_flank_curvature_radius_mm": self.min_flank_radius_m * 1000.0,
             "undercut": self.undercut,
+            "mesh_tolerance_mm": self.mesh_tolerance_m * 1000.0,
             "ribs": [r.as_dict() for r in self.ribs],
             "feasible": self.feasible,
             "failures": self.failures,
@@ -167,4 +166,5 @@ def design_roller_gear(cam: RollerGearCam) -> RollerGearDesign:
                             f"{math.degrees(r.exact_max_rad):.1f} deg at T = {r.exact_max_at[0]:.3f}; it carries load "
                             "only beside the main rib")
     return RollerGearDesign(geometry=g, pressure_angle_limit_rad=limit, ribs=reports, eq_3_30_rad=eq_3_30,
-                            l_over_c_for_limit=for_limit, warnings=warnings)
+                            l_over_c_for_limit=for_limit, mesh_tolerance_m=cam.mesh_tolerance_mm / 1000.0,
+                            warnings=warnings)

@@ -26,6 +26,7 @@ from ..arrays import Floats
 
 from ..motion.laws import MotionLaw
 from ..spec.model import BarrelCam, BarrelGroove, GuideArcs
+from .nodes import greedy_nodes
 
 COLUMNS = ("node", "phi_deg", "lift_mm", "dy_mm", "y_lin_mm", "y_corr_mm", "x_mm", "y_mm", "table_deg",
            "x_pulses", "table_pulses", "dx_pulses", "dtable_pulses")
@@ -137,17 +138,13 @@ def cam_angles_deg(cyl: Groove, law: MotionLaw) -> np.ndarray:
         return np.linspace(0.0, cyl.lift_angle_deg, int(round(cyl.lift_angle_deg / cyl.step_deg)) + 1)
     fine = np.linspace(0.0, cyl.lift_angle_deg, int(math.ceil(cyl.lift_angle_deg / 0.005)) + 1)
     P = np.stack(developed_curve(cyl, law, fine), -1)
-    out, i = [0], 0
-    while i < len(fine) - 1:
-        lo, hi = i + 1, len(fine) - 1
-        while lo < hi:  # the farthest node whose chord keeps every sample between within the tolerance
-            mid = (lo + hi + 1) // 2
-            a, d = P[i], P[mid] - P[i]
-            sag = np.abs(d[0] * (P[i : mid + 1, 1] - a[1]) - d[1] * (P[i : mid + 1, 0] - a[0])) / np.hypot(*d)
-            lo, hi = (mid, hi) if sag.max() <= cyl.chord_tolerance_mm else (lo, mid - 1)
-        i = lo
-        out.append(i)
-    return fine[out]
+
+    def fits(i: int, j: int) -> bool:  # the chord keeps every sample between within the tolerance
+        a, d = P[i], P[j] - P[i]
+        sag = np.abs(d[0] * (P[i : j + 1, 1] - a[1]) - d[1] * (P[i : j + 1, 0] - a[0])) / np.hypot(*d)
+        return bool(sag.max() <= cyl.chord_tolerance_mm)
+
+    return fine[greedy_nodes(len(fine), fits)]
 
 
 def cam_curve_nodes(cyl: Groove, law: MotionLaw, x_start_mm: float = 0.0, table_start_deg: float = 0.0,

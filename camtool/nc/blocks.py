@@ -36,6 +36,16 @@ class StretchedFeed(Feed):
 
 
 @dataclass(frozen=True)
+class RotaryMove:
+    """A move of the rotary axes A and B [deg] (a roller-gear cam: the cam's axis and the swivel
+    about the turret axis): rapid, or in `minutes` at an inverse-time feed (G93, F = 1/minutes)."""
+
+    a: float | None = None
+    b: float | None = None
+    minutes: float | None = None
+
+
+@dataclass(frozen=True)
 class ArcMove:
     """Circular move in the XY plane to (x, y) about the centre offset (i, j) from the start."""
 
@@ -84,7 +94,7 @@ class CallSub:
 
 
 #: Any block of a program.
-Block = Union[Rapid, Feed, StretchedFeed, ArcMove, CompOn, CompOff, Spindle, Coolant, Comment, CallSub]
+Block = Union[Rapid, Feed, StretchedFeed, RotaryMove, ArcMove, CompOn, CompOff, Spindle, Coolant, Comment, CallSub]
 
 
 @dataclass

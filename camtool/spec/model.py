@@ -376,7 +376,16 @@ class ParallelCam(_CamCommon):
         return self
 
 
-class BarrelCam(_CamCommon):
+class _SolidCam(_CamCommon):
+    """What the right-angle cams, made as solids, share."""
+
+    mesh_tolerance_mm: Annotated[float, Field(ge=0.001, le=1.0)] = Field(
+        0.02, description="how far the cam's solid (--stl) may lie from its true surfaces (mm), 0.001 to 1; the "
+        "simulated rollers are held to it, and the B-rep's flanks (--step) to a tenth of it"
+    )
+
+
+class BarrelCam(_SolidCam):
     """A barrel (cylindrical) cam driving a turret of rollers whose axis is perpendicular to the
     cam's (book 3.3.2-3.3.4, frames of Fig 3-23): one index per cam turn."""
 
@@ -404,10 +413,6 @@ class BarrelCam(_CamCommon):
     )
     pressure_angle_limit_deg: Annotated[float, Field(gt=0, lt=90)] = Field(
         50.0, description="largest pressure angle allowed on a flank (deg); the book: about 50 (3.3.2)"
-    )
-    mesh_tolerance_mm: Annotated[float, Field(ge=0.001, le=1.0)] = Field(
-        0.02, description="how far the cam's solid (--stl) may lie from its true surfaces (mm), 0.001 to 1; the "
-        "simulated rollers are held to it, and the B-rep's flanks (--step) to a tenth of it"
     )
 
     @property
@@ -453,7 +458,11 @@ class BarrelCam(_CamCommon):
         return self
 
 
-class RollerGearCam(_CamCommon):
+#: The largest turret angle [deg] at which a roller-gear cam's ends may stand on its waist circle.
+MAX_END_ANGLE_DEG = 75.0
+
+
+class RollerGearCam(_SolidCam):
     """A roller-gear (globoidal) cam driving a turret whose rollers stand radially on it, the
     turret's axis perpendicular to the cam's (book 3.3.5-3.3.6, frames of Fig 3-27): one index per
     cam turn."""
@@ -473,6 +482,11 @@ class RollerGearCam(_CamCommon):
         None, description="r_c, the cam's outer radius (mm); default where the rollers' inner ends (nearest the "
         "turret axis) pass the cam axis on the line of centres, c1 - (l - length/2)"
     )
+    length_mm: CamLength | None = Field(
+        None, description="the cam's length along its axis, centred on the turret's plane (mm); default where a "
+        "roller stands half a roller pitch beyond the main rollers' travel, 2 (c1 - r_c) sin(tau_h/2 + tau_h/(2 Gm)), "
+        "at most 75 deg from the line of centres"
+    )
     hand: Literal["right", "left"] = Field(
         "right", description="right (LH = 0): tau_h > 0, the turret turns counter-clockwise seen from +z; left "
         "(LH = 1): its mirror (Eq 3-32)"
@@ -487,6 +501,16 @@ class RollerGearCam(_CamCommon):
         if self.outer_radius_mm is not None:
             return self.outer_radius_mm
         return self.center_distance_mm - (self.roller_pitch_radius_mm - self.roller_length_mm / 2.0)
+
+    @property
+    def length(self) -> float:
+        """The cam's length [mm], given or the default (docs/roller-gear.md): the globoid's waist
+        circle, of radius c1 - r_c about the turret axis, to the turret angle
+        tau_e = tau_h (1 + 1/Gm) / 2 on either side, capped at MAX_END_ANGLE_DEG."""
+        if self.length_mm is not None:
+            return self.length_mm
+        tau_e = min(math.pi / self.stops * (1.0 + 1.0 / self.threads), math.radians(MAX_END_ANGLE_DEG))
+        return 2.0 * (self.center_distance_mm - self.outer_radius) * math.sin(tau_e)
 
     @model_validator(mode="after")
     def _geometry(self):
@@ -511,6 +535,12 @@ class RollerGearCam(_CamCommon):
             raise ValueError(f"outer_radius_mm: {r_c:g} mm lies outside the rollers' reach on the line of centres "
                              f"({root:g} .. {self.center_distance_mm - inner:g} mm from the cam axis); leave it out for "
                              "the rollers' inner ends")
+        waist = self.center_distance_mm - r_c
+        if self.length / 2.0 > waist * math.sin(math.radians(MAX_END_ANGLE_DEG)):
+            raise ValueError(f"length_mm: {self.length:g} mm takes the cam's ends more than {MAX_END_ANGLE_DEG:g} deg round "
+                             f"the globoid's waist circle ({waist:g} mm about the turret axis), where its surface turns "
+                             f"parallel to the cam axis; use at most "
+                             f"{2 * waist * math.sin(math.radians(MAX_END_ANGLE_DEG)):.1f} mm")
         return self
 
 
@@ -727,14 +757,76 @@ class BarrelMachining(_MachiningCommon):
         return None
 
 
+class Generating(Section):
+    """How a roller-gear cam is generated on a 4-axis machine, the cutter playing the roller: the
+    blank turns on A (the cam axis), the cutter's axis swings on B about the turret axis (docs/
+    roller-gear.md): the nodes and the axes' steps."""
+
+    node_step: Literal["angle", "chord"] = Field(
+        "chord", description="angle: a node every step_deg of A; chord: as few as machining.tolerance_mm allows on the "
+        "developed pitch path"
+    )
+    step_deg: Annotated[float, Field(ge=0.01, le=30)] = Field(
+        1.0, description="cam angle between nodes (deg) with node_step: angle, 0.01 to 30"
+    )
+    a_pulses_per_deg: Annotated[float, Field(ge=1, le=100_000)] = Field(
+        1000.0, description="pulses of the A axis (the cam's) per degree"
+    )
+    b_pulses_per_deg: Annotated[float, Field(ge=1, le=100_000)] = Field(
+        1000.0, description="pulses of the B axis (the swivel about the turret axis) per degree"
+    )
+    retract_mm: MachineLength = Field(
+        5.0, description="how far the cutter's tip is withdrawn along its axis between passes (mm)"
+    )
+    plunge_feed_mm_min: Annotated[float, Field(gt=0, le=100_000)] = Field(
+        100.0, description="the feed of the cutter onto its depth, off the cam (mm/min)"
+    )
+
+
+class RollerGearMachining(_MachiningCommon):
+    """A roller-gear cam's grooves generated on A (the cam axis) and B (about the turret axis),
+    the cutter on the roller's axis at the roller's radial place (docs/roller-gear.md)."""
+
+    union_tag: ClassVar[str] = "roller_gear"
+    roller_gear: Generating = Field(description="the nodes and the axes' steps")
+    tolerance_mm: Annotated[float, Field(ge=1e-4, le=1)] = Field(
+        0.01, description="how far the cut may lie from the true flanks (mm): the linear A-B interpolation on the pitch "
+        "surface, and the flanks the cutter leaves"
+    )
+    takeup_b_deg: Annotated[float, Field(ge=0, le=90)] | None = Field(
+        None, description="take-up angle of the B axis (deg); backlash_takeup_mm.rotary_deg takes up A"
+    )
+
+    @model_validator(mode="before")
+    @classmethod
+    def _not_both(cls, data):
+        if isinstance(data, dict) and ("contour" in data or "barrel" in data):
+            raise ValueError("give one of contour (a plate cam), barrel (a barrel cam's groove) and roller_gear")
+        return data
+
+    def dialect_problem(self, dialect: str) -> str | None:
+        """FANUC writes the 4-axis program; BK211 drives X and one table."""
+        if dialect != "fanuc":
+            return "a roller-gear cam is generated on A and B together; BK211 drives X and one rotary table: use fanuc"
+        return None
+
+    @model_validator(mode="after")
+    def _dialect(self):
+        problem = self.dialect_problem(self.dialect)
+        if problem:
+            raise ValueError(problem)
+        return self
+
+
 def _machining_kind(value) -> str:
     if isinstance(value, dict):
-        return "barrel" if "barrel" in value else "plate"
+        return "roller_gear" if "roller_gear" in value else "barrel" if "barrel" in value else "plate"
     return getattr(value, "union_tag", "plate")
 
 
 Machining = Annotated[
-    Union[Annotated[PlateMachining, Tag("plate")], Annotated[BarrelMachining, Tag("barrel")]],
+    Union[Annotated[PlateMachining, Tag("plate")], Annotated[BarrelMachining, Tag("barrel")],
+          Annotated[RollerGearMachining, Tag("roller_gear")]],
     Discriminator(_machining_kind),
 ]
 
@@ -940,7 +1032,8 @@ class Spec(Section):
     catalogue: str | None = Field(None, description="built-in catalogue name, or a path to a catalogue YAML")
     cam: Cam | None = Field(None, description="the cam, by kind (parallel, barrel, roller_gear)")
     machining: Machining | None = Field(
-        None, description="the NC job: a plate cam's contour or a barrel cam's groove (chapter 11)"
+        None, description="the NC job: a plate cam's contour, a barrel cam's groove (chapter 11) or a roller-gear "
+        "cam's grooves generated on A and B"
     )
     life: Life | None = Field(None, description="life of the followers, bearings and indexer (chapter 4)")
     reference: Reference | None = Field(None, description="a source's printed values, for the book comparison")
@@ -952,6 +1045,13 @@ class Spec(Section):
         if isinstance(m, PlateMachining) and m.contour.source and not isinstance(cam, ParallelCam):
             raise ValueError(f"machining.contour.source: {m.contour.source} is a plate of a parallel cam; add a cam "
                              "section of kind parallel, or give the contour as points or elements")
+        if isinstance(m, RollerGearMachining) and not isinstance(cam, RollerGearCam):
+            raise ValueError("machining.roller_gear: the grooves generated are the cam's; add a cam section of kind "
+                             "roller_gear (stops, index_angle_deg, center_distance_mm, ... : see docs/roller-gear.md)")
+        if isinstance(m, RollerGearMachining) and m.cutter_diameter_mm > 2.0 * cam.roller_radius_mm:
+            raise ValueError(f"machining.cutter_diameter_mm: {m.cutter_diameter_mm:g} mm is larger than the rollers "
+                             f"({2.0 * cam.roller_radius_mm:g} mm); the cutter plays the roller: use its diameter or "
+                             "a smaller one (two passes)")
         if isinstance(m, BarrelMachining) and not isinstance(cam, BarrelCam):
             raise ValueError("machining.barrel: the groove milled is the cam's; add a cam section of kind barrel "
                              "(stops, index_angle_deg, roller_pitch_radius_mm, ... : see docs/barrel.md)")

@@ -147,6 +147,27 @@ def parse(text: str, integer_unit: float | None = None, rotary: str | None = Non
     return out
 
 
+def axis_positions(text: str) -> list[tuple[str, dict[str, float]]]:
+    """The motion blocks of an absolute (G90) ISO program with any axes (X Y Z A B C): each as
+    its motion (G00 or G01, modal) and every axis's position after it (modal; 0 until first
+    programmed). Comments, subprograms and arcs are not read (a 4-axis generating program has
+    none of the last two)."""
+    main, _ = _programs(text)
+    pos = dict.fromkeys("XYZABC", 0.0)
+    motion = None
+    out = []
+    for line in main:
+        words = {k: v for k, v in _WORD.findall(line.replace(" ", "")) if v not in ("", "+", "-", ".")}
+        for g in re.findall(r"G(\d+)", line):
+            if int(g) in (0, 1):
+                motion = f"G0{int(g)}"
+        moved = {k: float(v) for k, v in words.items() if k in pos}
+        if moved and motion:
+            pos.update(moved)
+            out.append((motion, dict(pos)))
+    return out
+
+
 def parse_bk211(text: str, unit: float = 0.01) -> Backplot:
     """Moves of a BK211 program: incremental signed least-increment words (Table 11-2)."""
     pos = [0.0, 0.0, 0.0]

@@ -1,56 +1,29 @@
-"""A barrel cam's solid checked by simulation, sharing no code with its synthesis: the turret's
-roller cylinders are carried through a whole cam turn (from Eq 3-8, 3-9, 3-13 and the motion law
-alone) and measured against the triangle mesh of the cam by casting rays (manifold3d).
-
-At each cam angle every roller is put where the turret holds it, in the cam's frame. From points
-of its axis along the stretch above the groove bottom, rays go out all round: a surface of the
-cam closer than the roller's radius is a penetration (its depth), and an axis point inside the
-material is one of a whole radius. A roller in the groove must touch a flank on each side (the
-groove is the roller's width): the gap is how far the flank lies beyond the roller's surface
-along the two directions normal to the roller's motion, where the flank is on the cam. The
-roller nearest the line of centres, which carries the load, must find a flank on both sides at
-every cam angle; another may find none within reach on one side, where on a turret of several
-threads the groove of the roller beside it has taken that flank away, and is not in contact there.
-"""
+"""A barrel cam's solid checked by simulation (verify.roller_sim), sharing no code with its
+synthesis: the turret's rollers stand parallel to the turret axis at the pitch radius, and the
+cam has flanks between the groove's bottom and its cylinder."""
 
 from __future__ import annotations
 
 import math
 from dataclasses import dataclass
+from typing import TYPE_CHECKING
 
 import numpy as np
 
-from typing import TYPE_CHECKING
-
-from ..motion.laws import MotionLaw
+from .roller_sim import AXIS_POINTS
+from .roller_sim import Turret as _Turret
 
 if TYPE_CHECKING:
     from ..geometry.barrel import BarrelGeometry
 
-#: How far beyond the roller's surface the rays look for a flank, in tolerances: a flank not
-#: found within it is reported as a gap of that much.
-REACH_TOLERANCES = 10.0
-#: Rays round the roller at each point of its axis, and points along the axis.
-RAYS = 24
-AXIS_POINTS = 7
-
 
 @dataclass(frozen=True, kw_only=True)
-class Turret:
-    """What the simulation knows of the mechanism (SI): the turret, the cam's cylinder and the
-    cam's motion."""
+class Turret(_Turret):
+    """A barrel cam's turret (SI), with the cam's cylinder and groove bottom."""
 
-    stops: int
-    threads: int
-    index_angle_rad: float
-    center_distance_m: float
-    pitch_radius_m: float
-    roller_radius_m: float
     roller_span_m: tuple[float, float]  # the roller's extent along its axis (from the turret's plane)
     groove_bottom_m: float  # the cam radius of the groove bottom
     outer_radius_m: float
-    law: MotionLaw
-    hand: str
 
     @classmethod
     def of(cls, g: BarrelGeometry) -> Turret:
@@ -64,114 +37,23 @@ class Turret:
                    groove_bottom_m=g.outer_radius_m - g.groove_depth_m, outer_radius_m=g.outer_radius_m,
                    law=g.law, hand=g.hand)
 
+    def axes(self, theta: float) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """Every roller's axis point in the turret's plane and the axis direction (the turret
+        axis), cam frame, at cam angle theta, and its turret angle."""
+        tau = self.roller_angles(theta)
+        centre = np.stack([-self.pitch_radius_m * np.sin(tau), self.pitch_radius_m * np.cos(tau) - self.center_distance_m,
+                           np.zeros_like(tau)], -1)
+        c, s = math.cos(theta), math.sin(theta)
+        turn = np.array([[1.0, 0.0, 0.0], [0.0, c, s], [0.0, -s, c]])  # the cam turned back by theta
+        return centre @ turn.T, turn @ np.array([0.0, 0.0, 1.0]), tau
 
-@dataclass(frozen=True)
-class SimulationReport:
-    max_gap_m: float  # the largest gap between a flank and a roller in the groove
-    max_penetration_m: float  # the deepest the cam's surface reaches into a roller
-    positions: int  # cam angles simulated
-    contacts: int  # roller positions that met a flank on both sides
+    def along(self, tolerance: float) -> np.ndarray:
+        lo, hi = max(self.roller_span_m[0], self.groove_bottom_m) + tolerance, self.roller_span_m[1]
+        return np.linspace(lo, hi, AXIS_POINTS)
 
-    def as_dict(self) -> dict:
-        return {"max_gap_mm": self.max_gap_m * 1000.0, "max_penetration_mm": self.max_penetration_m * 1000.0,
-                "positions": self.positions, "contacts": self.contacts}
+    def away(self, origins: np.ndarray) -> bool:
+        return bool(np.min(np.hypot(origins[:, 1], origins[:, 2])) > self.outer_radius_m + self.roller_radius_m)
 
-
-def roller_numbers(t: Turret) -> np.ndarray:
-    """Every roller's number Gn (Eq 3-9), all round the turret about the line of centres."""
-    rollers = t.threads * t.stops
-    return np.arange(1, rollers + 1) - rollers // 2
-
-
-def roller_angles(t: Turret, theta: float) -> np.ndarray:
-    """Every roller's turret angle tau [rad] from the line of centres at cam angle theta (one
-    index over theta_h from theta = 0, then the dwell): Eq 3-9 and 3-13."""
-    tau_h = 2.0 * math.pi / t.stops * (1.0 if t.hand == "right" else -1.0)
-    T = min(theta / t.index_angle_rad, 1.0)
-    return tau_h / t.threads * (roller_numbers(t) - 2.5) + tau_h * float(t.law(np.array([T])).S[0])
-
-
-def roller_axes(t: Turret, theta: float) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """Every roller's axis point in the turret's plane and the axis direction, cam frame, at cam
-    angle theta (one index over theta_h from theta = 0, then the dwell), and its turret angle."""
-    tau = roller_angles(t, theta)
-    centre = np.stack([-t.pitch_radius_m * np.sin(tau), t.pitch_radius_m * np.cos(tau) - t.center_distance_m,
-                       np.zeros_like(tau)], -1)
-    c, s = math.cos(theta), math.sin(theta)
-    turn = np.array([[1.0, 0.0, 0.0], [0.0, c, s], [0.0, -s, c]])  # the cam turned back by theta
-    return centre @ turn.T, turn @ np.array([0.0, 0.0, 1.0]), tau
-
-
-def simulate(vertices: np.ndarray, faces: np.ndarray, turret: Turret, tolerance: float,
-             positions: int = 360) -> SimulationReport:
-    """Carry every roller through one cam turn (`positions` cam angles) against the mesh."""
-    import manifold3d as m3
-
-    t = turret
-    cam = m3.Manifold(m3.Mesh64(vert_properties=np.ascontiguousarray(vertices, dtype=np.float64),
-                                tri_verts=np.ascontiguousarray(faces, dtype=np.uint32)))
-    b6 = t.roller_radius_m
-    reach = b6 + REACH_TOLERANCES * tolerance
-    lo, hi = max(t.roller_span_m[0], t.groove_bottom_m) + tolerance, t.roller_span_m[1]
-    along = np.linspace(lo, hi, AXIS_POINTS)
-    beta = np.linspace(0.0, 2.0 * math.pi, RAYS, endpoint=False)
-    gap = depth = 0.0
-    contacts = 0
-    step = 1e-4  # of cam angle, for the roller's direction of motion
-    for theta in np.linspace(0.0, 2.0 * math.pi, positions, endpoint=False):
-        C, d, tau = roller_axes(t, theta)
-        carrier = int(np.argmin(np.abs(np.remainder(tau + math.pi, 2.0 * math.pi) - math.pi)))
-        ahead, d_ahead, _ = roller_axes(t, theta + step)
-        a = np.cross(d, [1.0, 0.0, 0.0])
-        a /= np.linalg.norm(a)
-        b = np.cross(d, a)
-        for k in range(len(C)):
-            origins = C[k] + along[:, None] * d
-            if np.min(np.hypot(origins[:, 1], origins[:, 2])) > t.outer_radius_m + b6:
-                continue  # this roller is away from the cam
-            met = [False, False]
-            for s, O in zip(along, origins):
-                motion = ahead[k] + s * d_ahead - O  # of this point of the axis, against the cam
-                motion -= (motion @ d) * d
-                n = np.cross(d, motion / np.linalg.norm(motion))  # the flanks are met along +/- n
-                for e in np.cos(beta)[:, None] * a + np.sin(beta)[:, None] * b:
-                    hit = _first_hit(cam, O, e, reach)
-                    if hit is not None and hit[1] < 0:  # the ray leaves material: the axis is inside it
-                        depth = max(depth, b6)
-                    elif hit is not None and hit[0] < b6:
-                        depth = max(depth, b6 - hit[0])
-                for side, e in enumerate((n, -n)):
-                    touch = O + b6 * e
-                    r = math.hypot(touch[1], touch[2])
-                    if not t.groove_bottom_m + tolerance < r < t.outer_radius_m - tolerance:
-                        continue  # no flank there: above the cam or below the groove
-                    hit = _first_hit(cam, O, e, reach)
-                    if hit is None and k != carrier:
-                        continue  # no flank on this side: the groove beside it took it away
-                    gap = max(gap, (hit[0] if hit is not None else reach) - b6)
-                    met[side] = met[side] or hit is not None
-            contacts += all(met)
-    return SimulationReport(gap, depth, positions, contacts)
-
-
-#: Hits along a ray this close together [m] are one: a ray grazing an edge of the mesh meets it as
-#: an entry and an exit at the same point, which cancel.
-GRAZE_M = 1e-9
-
-
-def _first_hit(cam, origin: np.ndarray, direction: np.ndarray, reach: float) -> tuple[float, int] | None:
-    """(distance, crossing) of the first surface a ray from `origin` meets within `reach`: +1 where
-    it enters the material, -1 where it leaves it; a graze (an entry and an exit at one point) is
-    no surface."""
-    hits = sorted((float(np.linalg.norm(np.asarray(h.position) - origin)), int(h.crossing))
-                  for h in cam.ray_cast(origin.tolist(), (origin + reach * direction).tolist()))
-    i = 0
-    while i < len(hits):
-        j = i
-        while j + 1 < len(hits) and hits[j + 1][0] - hits[i][0] <= GRAZE_M:
-            j += 1
-        crossing = sum(c for _, c in hits[i:j + 1])
-        if crossing:
-            return hits[i][0], (1 if crossing > 0 else -1)
-        i = j + 1
-    return None
+    def flank_here(self, touch: np.ndarray, tolerance: float) -> bool:
+        """Between the groove's bottom and the cylinder."""
+        return self.groove_bottom_m + tolerance < math.hypot(touch[1], touch[2]) < self.outer_radius_m - tolerance

@@ -1,0 +1,235 @@
+"""The solid of a roller-gear cam (geometry.roller_gear_body) and the rollers simulated against
+it (verify.roller_gear_sim): the globoidal blank less the grooves between the ribs."""
+
+from __future__ import annotations
+
+import dataclasses
+import json
+import math
+
+import numpy as np
+import pytest
+from scipy.integrate import quad
+
+from conftest import SPECS, freecad_reads_mesh, freecad_reads_step
+from camtool.geometry import roller_gear as rg
+from camtool.geometry import roller_gear_body as rb
+from camtool.geometry.roller_gear_design import ribs, roller_gear_geometry
+from camtool.spec.load import load_spec
+from camtool.verify.roller_gear_sim import GloboidTurret
+from camtool.verify.roller_sim import simulate
+
+SPEC = SPECS / "roller-gear-8stop.yaml"
+TOL = 2e-5
+
+
+def geometry(**changes) -> rg.RollerGearGeometry:
+    cam = load_spec(SPEC).cam.model_copy(update=changes)
+    return roller_gear_geometry(type(cam).model_validate(cam.model_dump()))
+
+
+@pytest.fixture(scope="module")
+def body():
+    return rb.cam_body(geometry(), TOL)
+
+
+def _inside(solid, p) -> bool:
+    """A point in the mesh's material: an odd number of crossings along +x out of the cam."""
+    return len(solid.ray_cast(p.tolist(), [1.0, float(p[1]), float(p[2])])) % 2 == 1
+
+
+def _manifold(body):
+    import manifold3d as m3
+
+    return m3.Manifold(m3.Mesh64(vert_properties=np.ascontiguousarray(body.vertices),
+                                 tri_verts=np.ascontiguousarray(body.faces, dtype=np.uint32)))
+
+
+def test_the_blank_is_the_globoid():
+    """The blank's mesh against Pappus's volume of the globoid, pi int R(x)^2 dx with
+    R = c1 - sqrt(r2c^2 - x^2) over the cam's length, within the chord's share."""
+    g = geometry()
+    blank = rb.blank_solid(g, TOL / 2)
+    h, c1, r2c = g.length_m / 2, g.center_distance_m, g.center_distance_m - g.outer_radius_m
+    exact = quad(lambda x: math.pi * (c1 - math.sqrt(r2c**2 - x**2)) ** 2, -h, h)[0]
+    area = 2 * math.pi * 0.09 * g.length_m  # at most: the end radius times the length, and the ends
+    assert blank.volume() == pytest.approx(exact, abs=area * TOL / 2)
+
+
+def test_solid_is_closed_and_holds_the_ribs(body):
+    """One closed, consistently wound solid, smaller than the blank by the grooves; at theta = 0
+    the rollers' axes lie in the grooves and the dwell rib between the two rollers that straddle
+    the line of centres is material."""
+    import trimesh
+
+    g = geometry()
+    mesh = trimesh.Trimesh(body.vertices, body.faces, process=False)
+    assert mesh.is_watertight and mesh.is_winding_consistent and mesh.body_count == 1
+    assert mesh.volume == pytest.approx(body.volume_m3, rel=1e-9)
+    blank = rb.blank_solid(g, TOL / 2).volume()
+    assert 0.7 * blank < body.volume_m3 < 0.98 * blank
+    solid = _manifold(body)
+    for Gn in ribs(g):  # the rollers at T = 0, the start of the index: axis points in their grooves
+        for r2 in np.linspace(g.roller_span_m[0], g.roller_span_m[1] - 1e-3, 5):
+            p = rg.roller_point(g, 0.0, r2, float(g.start_angle(Gn)))
+            if g.inside_blank(p):
+                assert not _inside(solid, p)
+    assert _inside(solid, np.array([0.0, -(g.center_distance_m - g.pitch_radius_m), 0.0]))  # the dwell rib
+
+
+def test_the_flanks_are_on_the_solid(body):
+    """Points of the exact flanks (Eq 3-33) on the cam, a millimetre clear of its edges, lie on the
+    solid's surface within the mesh tolerance: along the contact normal B6 (which is the flank's
+    normal) the mesh is met within it."""
+    from camtool.geometry.indexing import to_cam_frame
+
+    g = geometry()
+    solid = _manifold(body)
+    rng = np.random.default_rng(7)
+    T = rng.uniform(0.0, g.turn_T, 300)
+    r2 = rng.uniform(*g.roller_span_m, 300)
+    worst, n = 0.0, 0
+    for Gn in ribs(g):
+        tau_0 = float(g.start_angle(Gn))
+        for f in (rg.PRESSING, rg.RELEASING):
+            P = rg.flank_points(g, T, r2, tau_0, f)
+            N = to_cam_frame(g.index_angle_rad * T, rg.contact_offset(g, T, r2, tau_0, rg.PRESSING)) / g.roller_radius_m
+            R = np.hypot(P[:, 1], P[:, 2])
+            clear = (np.abs(P[:, 0]) < g.length_m / 2 - 1e-3) & (r2 < g.roller_span_m[1] - 1e-3)
+            clear &= np.hypot(P[:, 0], g.center_distance_m - R) > g.waist_radius_m + 1e-3
+            for p, e in zip(P[clear], N[clear]):
+                hits = solid.ray_cast((p - 1e-4 * e).tolist(), (p + 1e-4 * e).tolist())
+                worst = max(worst, min((np.linalg.norm(np.asarray(h.position) - p) for h in hits), default=1.0))
+                n += 1
+    assert n > 300 and worst <= body.tolerance_m
+
+
+def test_the_rollers_fit_the_solid(body):
+    """Carried through a turn, the rollers touch a flank on each side and enter none, within the
+    mesh tolerance; two rollers are in the grooves at most cam angles."""
+    g = geometry()
+    r = simulate(body.vertices, body.faces, GloboidTurret.of(g), body.tolerance_m)
+    assert r.max_gap_m <= body.tolerance_m and r.max_penetration_m <= body.tolerance_m
+    assert r.contacts > 1.5 * r.positions
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("error_mm", [-0.1, 0.1])
+def test_simulation_finds_a_groove_too_narrow_or_too_wide(error_mm):
+    """A solid made for rollers 0.1 mm smaller (or larger) in radius than the turret's: the
+    simulation, which knows only the turret, finds the penetration (or the gap)."""
+    g = geometry()
+    wrong = rb.cam_body(dataclasses.replace(g, roller_radius_m=g.roller_radius_m + error_mm / 1000.0), TOL)
+    r = simulate(wrong.vertices, wrong.faces, GloboidTurret.of(g), TOL, positions=120)
+    found = r.max_penetration_m if error_mm < 0 else r.max_gap_m
+    assert found == pytest.approx(abs(error_mm) / 1000.0, abs=TOL)
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("changes", [dict(hand="left"), dict(threads=2, roller_radius_mm=7, stops=6,
+                                                                    index_angle_deg=150)])
+def test_left_hand_and_double_rib_cams_make_solids_the_rollers_fit(changes):
+    """A left-hand cam (the mirror) and a double-thread one (two tubes, Gm = 2: 12 rollers)."""
+    import trimesh
+
+    g = geometry(**changes)
+    body = rb.cam_body(g, TOL)
+    mesh = trimesh.Trimesh(body.vertices, body.faces, process=False)
+    assert mesh.is_watertight and mesh.body_count == 1
+    r = simulate(body.vertices, body.faces, GloboidTurret.of(g), TOL, positions=180)
+    assert r.max_gap_m <= TOL and r.max_penetration_m <= TOL and r.contacts > 180
+    if changes.get("hand") == "left":  # the mirror in the turret's plane x -> -x of the right-hand cam
+        right = rb.cam_body(geometry(), TOL)
+        assert body.volume_m3 == pytest.approx(right.volume_m3, rel=1e-4)
+
+
+@pytest.mark.slow
+def test_profile_writes_the_solid_and_the_flanks(runner, cli, tmp_path):
+    """--stl: the solid in mm, read by FreeCAD as one closed solid crossing nothing; --flanks-stl:
+    the flanks, each facet facing out of the material (a point 0.05 mm in front of it lies in a
+    groove, one behind it in the material)."""
+    import trimesh
+
+    stl, flanks = tmp_path / "cam.stl", tmp_path / "flanks.stl"
+    r = runner.invoke(cli, ["profile", str(SPEC), "--stl", str(stl), "--flanks-stl", str(flanks), "--json"])
+    assert r.exit_code == 0, r.output
+    solid = json.loads(r.stdout)["solid"]
+    assert solid["simulation"]["max_gap_mm"] <= 0.02 and solid["simulation"]["max_penetration_mm"] <= 0.02
+    mesh = trimesh.load(stl)
+    assert mesh.is_watertight and mesh.volume == pytest.approx(solid["volume_mm3"], rel=1e-5)
+    g = geometry()
+    assert mesh.bounds[1][0] == pytest.approx(g.length_m / 2 * 1000, abs=0.02)  # the end face, within the tolerance
+    fc = freecad_reads_mesh(stl)
+    assert fc["solid"] and not fc["non_manifold"] and fc["self_intersections"] == 0
+    assert fc["facets"] == solid["triangles"]
+    cam = _manifold(rb.cam_body(g, TOL))
+    fm = trimesh.load(flanks)
+    assert fm.is_winding_consistent
+    pick = np.arange(0, len(fm.faces), 25)
+    centre, normal = fm.triangles_center[pick] / 1000, fm.face_normals[pick]
+    front = np.mean([not _inside(cam, c + 5e-5 * n) for c, n in zip(centre, normal)])
+    behind = np.mean([_inside(cam, c - 5e-5 * n) for c, n in zip(centre, normal)])
+    assert len(pick) > 200 and front > 0.97 and behind > 0.97
+    assert freecad_reads_mesh(flanks)["facets"] == len(fm.faces)
+
+
+needs_kernel = pytest.mark.skipif(not __import__("camtool.drawing.step", fromlist=["available"]).available(),
+                                  reason="the CAD kernel OCP (camtool[cad]) is not installed")
+
+
+@needs_kernel
+def test_step_flanks_lie_within_the_fit_tolerance_of_the_exact_flanks():
+    """The flank surfaces as the kernel holds them (mm), at random (T, r2) on the cam of every rib,
+    against Eq 3-33's R8: within cam.mesh_tolerance_mm / FLANK_FIT_SHARE, and not trivially."""
+    from camtool.drawing.step import MM_PER_M, geom_surface
+    from camtool.fitting.groove_surfaces import FLANK_FIT_SHARE, groove_surfaces
+
+    g = geometry()
+    tolerance = 0.02e-3 / FLANK_FIT_SHARE
+    surfaces = groove_surfaces(rb.groove_model(g), tolerance)
+    rng = np.random.default_rng(3)
+    worst, checked = 0.0, 0
+    for chain in surfaces.chains:
+        for index in chain:
+            tau_0 = float(g.start_angle(index.Gn))
+            for face, flank, sign in ((index.faces[1], rg.PRESSING, 1.0), (index.faces[3], rg.RELEASING, -1.0)):
+                S = geom_surface(face)
+                T, r2 = rng.uniform(0.0, 1.0, 1000), rng.uniform(*g.roller_span_m, 1000)
+                exact = rg.flank_points(g, T, r2, tau_0, flank)
+                on = g.inside_blank(exact)
+                for t, r, p in zip(T[on], r2[on], exact[on]):
+                    q = S.Value(float(t), float(-sign * r))  # along = -r2 on the pressing flank
+                    worst = max(worst, math.dist((q.X(), q.Y(), q.Z()), p * MM_PER_M) / MM_PER_M)
+                    checked += 1
+    assert checked > 2000
+    assert 1e-9 < worst <= tolerance
+
+
+@needs_kernel
+@pytest.mark.slow
+@pytest.mark.parametrize("changes", [{}, {"threads": 2, "roller_radius_mm": 7, "stops": 6, "index_angle_deg": 150}])
+def test_step_is_one_valid_solid_in_freecad_with_the_mesh_volume(runner, cli, tmp_path, changes):
+    """FreeCAD reads the STEP file as one valid solid, of the volume of the STL written beside it
+    within 0.5 %, within the globoidal blank: its corners on or inside the end faces, and its
+    tight bounds those of the blank."""
+    import trimesh
+    import yaml
+
+    data = yaml.safe_load(SPEC.read_text())
+    data["cam"].update(changes)
+    data.pop("machining")  # its cutter is the bundled rollers'
+    path = tmp_path / "cam.yaml"
+    path.write_text(yaml.safe_dump(data))
+    step, stl = tmp_path / "cam.step", tmp_path / "cam.stl"
+    r = runner.invoke(cli, ["profile", str(path), "--step", str(step), "--stl", str(stl), "--json"])
+    assert r.exit_code == 0, r.output
+    doc = json.loads(r.stdout)
+    d = doc["solid"]
+    assert d["step"]["valid"] and d["step"]["solids"] == 1
+    assert d["step"]["flank_fit_deviation_mm"] <= d["step"]["flank_fit_tolerance_mm"]
+    fc = freecad_reads_step(step)
+    assert fc["solids"] == 1 and fc["valid"]
+    assert fc["volume_mm3"] == pytest.approx(trimesh.load(stl).volume, rel=0.005)
+    vertices = np.array(fc["vertices_mm"])
+    assert np.max(np.abs(vertices[:, 0])) == pytest.approx(doc["length_mm"] / 2, abs=1e-3)
+    assert np.max(np.hypot(vertices[:, 1], vertices[:, 2])) <= doc["end_radius_mm"] + 1e-3
