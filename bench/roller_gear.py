@@ -8,15 +8,22 @@ pressure angle (Eq 3-38) on the grid and on 10^6 random (T, r2), and the outer e
 bisection of 1000 T at once). The baseline, in the same process, is the flanks evaluated one
 point at a time (the outer edge: one T at a time), a Python loop over a sample, scaled: the
 ratio is what vectorising gives. Medians of 5 runs.
+
+Then, for specs/roller-gear-8stop.yaml, the solid (the mesh at 0.02 mm), the rollers'
+simulation against it, the B-rep (with camtool[cad]) and the generating program with its
+measurement, each against the ribs' checks (`design_roller_gear`) in the same process.
 """
 
 import math
+from pathlib import Path
 
 import numpy as np
 from timing import median_time
 
 from camtool.geometry import roller_gear as rg
 from camtool.motion.laws import get_law
+
+SPEC = Path(__file__).resolve().parent.parent / "specs" / "roller-gear-8stop.yaml"
 
 
 def main() -> None:
@@ -57,6 +64,42 @@ def main() -> None:
     s = median_time(lambda: [rg.outer_edge_r2(g, T[:, 0], tau_0, f) for f in (rg.PRESSING, rg.RELEASING)])
     print(f"  {'outer edge, both flanks (Eq 3-37), 1000 T':45s} {s * 1000:8.1f} ms   {per_T * T.size / s:8.0f}x "
           "one T at a time")
+    solid_and_program()
+
+
+def solid_and_program() -> None:
+    from camtool.dialects.base import get_dialect
+    from camtool.drawing.step import available, cam_step, globoid_blank
+    from camtool.fitting.groove_surfaces import FLANK_FIT_SHARE, groove_surfaces
+    from camtool.geometry import roller_gear_body as rb
+    from camtool.geometry.roller_gear_design import design_roller_gear
+    from camtool.nc.roller_gear import build_roller_gear_job
+    from camtool.spec.load import load_spec
+    from camtool.verify.roller_gear_cut import verify_roller_gear
+    from camtool.verify.roller_gear_sim import GloboidTurret
+    from camtool.verify.roller_sim import simulate
+
+    spec = load_spec(SPEC)
+    base = median_time(lambda: design_roller_gear(spec.cam), runs=3)
+    g = design_roller_gear(spec.cam).geometry
+    tol = spec.cam.mesh_tolerance_mm / 1000.0
+    print(f"specs/roller-gear-8stop.yaml; baseline: the ribs' checks, {base:.2f} s")
+    body = rb.cam_body(g, tol)
+    steps = {"solid (mesh at 0.02 mm)": lambda: rb.cam_body(g, tol),
+             "rollers simulated over 360 cam angles": lambda: simulate(body.vertices, body.faces, GloboidTurret.of(g), tol)}
+    if available():
+        steps["B-rep (--step)"] = lambda: cam_step(groove_surfaces(rb.groove_model(g), tol / FLANK_FIT_SHARE),
+                                                   globoid_blank(g.center_distance_m, g.waist_radius_m, g.length_m),
+                                                   "roller-gear cam")
+
+    def program() -> None:
+        job = build_roller_gear_job(spec.name, spec.machining, g)
+        verify_roller_gear(get_dialect("fanuc").render(job.program), job, g)
+
+    steps["generating program, read back and measured"] = program
+    for name, f in steps.items():
+        s = median_time(f, runs=1)
+        print(f"  {name:45s} {s:8.2f} s   {s / base:6.1f}x the checks' time")
 
 
 if __name__ == "__main__":

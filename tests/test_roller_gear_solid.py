@@ -207,11 +207,14 @@ def test_step_flanks_lie_within_the_fit_tolerance_of_the_exact_flanks():
 
 @needs_kernel
 @pytest.mark.slow
-@pytest.mark.parametrize("changes", [{}, {"threads": 2, "roller_radius_mm": 7, "stops": 6, "index_angle_deg": 150}])
+@pytest.mark.parametrize("changes", [{}, {"threads": 2, "roller_radius_mm": 7, "stops": 6, "index_angle_deg": 150},
+                                     {"stops": 4, "index_angle_deg": 180, "roller_pitch_radius_mm": 50}])
 def test_step_is_one_valid_solid_in_freecad_with_the_mesh_volume(runner, cli, tmp_path, changes):
     """FreeCAD reads the STEP file as one valid solid, of the volume of the STL written beside it
     within 0.5 %, within the globoidal blank: its corners on or inside the end faces, and its
-    tight bounds those of the blank."""
+    tight bounds those of the blank. On 4 stops the waist circle is short against the cam's
+    length (the ends stand 75 deg round it), and the blank grown to trim the grooves stops its
+    arc short of the grown ends."""
     import trimesh
     import yaml
 
@@ -233,3 +236,21 @@ def test_step_is_one_valid_solid_in_freecad_with_the_mesh_volume(runner, cli, tm
     vertices = np.array(fc["vertices_mm"])
     assert np.max(np.abs(vertices[:, 0])) == pytest.approx(doc["length_mm"] / 2, abs=1e-3)
     assert np.max(np.hypot(vertices[:, 1], vertices[:, 2])) <= doc["end_radius_mm"] + 1e-3
+
+
+@pytest.mark.slow
+def test_a_solid_with_a_roller_in_it_is_not_written(runner, cli, tmp_path):
+    """A cycloid over 100 deg: near the line of centres the end discs of the cutter sweep deeper
+    than the envelope of their own diameter (the bottom's envelope folds over), so the rollers
+    carried through the turn find material at their outer end: exit 3, the reason given, and no
+    file even with --allow-infeasible (docs/roller-gear.md)."""
+    import yaml
+
+    data = yaml.safe_load(SPEC.read_text())
+    data["cam"].update({"motion": {"law": "cycloid"}, "index_angle_deg": 100})
+    path = tmp_path / "fast.yaml"
+    path.write_text(yaml.safe_dump(data))
+    stl = tmp_path / "cam.stl"
+    r = runner.invoke(cli, ["profile", str(path), "--stl", str(stl), "--allow-infeasible"])
+    assert r.exit_code == 3 and "the solid is not written" in r.output and "docs/roller-gear.md" in r.output
+    assert not stl.exists()

@@ -66,7 +66,7 @@ def _barrel_result(barrel: BarrelDesign, solid: bool, step: bool) -> BarrelProfi
         return _brep(groove_model(g), cylinder_blank(g.outer_radius_m, body.x_range_m), "barrel cam", body)
 
     parts = _solid(barrel, solid or step, lambda: cam_body(g, barrel.mesh_tolerance_m), lambda: Turret.of(g),
-                   brep if step else None)
+                   brep if step else None, "docs/barrel.md")
     return BarrelProfileResult(design=barrel, **parts)
 
 
@@ -84,16 +84,16 @@ def _roller_gear_result(ribs: RollerGearDesign, solid: bool, step: bool) -> Roll
                      "roller-gear cam", body)
 
     parts = _solid(ribs, solid or step, lambda: cam_body(g, ribs.mesh_tolerance_m), lambda: GloboidTurret.of(g),
-                   brep if step else None)
+                   brep if step else None, "docs/roller-gear.md")
     return RollerGearProfileResult(design=ribs, **parts)
 
 
 def _solid(design, wanted: bool, make_body: Callable[[], BodyMesh], turret: Callable[[], Turret],
-           make_brep: Callable[[BodyMesh], tuple[StepSolid | None, dict, list[str]]] | None) -> dict:
+           make_brep: Callable[[BodyMesh], tuple[StepSolid | None, dict, list[str]]] | None, doc: str) -> dict:
     """The fields of a right-angle cam's result (api.results.SolidCamResult): the design's
     document and failures, with, when `wanted` and the design lets it close (an undercut flank
     folds over), its solid made, the rollers simulated against it (verify.roller_sim), and its
-    B-rep (`make_brep`), each with why it is not to be written."""
+    B-rep (`make_brep`), each with why it is not to be written (the kind's limits are in `doc`)."""
     from .. import progress
     from ..verify.roller_sim import simulate
 
@@ -113,9 +113,10 @@ def _solid(design, wanted: bool, make_body: Callable[[], BodyMesh], turret: Call
             else:
                 report = simulate(body.vertices, body.faces, turret(), body.tolerance_m)
     if body is not None and report is not None:
-        failures += _simulation_failures(report, body.tolerance_m)
+        found = _simulation_failures(report, body.tolerance_m, doc)
+        failures += found
         if report.max_penetration_m > body.tolerance_m:
-            solid_problem = "the solid is not written: " + _simulation_failures(report, body.tolerance_m)[-1]
+            solid_problem = "the solid is not written: " + found[-1]
         d["solid"] = {"volume_mm3": body.volume_m3 * 1e9, "triangles": int(len(body.faces)),
                       "mesh_tolerance_mm": body.tolerance_m * 1000.0,
                       "x_range_mm": [v * 1000.0 for v in body.x_range_m], "simulation": report.as_dict()}
@@ -130,7 +131,7 @@ def _solid(design, wanted: bool, make_body: Callable[[], BodyMesh], turret: Call
                 simulation=report, brep=brep, solid_problem=solid_problem, step_problem=step_problem)
 
 
-def _simulation_failures(report: SimulationReport, tolerance_m: float) -> list[str]:
+def _simulation_failures(report: SimulationReport, tolerance_m: float, doc: str) -> list[str]:
     """What the rollers carried through a cam turn found beyond the solid's tolerance, with the
     reason when they found no flank within the rays' reach or a roller in material."""
     from ..verify.roller_sim import REACH_TOLERANCES
@@ -143,7 +144,7 @@ def _simulation_failures(report: SimulationReport, tolerance_m: float) -> list[s
              # the groove is what the rollers sweep: a roller in material is the solid's fault
              ("penetration of a roller", report.max_penetration_m,
               "the solid, bounded by the flanks' envelope, is not the volume the rollers sweep here (the envelope "
-              "folds over itself: a known limit, docs/barrel.md)")]
+              f"folds over itself: a known limit, {doc})")]
     return [f"the simulated rollers against the solid: the largest {what} is {value * 1000:.4f} mm, beyond "
             f"cam.mesh_tolerance_mm = {tolerance_m * 1000:g}" + (f"; {why}" if value >= reach else "")
             for what, value, why in found if not value <= tolerance_m]

@@ -29,6 +29,8 @@ MM_PER_M = 1000.0
 SEWING_MM = 1e-4
 #: How far beyond the blank [mm] each groove is kept before it is taken from the blank.
 TRIM_MM = 1.0
+#: How far round its half-turn [rad] the waist circle of a grown globoid may run (80 deg).
+GROWN_ARC = 1.3962634015954636
 
 
 @dataclass(frozen=True)
@@ -149,7 +151,10 @@ def cylinder_blank(outer_radius_m: float, x_range_m: tuple[float, float]) -> Bla
 def globoid_blank(center_distance_m: float, waist_radius_m: float, length_m: float) -> Blank:
     """A roller-gear cam's blank: between the end faces |x| <= length / 2, outside the torus that
     the waist circle (radius r2c about the turret axis, c1 from the cam axis) sweeps about x; the
-    profile (an arc of the waist circle, the ends and the axis) revolved about x."""
+    profile (an arc of the waist circle, the ends and the axis) revolved about x. Grown by g, the
+    ends move out by g and the waist circle shrinks by g; where its arc would no longer reach the
+    grown ends (a short waist circle), it stops at GROWN_ARC of its half-turn and straight lines
+    go on to the ends' rim."""
     import math
 
     from OCP.BRepBuilderAPI import BRepBuilderAPI_MakeEdge, BRepBuilderAPI_MakeFace, BRepBuilderAPI_MakeWire
@@ -161,12 +166,20 @@ def globoid_blank(center_distance_m: float, waist_radius_m: float, length_m: flo
 
     def blank(grow: float) -> Any:
         h, r = half + grow, r2c - grow
-        R_end = c1 - math.sqrt(r * r - h * h)
-        p = [gp_Pnt(-h, 0.0, 0.0), gp_Pnt(h, 0.0, 0.0), gp_Pnt(h, R_end, 0.0), gp_Pnt(0.0, c1 - r, 0.0),
-             gp_Pnt(-h, R_end, 0.0)]
+        x_arc = min(h, r * math.sin(GROWN_ARC))
+        R_arc = c1 - math.sqrt(r * r - x_arc * x_arc)
+        R_rim = max(R_arc, c1 - math.sqrt(max(r2c * r2c - half * half, 0.0)) + grow)
+        corners = [(-h, 0.0), (h, 0.0), (h, R_rim), (x_arc, R_arc), (0.0, c1 - r), (-x_arc, R_arc), (-h, R_rim)]
+        p = [gp_Pnt(x, y, 0.0) for x, y in corners]
         wire = BRepBuilderAPI_MakeWire()
-        for curve in (GC_MakeSegment(p[0], p[1]).Value(), GC_MakeSegment(p[1], p[2]).Value(),
-                      GC_MakeArcOfCircle(p[2], p[3], p[4]).Value(), GC_MakeSegment(p[4], p[0]).Value()):
+        curves = [GC_MakeSegment(p[0], p[1]).Value(), GC_MakeSegment(p[1], p[2]).Value()]
+        if p[2].Distance(p[3]) > SEWING_MM:
+            curves.append(GC_MakeSegment(p[2], p[3]).Value())
+        curves.append(GC_MakeArcOfCircle(p[3], p[4], p[5]).Value())
+        if p[5].Distance(p[6]) > SEWING_MM:
+            curves.append(GC_MakeSegment(p[5], p[6]).Value())
+        curves.append(GC_MakeSegment(p[6], p[0]).Value())
+        for curve in curves:
             wire.Add(BRepBuilderAPI_MakeEdge(curve).Edge())
         face = BRepBuilderAPI_MakeFace(wire.Wire(), True).Face()
         return BRepPrimAPI_MakeRevol(face, gp_Ax1(gp_Pnt(0.0, 0.0, 0.0), gp_Dir(1.0, 0.0, 0.0)), 2.0 * math.pi).Shape()
