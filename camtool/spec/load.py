@@ -48,9 +48,10 @@ class SpecInvalid(BadInput):
 # YAML -----------------------------------------------------------------------------------------
 
 
-#: What a spec (or catalogue) file may be: its size, how deep its nesting goes, how many aliases
-#: it may use (each one is expanded where it is used), and the digits of an integer literal.
-MAX_FILE_BYTES = 1_000_000
+#: What a spec (or catalogue) file may be: its size (a contour of the longest point list,
+#: MAX_ITEMS points written to 0.0001 mm, is about 3 MB), how deep its nesting goes, how many
+#: aliases it may use (each one is expanded where it is used), and the digits of an integer literal.
+MAX_FILE_BYTES = 4_000_000
 MAX_DEPTH = 40
 MAX_ALIASES = 200
 MAX_INT_DIGITS = 18
@@ -91,8 +92,23 @@ def _construct_int(loader: yaml.SafeLoader, node: yaml.ScalarNode):
     return yaml.constructor.SafeConstructor.construct_yaml_int(loader, node)
 
 
-_UniqueKeyLoader.add_constructor(yaml.resolver.BaseResolver.DEFAULT_MAPPING_TAG, _construct_mapping)
-_UniqueKeyLoader.add_constructor("tag:yaml.org,2002:int", _construct_int)
+def _rules(loader: type) -> None:
+    """The constructors of a spec's loader."""
+    loader.add_constructor(yaml.resolver.BaseResolver.DEFAULT_MAPPING_TAG, _construct_mapping)
+    loader.add_constructor("tag:yaml.org,2002:int", _construct_int)
+
+
+_rules(_UniqueKeyLoader)
+
+#: The loader that reads specs: the same rules over libyaml's parser where PyYAML has it (some
+#: ten times as fast), else over the pure-Python one.
+Loader: type = _UniqueKeyLoader
+if getattr(yaml, "__with_libyaml__", False):
+    class _FastUniqueKeyLoader(yaml.CSafeLoader):
+        """_UniqueKeyLoader's rules over libyaml's parser."""
+
+    _rules(_FastUniqueKeyLoader)
+    Loader = _FastUniqueKeyLoader
 
 
 def _line(event) -> int | str:
@@ -100,11 +116,32 @@ def _line(event) -> int | str:
     return event.start_mark.line + 1 if event.start_mark is not None else "?"
 
 
+def _plainly_shallow(text: str) -> bool:
+    """Whether the text cannot nest deeper than MAX_DEPTH nor hold more than MAX_ALIASES aliases,
+    by bounds read off the characters: a block collection nests one indent deeper than its
+    parent (depth <= the deepest indent + 1, beside the flow brackets), a flow collection opens
+    a bracket, and an alias is written with '*'."""
+    import numpy as np
+
+    if text.count("*") > MAX_ALIASES:
+        return False
+    indent = max((len(line) - len(line.lstrip(" -?")) for line in text.splitlines()), default=0)
+    codes = np.frombuffer(text.encode("utf-8"), dtype=np.uint8)
+    steps = np.zeros(len(codes), dtype=np.int32)
+    steps[(codes == ord("[")) | (codes == ord("{"))] = 1
+    steps[(codes == ord("]")) | (codes == ord("}"))] = -1
+    flow = int(np.cumsum(steps).max(initial=0))
+    return indent + 1 + flow <= MAX_DEPTH
+
+
 def _check_shape(text: str, source: str) -> None:
     """Refuse, before composing, a document nested deeper than MAX_DEPTH or with more than
-    MAX_ALIASES aliases (an alias bomb): the event stream is read without recursion."""
+    MAX_ALIASES aliases (an alias bomb): the event stream is read without recursion, unless
+    the characters alone show it cannot be (`_plainly_shallow`)."""
+    if _plainly_shallow(text):
+        return
     depth = aliases = 0
-    for event in yaml.parse(text, Loader=_UniqueKeyLoader):
+    for event in yaml.parse(text, Loader=Loader):
         if isinstance(event, (yaml.MappingStartEvent, yaml.SequenceStartEvent)):
             depth += 1
             if depth > MAX_DEPTH:
@@ -119,14 +156,30 @@ def _check_shape(text: str, source: str) -> None:
                                "write the values out")
 
 
+def _compose(text: str, source: str) -> tuple[Any, yaml.Node | None]:
+    """(data, node tree) of YAML text, its shape checked first."""
+    _check_shape(text, source)
+    loader = Loader(text)
+    try:
+        node = loader.get_single_node()
+        return (loader.construct_document(node) if node is not None else None), node
+    finally:
+        loader.dispose()
+
+
 def parse_yaml(text: str, source: str) -> tuple[Any, yaml.Node | None]:
-    """Parse YAML text into (data, node tree). Malformed YAML raises BadInput with the line."""
+    """Parse YAML text into (data, node tree): the events once (`_check_shape`), then the tree
+    once, from which the data are constructed (the tree keeps the lines for the messages); long
+    point lists are read beside YAML (spec.runs). Malformed YAML raises BadInput with the line."""
     if len(text) > MAX_FILE_BYTES:
         raise BadInput(f"{source}: {len(text)} characters; a spec or catalogue holds at most {MAX_FILE_BYTES}")
+    from .runs import put_back, take_runs
+
     try:
-        _check_shape(text, source)
-        node = yaml.compose(text, Loader=_UniqueKeyLoader)
-        data = yaml.load(text, Loader=_UniqueKeyLoader)
+        reduced, runs = take_runs(text)
+        data, node = _compose(reduced, source)
+        if runs and not put_back(data, node, runs):
+            data, node = _compose(text, source)  # a run inside a longer list: all of it YAML's
     except yaml.MarkedYAMLError as exc:
         mark = exc.problem_mark or exc.context_mark
         line = f":{mark.line + 1}" if mark else ""
@@ -175,6 +228,8 @@ def _line_of(node, path: tuple) -> int | None:
                     nxt = v
                     break
             node = nxt
+        elif isinstance(node, yaml.SequenceNode) and isinstance(step, int) and hasattr(node, "run_first_line"):
+            return node.run_first_line + step + 1  # a point of a long run (spec.runs): one a line
         elif isinstance(node, yaml.SequenceNode) and isinstance(step, int) and step < len(node.value):
             node = node.value[step]
         else:
