@@ -92,7 +92,7 @@ def _construct_int(loader: yaml.SafeLoader, node: yaml.ScalarNode):
     return yaml.constructor.SafeConstructor.construct_yaml_int(loader, node)
 
 
-def _rules(loader: type) -> None:
+def _rules(loader: type[yaml.SafeLoader] | type[yaml.CSafeLoader]) -> None:
     """The constructors of a spec's loader."""
     loader.add_constructor(yaml.resolver.BaseResolver.DEFAULT_MAPPING_TAG, _construct_mapping)
     loader.add_constructor("tag:yaml.org,2002:int", _construct_int)
@@ -102,7 +102,7 @@ _rules(_UniqueKeyLoader)
 
 #: The loader that reads specs: the same rules over libyaml's parser where PyYAML has it (some
 #: ten times as fast), else over the pure-Python one.
-Loader: type = _UniqueKeyLoader
+Loader: type[yaml.SafeLoader] | type[yaml.CSafeLoader] = _UniqueKeyLoader
 if getattr(yaml, "__with_libyaml__", False):
     class _FastUniqueKeyLoader(yaml.CSafeLoader):
         """_UniqueKeyLoader's rules over libyaml's parser."""
