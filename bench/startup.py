@@ -18,6 +18,7 @@ CASES = {
     "camtool --version": [sys.executable, "-m", "camtool", "--version"],
     "camtool --help": [sys.executable, "-m", "camtool", "--help"],
     "camtool laws cycloid --json": [sys.executable, "-m", "camtool", "laws", "cycloid", "--json"],
+    "camtool laws --json (13 laws)": [sys.executable, "-m", "camtool", "laws", "--json"],
 }
 
 

@@ -47,3 +47,24 @@ def bisect_roots(f: Callable[[np.ndarray], np.ndarray], lo: np.ndarray, hi: np.n
         lo, f_lo = np.where(left, mid, lo), np.where(left, f_mid, f_lo)
         hi = np.where(left, hi, mid)
     return np.where(ok, 0.5 * (lo + hi), np.nan)
+
+
+def monotone_roots(f: Callable[[np.ndarray], tuple[np.ndarray, np.ndarray]], lo: np.ndarray, hi: np.ndarray,
+                   tol: float, max_steps: int = 200) -> np.ndarray:
+    """Roots of an increasing f in [lo, hi], elementwise (f gives values and derivatives):
+    Newton's steps where they stay inside the bracket that the values keep, bisection where they
+    do not, until every bracket or step is within `tol` (f(lo) <= 0 <= f(hi) assumed)."""
+    lo, hi = np.array(lo, dtype=float), np.array(hi, dtype=float)
+    x = 0.5 * (lo + hi)
+    for _ in range(max_steps):
+        y, dy = f(x)
+        lo, hi = np.where(y <= 0.0, x, lo), np.where(y >= 0.0, x, hi)
+        with np.errstate(divide="ignore", invalid="ignore"):
+            newton = x - y / dy
+        inside = np.isfinite(newton) & (newton > lo) & (newton < hi)
+        step = np.where(inside, newton, 0.5 * (lo + hi))
+        done = (np.abs(step - x) <= tol) | (hi - lo <= tol) | (y == 0.0)
+        x = np.where(y == 0.0, x, step)
+        if np.all(done):
+            return x
+    return x

@@ -141,3 +141,50 @@ def test_parallel_cam_plate_needs_no_more_blocks_than_welding():
     assert distance_to_polyline(sample_path(els, 0.001), truth).max() <= 0.01
     assert distance_to_polyline(sample_path(welded, 0.001), truth).max() <= 0.0101
     assert len(els) <= len(welded)
+
+
+def _wavy_tool_path(step: float = 0.05, offset: float = 5.0):
+    """The tool-centre path of r = 50 + 6 sin(phi) + 2 cos(2 phi) offset by 5 mm, as chords of
+    `step` mm (6946 points), with their tangents."""
+    t = np.linspace(0.0, 2.0 * math.pi, 200001)
+    r, dr = 50 + 6 * np.sin(t) + 2 * np.cos(2 * t), 6 * np.cos(t) - 4 * np.sin(2 * t)
+    P = np.stack([r * np.cos(t), r * np.sin(t)], -1)
+    T = np.stack([dr * np.cos(t) - r * np.sin(t), dr * np.sin(t) + r * np.cos(t)], -1)
+    T /= np.linalg.norm(T, axis=1)[:, None]
+    Q = P + offset * np.stack([T[:, 1], -T[:, 0]], -1)
+    S = np.concatenate([[0.0], np.cumsum(np.linalg.norm(np.diff(Q, axis=0), axis=1))])
+    s = np.linspace(0.0, S[-1], int(S[-1] / step) + 1)
+    Qs = np.stack([np.interp(s, S, Q[:, 0]), np.interp(s, S, Q[:, 1])], -1)
+    return Qs, tangents_of(Qs, closed=True)
+
+
+@pytest.mark.slow
+def test_the_fit_is_the_same_whatever_blas_threads_the_machine_runs():
+    """The arc spline at 0.002 mm of a 6946-point tool path: the same arcs to the last bit with
+    BLAS allowed 1 and 4 threads around it in this process, and in fresh processes started with
+    OPENBLAS_NUM_THREADS=1 and 4 (the fit pins BLAS, SciPy's too, to one thread; unpinned, two
+    threads found 22 arcs where one found 23)."""
+    import os
+    import subprocess
+    import sys
+
+    from threadpoolctl import threadpool_limits
+
+    Q, T = _wavy_tool_path()
+    fits = []
+    for threads in (1, 4):
+        with threadpool_limits(limits=threads, user_api="blas"):
+            fits.append(fit_arc_spline(Q, T, 0.002, closed=True))
+    assert fits[0] == fits[1] and len(fits[0]) > 15
+    script = ("import sys; sys.path.insert(0, 'tests')\n"
+              "from test_arcspline import _wavy_tool_path\n"
+              "from camtool.fitting.arcspline import fit_arc_spline\n"
+              "Q, T = _wavy_tool_path()\n"
+              "print(repr([(e.start, e.end) for e in fit_arc_spline(Q, T, 0.002, closed=True)]))\n")
+    here = repr([(e.start, e.end) for e in fits[0]])
+    root = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+    for threads in ("1", "4"):
+        out = subprocess.run([sys.executable, "-c", script], capture_output=True, text=True, cwd=root, timeout=300,
+                             env={**os.environ, "OPENBLAS_NUM_THREADS": threads, "OMP_NUM_THREADS": threads})
+        assert out.returncode == 0, out.stderr
+        assert out.stdout.strip() == here

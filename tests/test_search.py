@@ -2,6 +2,8 @@
 
 import math
 
+import numpy as np
+
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
@@ -47,3 +49,19 @@ def test_distance_to_polylines(seed, within):
     assert np.all((d[~near] == np.inf) | (d[~near] == each[~near]))
     rings = shapely.MultiLineString([np.vstack([inner, inner[:1]]), np.vstack([outer, outer[:1]])])
     assert np.allclose(distance_to_polylines(q, [inner, outer]), shapely.distance(rings, shapely.points(q)), atol=1e-3)
+
+
+def test_monotone_roots_agree_with_bisection_where_the_slope_vanishes():
+    """S^-1 of every registered law at S = 0.01, 0.25, 0.5, 0.75 and 0.99: Newton inside the
+    bracket (search.monotone_roots) and plain bisection agree to 1e-14, though v = dS/dT is nil
+    at the ends of the index and, for some laws, on flats inside it."""
+    from camtool.motion.laws import get_law
+    from camtool.search import bisect_roots, monotone_roots
+    from camtool.spec.laws import law_names
+
+    s = np.array([0.01, 0.25, 0.5, 0.75, 0.99])
+    for name in law_names():
+        law = get_law(name)
+        newton = monotone_roots(lambda t: (law(t).S - s, law(t).v), np.zeros(5), np.ones(5), tol=1e-15)
+        plain = bisect_roots(lambda t: law(t).S - s, np.zeros(5), np.ones(5), tol=1e-15)
+        assert np.max(np.abs(newton - plain)) < 1e-14, name

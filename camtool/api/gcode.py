@@ -11,7 +11,8 @@ import os
 
 from ..errors import BadInput
 from ..spec.model import BarrelMachining, RollerGearMachining
-from .results import GcodeResult, jsonable
+from .results import GcodeResult
+from ..jsondoc import jsonable
 from .source import SpecLike, about, open_spec
 
 #: The least increments `integer_units` accepts [mm]: IS-C (0.0001) to a whole millimetre.

@@ -9,7 +9,8 @@ from collections.abc import Callable
 from pathlib import Path
 from typing import TYPE_CHECKING
 
-from .results import BarrelProfileResult, LifeResult, ProfileResult, RollerGearProfileResult, SizeResult, jsonable
+from .results import BarrelProfileResult, LifeResult, ProfileResult, RollerGearProfileResult, SizeResult
+from ..jsondoc import jsonable
 from .source import SpecLike, about, open_spec
 
 if TYPE_CHECKING:

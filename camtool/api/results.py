@@ -6,24 +6,9 @@ writes to a file."""
 from __future__ import annotations
 
 import copy
-import math
 from dataclasses import dataclass, field
 from functools import cached_property
 from typing import Any
-
-
-def jsonable(obj: Any) -> Any:
-    """`obj` as plain JSON data: numpy scalars and arrays as numbers and lists, tuples as lists,
-    keys as text; +/-inf and nan become None (JSON has no infinity)."""
-    if isinstance(obj, dict):
-        return {str(k): jsonable(v) for k, v in obj.items()}
-    if isinstance(obj, (list, tuple)):
-        return [jsonable(v) for v in obj]
-    if hasattr(obj, "tolist"):  # numpy scalar or array
-        return jsonable(obj.tolist())
-    if isinstance(obj, float) and not math.isfinite(obj):
-        return None
-    return obj
 
 
 @dataclass(frozen=True, kw_only=True)

@@ -45,7 +45,7 @@ def finish(result: JobResult, report: Callable[[Any, Console], None], as_json: b
 
 def emit_json(obj: Any) -> None:
     """Print `obj` as JSON on stdout."""
-    from ..api.results import jsonable
+    from ..jsondoc import jsonable
 
     sys.stdout.write(json.dumps(jsonable(obj), indent=2, ensure_ascii=False, allow_nan=False) + "\n")
 

@@ -388,7 +388,24 @@ def fit_arc_spline(points: ArrayLike, tangents: ArrayLike, tolerance: float, max
     fitted on its own; where it meets a neighbour without a corner (the start of a closed curve)
     its end tangent is held, so the whole chain stays G1 there; list 0 in `breaks` if a closed
     curve has a corner where it closes. A stretch where no optimised chain passes keeps its
-    biarcs."""
+    biarcs.
+
+    BLAS runs on one thread here: SLSQP's steps are small dense products, which OpenBLAS's
+    threads make about ten times slower (3.0 ms a step against 0.29 ms), and whose sums they
+    order by the machine's core count, so that the chain found, even its arcs' count, would
+    depend on the machine (22 arcs on two threads, 23 on one, for a curve at 0.002 mm). SciPy
+    brings its own BLAS, which the limit reaches only once it is loaded: it is imported first."""
+    import importlib
+
+    from threadpoolctl import threadpool_limits
+
+    importlib.import_module("scipy.optimize")  # its BLAS loaded, so that the limit holds it too
+    with threadpool_limits(limits=1, user_api="blas"):
+        return _fit_arc_spline(points, tangents, tolerance, max_radius, breaks, closed)
+
+
+def _fit_arc_spline(points: ArrayLike, tangents: ArrayLike, tolerance: float, max_radius: float,
+                    breaks: Iterable[int], closed: bool) -> list[Element]:
     curve = SampledCurve(points, tangents)
     N = len(curve.p)
     S = np.concatenate([[0.0], np.cumsum(np.linalg.norm(np.diff(curve.p, axis=0), axis=1))])

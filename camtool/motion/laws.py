@@ -12,14 +12,15 @@ a = d2S/dT2, j = d3S/dT3.
 from __future__ import annotations
 
 from dataclasses import dataclass
-from typing import Callable, Mapping
+from typing import TYPE_CHECKING, Callable, Mapping
 
 import numpy as np
 
 from ..arrays import Floats
 
 from ..spec.laws import LawTerms, bind
-from ..spec.model import MotionSpec
+if TYPE_CHECKING:
+    from ..spec.model import MotionSpec
 from .piecewise import (
     Kinematics,
     PiecewiseCurve,

@@ -1,0 +1,21 @@
+"""Plain JSON data from the core's numbers: the documents of `--json` and of the library's
+results."""
+
+from __future__ import annotations
+
+import math
+from typing import Any
+
+
+def jsonable(obj: Any) -> Any:
+    """`obj` as plain JSON data: numpy scalars and arrays as numbers and lists, tuples as lists,
+    keys as text; +/-inf and nan become None (JSON has no infinity)."""
+    if isinstance(obj, dict):
+        return {str(k): jsonable(v) for k, v in obj.items()}
+    if isinstance(obj, (list, tuple)):
+        return [jsonable(v) for v in obj]
+    if hasattr(obj, "tolist"):  # numpy scalar or array
+        return jsonable(obj.tolist())
+    if isinstance(obj, float) and not math.isfinite(obj):
+        return None
+    return obj
