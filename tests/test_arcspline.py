@@ -188,3 +188,20 @@ def test_the_fit_is_the_same_whatever_blas_threads_the_machine_runs():
                              env={**os.environ, "OPENBLAS_NUM_THREADS": threads, "OMP_NUM_THREADS": threads})
         assert out.returncode == 0, out.stderr
         assert out.stdout.strip() == here
+
+
+@pytest.mark.parametrize("tol", [0.01, 0.002])
+def test_the_two_pass_deviation_finds_what_sampling_everywhere_finds(tol):
+    """fitting.path.largest_distance_to_polyline (a sixteenth of the samples, then all of them
+    about each peak and at the elements' ends) against the distance of every sample at the
+    step: the same largest value within 1e-6 mm, for the arc spline, biarcs, and a chord polygon
+    whose corners make the peaks."""
+    from camtool.fitting.biarc import fit_biarcs
+    from camtool.fitting.path import Line, largest_distance_to_polyline
+
+    Q, T = _wavy_tool_path()
+    polygon = [Line(tuple(a), tuple(b)) for a, b in zip(Q[::40], np.roll(Q[::40], -1, axis=0))]
+    for path in (fit_arc_spline(Q, T, tol, closed=True), fit_biarcs(Q, T, tol), polygon):
+        step = max(tol / 4, 1e-4)
+        everywhere = distance_to_polyline(sample_path(path, step), Q, True).max()
+        assert largest_distance_to_polyline(path, Q, step, True) == pytest.approx(everywhere, abs=1e-6)

@@ -131,6 +131,47 @@ def sample_path(elements: Sequence[Element], step: float) -> np.ndarray:
     return np.concatenate(pts)
 
 
+#: How many of `largest_distance_to_polyline`'s fine samples the first, coarse pass takes one of.
+COARSE_STRIDE = 16
+
+
+def largest_distance_to_polyline(elements: Sequence[Element], points: np.ndarray, step: float,
+                                 closed: bool = True) -> float:
+    """The largest distance from a path to a densely sampled polyline, as sampling the path every
+    `step` finds it, in two passes: every COARSE_STRIDE-th of those samples first, then all of
+    them about each coarse local maximum (the interval either side of it) and at every
+    element's ends (where a corner may put a peak). The distance from a smooth element to a
+    smooth curve has its peaks where the coarse samples rise to them; so the second pass finds
+    the largest value the samples at `step` everywhere find, at a sixteenth of the queries, to
+    within the ripple of the distance to a polyline between its vertices (its chord sag: below
+    1e-6 mm on a contour sampled at 0.05 mm with radii over 1 mm)."""
+    fine, coarse, owner = [], [], []
+    for k, e in enumerate(elements):
+        n = max(2, int(math.ceil(e.length / step)) + 1)
+        fine.append(e.sample(n))
+        idx = np.arange(0, n, COARSE_STRIDE)
+        coarse.append(idx if idx[-1] == n - 1 else np.append(idx, n - 1))
+        owner.append(np.full(len(coarse[-1]), k))
+    P = np.concatenate([f[c] for f, c in zip(fine, coarse)])
+    d = distance_to_polyline(P, points, closed)
+    # local maxima of the coarse distances along the whole path, and every element's ends
+    rise = np.r_[True, d[1:] >= d[:-1]]
+    fall = np.r_[d[:-1] >= d[1:], True]
+    ends = np.concatenate([np.r_[True, np.zeros(len(c) - 2, bool), True] if len(c) > 1 else [True] for c in coarse])
+    peaks = np.flatnonzero((rise & fall) | ends)
+    own = np.concatenate(owner)
+    starts = np.cumsum([0] + [len(c) for c in coarse[:-1]])
+    picked = []
+    for j in peaks:
+        k = own[j]
+        local = j - starts[k]
+        c = coarse[k]
+        lo, hi = c[max(local - 1, 0)], c[min(local + 1, len(c) - 1)]
+        picked.append(fine[k][lo : hi + 1])
+    near = distance_to_polyline(np.concatenate(picked), points, closed)
+    return float(max(d.max(), near.max()))
+
+
 def distance_to_path(q: np.ndarray, elements: Sequence[Element]) -> np.ndarray:
     """Distance from points q to the nearest element of a path."""
     q = np.atleast_2d(np.asarray(q, dtype=float))

@@ -21,7 +21,7 @@ from pathlib import Path
 import numpy as np
 from numpy.typing import ArrayLike
 
-from ..fitting.path import Arc, Element, Line, distance_to_polyline
+from ..fitting.path import Arc, Element, Line
 
 #: The cutters of a program: the diameter [mm] of tool 1, or {offset register: diameter [mm]}.
 Tools = Union[float, Mapping[int, float]]
@@ -285,11 +285,12 @@ def _canon_moves(out: str) -> list[Move]:
 
 def deviation(path_elements: Sequence[Element], true_points: ArrayLike, step: float, closed: bool = True) -> float:
     """Two-sided largest distance between a path and a densely sampled true curve (a closed
-    polyline unless `closed` is false)."""
-    from ..fitting.path import distance_to_path, sample_path
+    polyline unless `closed` is false): from the path sampled every `step` (found in two passes,
+    `fitting.path.largest_distance_to_polyline`), and from every point of the curve."""
+    from ..fitting.path import distance_to_path, largest_distance_to_polyline
 
     P = np.asarray(true_points, float)
-    d_path = distance_to_polyline(sample_path(path_elements, step), P, closed)
+    d_path = largest_distance_to_polyline(path_elements, P, step, closed)
     closed_pts = np.vstack([P, P[:1]]) if closed else P
     d_true = distance_to_path(closed_pts, path_elements)
-    return float(max(d_path.max(), d_true.max()))
+    return float(max(d_path, d_true.max()))
