@@ -219,6 +219,9 @@ def test_a_rib_beyond_the_limit_is_infeasible_with_eq_3_30s_way_out(runner, cli,
     ("roller_length_mm: 14", "roller_length_mm: 140", "roller_length_mm"),
     ("center_distance_mm: 130", "center_distance_mm: 70", "center_distance_mm"),
     ("hand: right", "hand: right\n  outer_radius_mm: 90", "outer_radius_mm"),
+    ("hand: right", "hand: right\n  length_mm: 120", "length_mm"),
+    ("hand: right", "hand: right\n  length_mm: -5", "length_mm"),
+    ("cutter_diameter_mm: 24 ", "cutter_diameter_mm: 30 ", "machining.cutter_diameter_mm"),
 ])
 def test_impossible_roller_gear_cams_are_bad_input(runner, cli, tmp_path, old, new, field):
     """Rollers overlapping on the turret, reaching past its axis or the cam's, an outer radius the
@@ -226,7 +229,8 @@ def test_impossible_roller_gear_cams_are_bad_input(runner, cli, tmp_path, old, n
     spec = tmp_path / "bad.yaml"
     spec.write_text(SPEC.read_text().replace(old, new))
     r = runner.invoke(cli, ["profile", str(spec)])
-    assert r.exit_code == 2 and f"cam.{field}" in r.output and len(r.output.strip().splitlines()) == 1, r.output
+    name = field if field.startswith("machining.") else f"cam.{field}"
+    assert r.exit_code == 2 and name in r.output and len(r.output.strip().splitlines()) == 1, r.output
 
 
 @pytest.mark.parametrize("option", ["--dxf", "--csv"])

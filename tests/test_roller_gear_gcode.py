@@ -133,3 +133,14 @@ def test_bad_generating_input_is_one_line_exit_2(runner, cli, tmp_path, change, 
     r = runner.invoke(cli, ["gcode", str(path), "-o", str(tmp_path / "cam.ngc"), *option])
     assert r.exit_code == 2 and message in r.output and len(r.output.strip().splitlines()) == 1, r.output
     assert not (tmp_path / "cam.ngc").exists()
+
+
+def test_a_generating_section_needs_a_roller_gear_cam(runner, cli, tmp_path):
+    """machining.roller_gear beside a barrel cam: one line naming the section and the fix."""
+    data = yaml.safe_load((SPECS / "barrel-6stop.yaml").read_text())
+    data["machining"] = yaml.safe_load(SPEC.read_text())["machining"]
+    path = tmp_path / "mixed.yaml"
+    path.write_text(yaml.safe_dump(data))
+    r = runner.invoke(cli, ["gcode", str(path), "-o", str(tmp_path / "cam.ngc")])
+    assert r.exit_code == 2 and "machining.roller_gear" in r.output and "kind roller_gear" in r.output, r.output
+    assert len(r.output.strip().splitlines()) == 1 and not (tmp_path / "cam.ngc").exists()
