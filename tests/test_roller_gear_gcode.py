@@ -144,3 +144,16 @@ def test_a_generating_section_needs_a_roller_gear_cam(runner, cli, tmp_path):
     r = runner.invoke(cli, ["gcode", str(path), "-o", str(tmp_path / "cam.ngc")])
     assert r.exit_code == 2 and "machining.roller_gear" in r.output and "kind roller_gear" in r.output, r.output
     assert len(r.output.strip().splitlines()) == 1 and not (tmp_path / "cam.ngc").exists()
+
+
+@needs_rs274
+@pytest.mark.parametrize("a, b, tol", [(3000, 7000, 0.002), (10000, 10000, 0.0005)])
+def test_words_carry_every_pulse(runner, cli, tmp_path, a, b, tol):
+    """Pulses that are no power of ten (3000 and 7000 per degree: a word is within half a pulse)
+    and IS-C's 10000 (the words' own step): the program reads back on every node, in camtool's
+    reading and rs274's, each index on its exact pulses, within the tolerance."""
+    path = spec_with(tmp_path, machining={"tolerance_mm": tol}, generating={"a_pulses_per_deg": a, "b_pulses_per_deg": b})
+    r, d = run(runner, cli, path)
+    assert r.exit_code == 0, r.output
+    assert d["nodes_reached"] and d["rs274"]["nodes_reached"] and d["index_pulses"] == {"A": 120 * a, "B": 45 * b}
+    assert d["pitch_deviation_mm"] <= tol and max(d["flanks"]["max_stock_mm"], d["flanks"]["max_gouge_mm"]) <= tol

@@ -141,7 +141,10 @@ def _roller_gear(spec, m: RollerGearMachining) -> GcodeResult:
 
     g = roller_gear_geometry(spec.cam)  # the spec model holds a roller-gear cam beside this section
     job = build_roller_gear_job(spec.name, m, g)
-    text = _render(get_dialect("fanuc"), job.program)
+    # words fine enough that every pulse reads back as written: 10^decimals >= the pulses per degree
+    # (equal: the pulses are the words' own step; more: a word is within half a pulse)
+    finest = max(m.roller_gear.a_pulses_per_deg, m.roller_gear.b_pulses_per_deg)
+    text = _render(get_dialect("fanuc", decimals=max(4, math.ceil(math.log10(finest) - 1e-12))), job.program)
     report = verify_roller_gear(text, job, g)
     failures = roller_gear_failures(report, m.tolerance_mm, m.cutter_diameter_mm, 2000.0 * g.roller_radius_m)
     document = {

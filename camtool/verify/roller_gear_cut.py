@@ -179,7 +179,7 @@ def roller_gear_failures(report: dict, tolerance_mm: float, cutter_mm: float, ro
     if not report["returns_home"]:
         out.append("the program does not return A and B to zero")
     dev = report["pitch_deviation_mm"]
-    if not dev <= tolerance_mm:
+    if report["nodes_reached"] and not dev <= tolerance_mm:
         out.append(f"the linear A-B interpolation leaves the law by {dev:.4f} mm on the pitch surface, beyond "
                    f"machining.tolerance_mm = {tolerance_mm:g}; use node_step: chord or a smaller step_deg")
     fl = report["flanks"]
