@@ -165,6 +165,7 @@ def test_profile_writes_the_solid_and_the_flanks(runner, cli, tmp_path):
     cam = _manifold(rb.cam_body(g, TOL))
     fm = trimesh.load(flanks)
     assert fm.is_winding_consistent
+    assert np.abs(fm.vertices[:, 0]).max() == pytest.approx(g.length_m / 2 * 1000, abs=1e-3)  # to the end faces
     pick = np.arange(0, len(fm.faces), 25)
     centre, normal = fm.triangles_center[pick] / 1000, fm.face_normals[pick]
     front = np.mean([not _inside(cam, c + 5e-5 * n) for c, n in zip(centre, normal)])

@@ -161,9 +161,13 @@ def cam_body(g: rg.RollerGearGeometry, tolerance_m: float) -> BodyMesh:
 
 
 def flank_mesh(g: rg.RollerGearGeometry, tolerance_m: float) -> FlankMesh:
-    """The flanks R8 (Eq 3-33) of the ribs over the whole turn, each from the roller's outer end
-    to its outer edge on the globoid (Eq 3-37) or its inner end, sampled as the solid is;
-    instants where a flank is not on the cam, or the end faces cut it, are left out."""
+    """The flanks R8 (Eq 3-33) of the ribs over the whole turn, each over the stretch of the
+    roller on the cam: from the roller's outer end, or from where an end face cuts the flank
+    (|x7| = length / 2: the deep end of a roller off the line of centres leaves the cam first),
+    to its outer edge on the globoid (Eq 3-37) or its inner end; sampled as the solid is, the
+    instants where no stretch is on the cam left out."""
+    from ..search import bisect_roots
+
     T = np.append(turn_samples(g, solid_mesh.chord_of(tolerance_m)), g.turn_T)
     r2l, r2u = g.roller_span_m
     share = np.linspace(0.0, 1.0, FLANK_SAMPLES)
@@ -173,9 +177,17 @@ def flank_mesh(g: rg.RollerGearGeometry, tolerance_m: float) -> FlankMesh:
         for flank in (rg.PRESSING, rg.RELEASING):
             edge = rg.outer_edge_r2(g, T, tau_0, flank)
             edge = np.where(np.isfinite(edge), edge, r2l)
-            r2 = r2u + (edge - r2u)[:, None] * share[None, :]
+
+            def beyond_end(r2: np.ndarray) -> np.ndarray:
+                return np.abs(rg.flank_points(g, T, r2, tau_0, flank)[:, 0]) - g.length_m / 2.0
+
+            cut = bisect_roots(beyond_end, edge, np.full_like(T, r2u), tol=1e-9)
+            deep = np.where(np.isfinite(cut), cut, r2u)
+            r2 = deep[:, None] + (edge - deep)[:, None] * share[None, :]
             P = rg.flank_points(g, T[:, None], r2, tau_0, flank)
-            on = np.all(g.inside_blank(P * [1.0, 1.0 - 1e-9, 1.0 - 1e-9]), axis=1)
+            inward = P * [1.0, 1.0 - 1e-9, 1.0 - 1e-9]
+            inward[..., 0] *= 1.0 - 1e-7  # the points on an end face, just inside it
+            on = np.all(g.inside_blank(inward), axis=1)
             axis = to_cam_frame(g.index_angle_rad * T[:, None], rg.roller_point(g, T[:, None], r2, tau_0))
             strips.append((P, axis, on))
     return solid_mesh.flank_strips(strips)
