@@ -255,3 +255,5 @@ def test_a_solid_with_a_roller_in_it_is_not_written(runner, cli, tmp_path):
     r = runner.invoke(cli, ["profile", str(path), "--stl", str(stl), "--allow-infeasible"])
     assert r.exit_code == 3 and "the solid is not written" in r.output and "docs/roller-gear.md" in r.output
     assert not stl.exists()
+    r = runner.invoke(cli, ["profile", str(path)])  # the table for people says why, too
+    assert r.exit_code == 3 and "infeasible: the simulated rollers against the solid" in r.output, r.output

@@ -9,8 +9,6 @@ from .options import console, emit_json, fmt, force_option, json_option, key_val
 
 
 def _barrel_report(job, out) -> None:
-    from rich.table import Table
-
     d = job.design.as_dict()
     out.print(f"barrel cam: n = {d['stops']}, Gm = {d['threads']}, θh = {d['index_angle_deg']:g}°, {d['hand']} hand, "
               f"kp = {d['kp']:.4f}, law {d['motion_law']}")
@@ -27,26 +25,12 @@ def _barrel_report(job, out) -> None:
         ("undercut", "YES" if d["undercut"] else "no"),
     ]
     out.print(key_value_table("Design checks", rows))
-    g = Table(title="Grooves (Eq 3-9): where each roller meets the cam")
-    for col in ("groove", "τ0", "max ψ exact", "at T, l3", "max ψ Eq 3-10", "min flank radius", "undercut"):
-        g.add_column(col, justify="right")
-    for r in d["grooves"]:
-        at = r["max_pressure_angle_at"]
-        g.add_row(f"{r['groove']}{' (main)' if r['main'] else ''}", f"{r['tau_0_deg']:.2f}°",
-                  f"{fmt(r['max_pressure_angle_deg']['exact'])}°",
-                  f"{at['T']:.3f}, {at['l3_mm']:.2f} mm" if at else "-",
-                  f"{fmt(r['max_pressure_angle_deg']['approximate'])}°", f"{fmt(r['min_flank_curvature_radius_mm'])} mm",
-                  "YES" if r["undercut"] else "no")
-    out.print(g)
-    for p in d["failures"]:
-        out.print(f"[red]infeasible[/red]: {p}")
-    for w in d["warnings"]:
-        out.print(f"[yellow]warning[/yellow]: {w}")
+    _flank_table(out, "Grooves (Eq 3-9): where each roller meets the cam", d["grooves"], "groove", "l3",
+                 "max ψ Eq 3-10")
+    _verdicts(job, out)
 
 
 def _roller_gear_report(job, out) -> None:
-    from rich.table import Table
-
     d = job.design.as_dict()
     out.print(f"roller-gear cam: n = {d['stops']}, Gm = {d['threads']}, θh = {d['index_angle_deg']:g}°, {d['hand']} "
               f"hand, l/c1 = {d['l_over_c']:.4f}, law {d['motion_law']}")
@@ -62,19 +46,34 @@ def _roller_gear_report(job, out) -> None:
         ("undercut", "YES" if d["undercut"] else "no"),
     ]
     out.print(key_value_table("Design checks", rows))
-    t = Table(title="Ribs (Eq 3-32): where each roller meets the cam")
-    for col in ("rib", "τ0", "max ψ exact", "at T, r2", "max ψ Eq 3-29", "min flank radius", "undercut"):
+    _flank_table(out, "Ribs (Eq 3-32): where each roller meets the cam", d["ribs"], "rib", "r2", "max ψ Eq 3-29")
+    _verdicts(job, out)
+
+
+def _flank_table(out, title: str, reports: list[dict], label: str, along: str, approximate: str) -> None:
+    """One row per groove or rib (geometry.flank_checks.FlankReport.as_dict): its largest
+    pressure angle exactly, where, by the approximation, its smallest flank radius, undercut."""
+    from rich.table import Table
+
+    t = Table(title=title)
+    for col in (label, "τ0", "max ψ exact", f"at T, {along}", approximate, "min flank radius", "undercut"):
         t.add_column(col, justify="right")
-    for r in d["ribs"]:
+    for r in reports:
         at = r["max_pressure_angle_at"]
-        t.add_row(f"{r['rib']}{' (main)' if r['main'] else ''}", f"{r['tau_0_deg']:.2f}°",
-                  f"{fmt(r['max_pressure_angle_deg']['exact'])}°", f"{at['T']:.3f}, {at['r2_mm']:.2f} mm" if at else "-",
+        t.add_row(f"{r[label]}{' (main)' if r['main'] else ''}", f"{r['tau_0_deg']:.2f}°",
+                  f"{fmt(r['max_pressure_angle_deg']['exact'])}°",
+                  f"{at['T']:.3f}, {at[f'{along}_mm']:.2f} mm" if at else "-",
                   f"{fmt(r['max_pressure_angle_deg']['approximate'])}°", f"{fmt(r['min_flank_curvature_radius_mm'])} mm",
                   "YES" if r["undercut"] else "no")
     out.print(t)
-    for p in d["failures"]:
+
+
+def _verdicts(job, out) -> None:
+    """The result's failures (the design's, and its solid's, simulation's and B-rep's) and
+    warnings."""
+    for p in job.failures:
         out.print(f"[red]infeasible[/red]: {p}")
-    for w in d["warnings"]:
+    for w in job.warnings:
         out.print(f"[yellow]warning[/yellow]: {w}")
 
 
