@@ -79,16 +79,23 @@ def cut_B(g: rg.RollerGearGeometry, tau_0: float, T: np.ndarray) -> np.ndarray:
     return rg.follower(g, np.minimum(T, 1.0), tau_0).tau_p
 
 
+def _normal_reach(g: rg.RollerGearGeometry, T: np.ndarray, tau_0: float) -> tuple[np.ndarray, np.ndarray]:
+    """(a, phi) over the flank's stretch on the cam, from the waist circle to the roller's outer
+    end (BALANCE_SAMPLES along r2), each (..., BALANCE_SAMPLES): Eq 3-36's phi, and a =
+    r2 |sin phi|, how far a B offset of one radian moves the cutter's side along the contact
+    normal."""
+    r2 = np.linspace(max(g.waist_radius_m, g.roller_span_m[0]), g.roller_span_m[1], BALANCE_SAMPLES)
+    phi = rg.contact_angle(g, np.asarray(T, dtype=float)[..., None], r2, tau_0)
+    return r2 * np.abs(np.sin(phi)), phi
+
+
 def offsets(g: rg.RollerGearGeometry, T: np.ndarray, tau_0: float, cutter_radius_m: float) -> np.ndarray:
     """delta(T) [rad] of the pressing flank's pass (the releasing one takes -delta): the B offset
     that carries the side of a cutter of radius r_f onto the flank, sin(delta) = 2 (b6 - r_f) /
-    (a_in + a_out) with a = r2 |sin phi| at the two ends of the flank's stretch on the cam (the
-    waist circle to the roller's outer end), signed so that the cutter's axis moves towards the
-    pressing flank (r2 w . B6 > 0, w = k x u2)."""
-    r2 = np.linspace(max(g.waist_radius_m, g.roller_span_m[0]), g.roller_span_m[1], BALANCE_SAMPLES)
-    TT = np.asarray(T, dtype=float)[..., None]
-    phi = rg.contact_angle(g, TT, r2, tau_0)
-    a = r2 * np.abs(np.sin(phi))
+    (a_in + a_out) with a = r2 |sin phi| at the two ends of the flank's stretch on the cam
+    (`_normal_reach`), signed so that the cutter's axis moves towards the pressing flank
+    (r2 w . B6 > 0, w = k x u2)."""
+    a, phi = _normal_reach(g, T, tau_0)
     s = np.clip(2.0 * (g.roller_radius_m - cutter_radius_m) / (a[..., 0] + a[..., -1]), -1.0, 1.0)
     sign = -np.sign(np.sin(phi[..., BALANCE_SAMPLES // 2]))  # w . B6 = -b6 sin(phi)
     return sign * np.arcsin(s)
@@ -96,18 +103,17 @@ def offsets(g: rg.RollerGearGeometry, T: np.ndarray, tau_0: float, cutter_radius
 
 def offset_error_mm(g: rg.RollerGearGeometry, cutter_radius_m: float, rollers: list[int]) -> float:
     """What a B offset leaves on a flank, to first order [mm]: the normal offset r2 sin(delta)
-    |sin phi| against b6 - r_f at the ends of the flank's stretch on the cam, over the index and
-    the dwell of every roller cut (nil for a cutter of the roller's diameter)."""
+    |sin phi| against b6 - r_f along the flank's stretch on the cam, over the index and the
+    dwell of every roller cut (nil for a cutter of the roller's diameter)."""
     excess = g.roller_radius_m - cutter_radius_m
     if excess <= 0.0:
         return 0.0
-    T = np.linspace(0.0, 1.0, 201)[:, None]
-    r2 = np.linspace(max(g.waist_radius_m, g.roller_span_m[0]), g.roller_span_m[1], BALANCE_SAMPLES)
+    T = np.linspace(0.0, 1.0, 201)
     worst = 0.0
     for Gn in rollers:
         tau_0 = float(g.start_angle(Gn))
-        a = r2 * np.abs(np.sin(rg.contact_angle(g, T, r2, tau_0)))
-        s = np.abs(np.sin(offsets(g, T[:, 0], tau_0, cutter_radius_m)))[:, None]
+        a, _ = _normal_reach(g, T, tau_0)
+        s = np.abs(np.sin(offsets(g, T, tau_0, cutter_radius_m)))[:, None]
         worst = max(worst, float(np.max(np.abs(a * s - excess))))
     return worst * 1000.0
 
