@@ -143,19 +143,20 @@ def test_parallel_cam_plate_needs_no_more_blocks_than_welding():
     assert len(els) <= len(welded)
 
 
-def _wavy_tool_path(step: float = 0.05, offset: float = 5.0):
-    """The tool-centre path of r = 50 + 6 sin(phi) + 2 cos(2 phi) offset by 5 mm, as chords of
-    `step` mm (6946 points), with their tangents."""
-    t = np.linspace(0.0, 2.0 * math.pi, 200001)
-    r, dr = 50 + 6 * np.sin(t) + 2 * np.cos(2 * t), 6 * np.cos(t) - 4 * np.sin(2 * t)
-    P = np.stack([r * np.cos(t), r * np.sin(t)], -1)
-    T = np.stack([dr * np.cos(t) - r * np.sin(t), dr * np.sin(t) + r * np.cos(t)], -1)
-    T /= np.linalg.norm(T, axis=1)[:, None]
-    Q = P + offset * np.stack([T[:, 1], -T[:, 0]], -1)
-    S = np.concatenate([[0.0], np.cumsum(np.linalg.norm(np.diff(Q, axis=0), axis=1))])
-    s = np.linspace(0.0, S[-1], int(S[-1] / step) + 1)
-    Qs = np.stack([np.interp(s, S, Q[:, 0]), np.interp(s, S, Q[:, 1])], -1)
-    return Qs, tangents_of(Qs, closed=True)
+def _wavy_tool_path():
+    """The speed issue's contour as bench/arcwelder.py ships it (the tool path of
+    r = 50 + 6 sin(phi) + 2 cos(2 phi) offset by 5 mm, 6945 points 0.05 mm apart), closed by its
+    first point again as the fitters take a closed curve (6946 points), with its tangents."""
+    import importlib.util
+    from pathlib import Path
+
+    where = Path(__file__).resolve().parent.parent / "bench" / "arcwelder.py"
+    spec = importlib.util.spec_from_file_location("bench_arcwelder", where)
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    Q = module.tool_path()
+    Q = np.vstack([Q, Q[:1]])
+    return Q, tangents_of(Q, closed=True)
 
 
 @pytest.mark.slow
