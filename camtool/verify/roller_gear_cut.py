@@ -55,10 +55,11 @@ def _true_B(g: rg.RollerGearGeometry, job: RollerGearJob, chain: list[int], p: P
     theta_h = math.degrees(g.index_angle_rad)
     k = np.clip(np.floor(A_deg / 360.0 + 1e-12), 0, len(chain) - 1).astype(int)
     T = np.clip((A_deg - 360.0 * k) / theta_h, 0.0, 1.0)
-    tau_0 = np.asarray([float(g.start_angle(chain[i])) for i in k.ravel()]).reshape(k.shape)
-    tau = tau_0 + g.tau_h * g.law(T).S
-    offset = np.array([float(p.offset(g, np.array([t]), t0)[0]) for t, t0 in zip(T.ravel(), tau_0.ravel())])
-    return np.degrees(tau + offset.reshape(T.shape))
+    B = np.empty_like(T)
+    for i in np.unique(k):  # each roller of the chain over its turn, all its samples at once
+        on, tau_0 = k == i, float(g.start_angle(chain[i]))
+        B[on] = tau_0 + g.tau_h * g.law(T[on]).S + p.offset(g, T[on], tau_0)
+    return np.degrees(B)
 
 
 def pitch_deviation_mm(g: rg.RollerGearGeometry, job: RollerGearJob, segments: Segments, order: Order) -> float:
