@@ -1,8 +1,8 @@
 """Fitting benchmark: block count and time of camtool's fitters against a greedy arc welder.
 
-    python bench/fitting.py
+    python bench/fitting.py [tolerance_mm ...]      (default 0.01 0.001)
 
-Two smooth plate-cam tool-centre contours, milled with a 16 mm cutter at 0.01 mm:
+Two smooth plate-cam tool-centre contours, milled with a 16 mm cutter, at each tolerance:
 - a disc cam (base radius 40 mm, 12 mm harmonic rise and return), sampled at 10^5 points;
 - plate 1 of specs/parallel-4stop.yaml (modified-sine parallel cam), offset by the cutter radius.
 camtool's arc spline (the default fit) and biarcs fit the dense samples. The baseline is a
@@ -67,23 +67,27 @@ def compare(title, dense, tang, ref, tol=0.01):
     for name, fit in (("camtool arc spline", lambda: fit_arc_spline(dense, tang, tol, closed=True)),
                       ("camtool biarcs", lambda: fit_biarcs(dense, tang, tol)),
                       ("greedy arc welder, 0.05 mm", lambda: weld_arcs(resample(dense, 0.05), tol))):
-        t0 = time.perf_counter()
+        t0 = time.process_time()
         els = fit()
-        t = time.perf_counter() - t0
+        t = time.process_time() - t0
         dev = distance_to_polyline(sample_path(els, tol / 10), ref).max()
         rows.append((name, len(els), dev, t))
-        print(f"  {name:28s} blocks {len(els):4d}  max deviation {dev:.4f} mm  time {t:.2f} s")
+        print(f"  {name:28s} blocks {len(els):4d}  max deviation {dev:.5f} mm  CPU {t:.2f} s")
     (_, n_ours, _, t_ours), (_, n_bi, _, t_bi), (_, n_base, _, t_base) = rows
     print(f"  arc spline / welder: blocks {n_ours / n_base:.2f}, time {t_ours / t_base:.2f}; "
           f"arc spline / biarcs: blocks {n_ours / n_bi:.2f}, time {t_ours / t_bi:.2f}")
 
 
 def main():
+    import sys
+
+    tolerances = [float(a) for a in sys.argv[1:]] or [0.01, 0.001]
     dense, tang = cam_contour(100_000)
     ref = cam_contour(400_001)[0][:-1]  # the closed reference without its repeated end point
-    compare("disc cam, 10^5 points", dense, tang, ref)
     Q, TQ = parallel_cam_contour()
-    compare(f"parallel cam plate 1 (specs/parallel-4stop.yaml), {len(Q)} points", Q, TQ, Q[:-1])
+    for tol in tolerances:
+        compare(f"disc cam, 10^5 points, {tol} mm", dense, tang, ref, tol)
+        compare(f"parallel cam plate 1 (specs/parallel-4stop.yaml), {len(Q)} points, {tol} mm", Q, TQ, Q[:-1], tol)
 
 
 if __name__ == "__main__":

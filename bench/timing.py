@@ -5,11 +5,12 @@ import statistics
 import time
 
 
-def median_time(f, runs=5):
-    """The median wall time [s] of `runs` calls of f()."""
+def median_time(f, runs=5, clock=time.perf_counter):
+    """The median time [s] of `runs` calls of f(), by `clock` (wall time; time.process_time for
+    the CPU)."""
     times = []
     for _ in range(runs):
-        t = time.perf_counter()
+        t = clock()
         f()
-        times.append(time.perf_counter() - t)
+        times.append(clock() - t)
     return statistics.median(times)

@@ -206,3 +206,52 @@ def test_the_two_pass_deviation_finds_what_sampling_everywhere_finds(tol):
         step = max(tol / 4, 1e-4)
         everywhere = distance_to_polyline(sample_path(path, step), Q, True).max()
         assert largest_distance_to_polyline(path, Q, step, True) == pytest.approx(everywhere, abs=1e-6)
+
+
+@pytest.mark.parametrize("seed", range(6))
+def test_deviation_from_polyline_is_the_hausdorff_distance(seed):
+    """fitting.path.deviation_from_polyline (closed form from the centre's distances) against
+    the largest distance both ways, densely sampled: the polyline's points (200 to a segment)
+    from the element, and the element's points from the polyline (shapely's distance): an arc of random radius, sweep and sense, or a line, and a polyline from its start to its
+    end whose vertices wander off it on both sides, some 0.5-3 mm apart so that the chords'
+    dips count."""
+    import shapely
+
+    from camtool.fitting.path import Arc, Line, deviation_from_polyline
+
+    rng = np.random.default_rng(seed)
+    centre, radius = rng.uniform(-50, 50, 2), rng.uniform(2.0, 80.0)
+    a0, sweep, ccw = rng.uniform(0, 2 * math.pi), rng.uniform(0.2, 3.0), bool(seed % 2)
+    if seed == 5:
+        e = Line((1.0, 2.0), (31.0, -7.0))
+        along = np.linspace(0.0, 1.0, 25)[:, None]
+        base = (1 - along) * np.array(e.start) + along * np.array(e.end)
+        normal = np.array([9.0, 30.0]) / math.hypot(9.0, 30.0)
+        pts = base + rng.uniform(-0.02, 0.02, (25, 1)) * normal
+    else:
+        a1 = a0 + (sweep if ccw else -sweep)
+        e = Arc(tuple(centre + radius * np.array([math.cos(a0), math.sin(a0)])),
+                tuple(centre + radius * np.array([math.cos(a1), math.sin(a1)])), tuple(centre), ccw)
+        k = int(rng.integers(8, 40))
+        ang = np.linspace(a0, a1, k)
+        r = radius + rng.uniform(-0.02, 0.02, k)
+        pts = centre + r[:, None] * np.stack([np.cos(ang), np.sin(ang)], -1)
+    pts[0], pts[-1] = e.start, e.end
+    u = np.linspace(0.0, 1.0, 201)[:-1, None]
+    fine = np.concatenate([(1 - u) * a + u * b for a, b in zip(pts[:-1], pts[1:])])
+    there = e.distance(fine).max()
+    back = shapely.distance(shapely.LineString(pts), shapely.points(e.sample(20001))).max()
+    exact = max(there, back)
+    assert deviation_from_polyline(e, pts) == pytest.approx(exact, abs=2e-6)
+
+
+def test_distance_to_a_closed_polyline_that_repeats_its_first_point():
+    """A closed polyline given with its first point again at the end: every segment is still
+    measured, the first and the closing one too (the k-d tree may find either copy of the seam's
+    vertex; given the copy at the end for a point by the first segment, it had measured the
+    distance to the vertex, half a segment)."""
+    Q = _wavy_tool_path()[0]
+    assert np.array_equal(Q[0], Q[-1])
+    mid = 0.5 * (Q[1:] + Q[:-1])
+    assert distance_to_polyline(mid, Q, True).max() < 1e-9
+    assert distance_to_polyline(mid, Q[:-1], True).max() < 1e-9

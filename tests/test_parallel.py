@@ -159,6 +159,30 @@ def test_simulation_detects_a_bad_profile():
     assert sim.conjugacy_error_deg > 1e-3
 
 
+def test_contour_distance_gradient_against_central_differences():
+    """The simulation's clearance rate comes from the signed distance's gradient (the unit vector
+    from the nearest contour point); against central differences of the signed distance, at
+    points inside and outside a plate, near it and a roller radius away."""
+    from camtool.verify.conjugacy import _Contour
+
+    g = design(law="modified_sine")
+    contour = _Contour(contour_points(g, synthesise(g)[0], 1e-6)[0])
+    rng = np.random.default_rng(3)
+    k = rng.integers(0, len(contour.p), 200)
+    outward = np.roll(contour.p, -1, axis=0)[k] - np.roll(contour.p, 1, axis=0)[k]
+    outward = np.stack([outward[:, 1], -outward[:, 0]], -1) / np.linalg.norm(outward, axis=1)[:, None]
+    q = contour.p[k] + rng.choice([-0.008, -1e-4, 1e-4, 0.008], 200)[:, None] * outward
+    d, grad = contour.signed_distance(q, gradient=True)
+    assert np.allclose(np.linalg.norm(grad, axis=1), 1.0)
+    h = 1e-7
+    for axis in (0, 1):
+        step = np.zeros(2)
+        step[axis] = h
+        numeric = (contour.signed_distance(q + step) - contour.signed_distance(q - step)) / (2 * h)
+        assert grad[:, axis] == pytest.approx(numeric, abs=1e-5)
+    assert np.allclose(d, contour.signed_distance(q))
+
+
 # the command --------------------------------------------------------------------------------
 
 JSON_KEYS = {"max_pressure_angle_deg", "dwell_pressure_angle_deg", "min_curvature_radius_mm", "undercut",

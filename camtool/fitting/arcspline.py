@@ -10,8 +10,10 @@ points and tangents uses only part of it, so it needs half to two thirds of the 
 
 Where the joints go decides how many arcs are needed, and the problem has many local optima.
 The chain starts from an arc welder's split of the stretch: greedy arcs through three points of
-the curve each, every one as long as the tolerance allows, which shows where the curve is
-hard. For a given count SLSQP minimises the largest deviation in epigraph form (minimise e with
+the curve each, every one as long as 0.8 of the tolerance allows, which shows where the curve is
+hard. (The G1 chain needs more arcs than the welder, which need not meet tangentially: started
+from the full tolerance's split it failed on every contour of the benchmarks, at the cost of
+the optimiser's longest runs, before the finer split passed.) For a given count SLSQP minimises the largest deviation in epigraph form (minimise e with
 |d_j| <= e at every grid sample j) over the joints' arc lengths and, where it is free, the first
 tangent. The Jacobian is exact: it carries the tangent through the chain of reflections. Where
 the stretch must meet its neighbour tangentially, the end tangent is an equality constraint; a
@@ -22,12 +24,12 @@ integral of |k'|^(1/3) ds, and the chain is optimised again while it still passe
 whose curvature changes at the rate k', the best arc of length L in such a chain deviates by
 k'L^3/(36 sqrt 12), so arcs as long as |k'|^(-1/3) share the deviation evenly.
 
-Every chain is verified on the dense samples before it is taken, both ways as in the biarc
-fitter: the curve's samples against the arcs, and the arcs' samples against the curve. The
+Every chain is verified on the dense samples before it is taken, both ways: the curve's samples
+against the arcs, and the arcs against the sampled polyline, in closed form for each arc from the
+distances to its centre (`path.deviation_from_polyline`). The
 optimiser sees ten samples per arc at first; where a chain fails the check, each arc's worst
 dense sample joins them and the chain is optimised again (an exchange step, as in Remez's
-method). A
-stretch where no chain passes keeps its biarcs, so the tolerance holds either way.
+method). A stretch where no chain passes keeps its biarcs, so the tolerance holds either way.
 """
 
 from __future__ import annotations
@@ -41,7 +43,7 @@ from numpy.typing import ArrayLike
 
 from .. import progress
 from .biarc import SampledCurve, arc_from_tangent, corner_tangents, fit_biarcs, merge_lines, stretch_ends
-from .path import Element
+from .path import Element, deviation_from_polyline
 from .weld import weld_joints
 
 #: the optimiser aims below this share of the tolerance, so the check on the dense samples passes
@@ -150,26 +152,27 @@ class ArcChain:
         st, n, nv = self.st, self.n, self.nv
         s, th0 = self.unpack(z)
         J, T = st.joints(s)
-        th, Th = np.empty(n + 1), np.zeros((n + 1, nv))
-        th[0] = th0
-        if self.free:
-            Th[0, n - 1] = 1.0
-        phi, Phi = np.empty(n), np.zeros((n, nv))
         C = J[1:] - J[:-1]
         r2 = np.einsum("ij,ij->i", C, C)
         if np.any(r2 <= 0.0):
             return None
         cross_a = C[:, 0] * T[:-1, 1] - C[:, 1] * T[:-1, 0]  # c x T_i
         cross_b = C[:, 0] * T[1:, 1] - C[:, 1] * T[1:, 0]  # c x T_(i+1)
-        for i in range(n):
-            ti = (math.cos(th[i]), math.sin(th[i]))
-            phi[i] = th[i] + math.atan2(ti[0] * C[i, 1] - ti[1] * C[i, 0], ti[0] * C[i, 0] + ti[1] * C[i, 1])
-            if i >= 1:
-                Phi[i, i - 1] -= cross_a[i] / r2[i]
-            if i + 1 <= n - 1:
-                Phi[i, i] += cross_b[i] / r2[i]
-            th[i + 1] = 2.0 * phi[i] - th[i]
-            Th[i + 1] = 2.0 * Phi[i] - Th[i]
+        # each arc leaves along the tangent reflected in its chord: theta_(i+1) = 2 gamma_i -
+        # theta_i for the chord's angle gamma_i (mod 2 pi, which neither the arcs nor the
+        # derivatives see), so (-1)^i theta_i runs as a sum; gamma_i moves with both joints
+        sign = np.where(np.arange(n + 1) % 2 == 0, 1.0, -1.0)
+        gamma = np.arctan2(C[:, 1], C[:, 0])
+        th = sign * (th0 + np.concatenate([[0.0], np.cumsum(2.0 * sign[1:] * gamma)]))
+        Gamma = np.zeros((n, nv))
+        rows = np.arange(n)
+        Gamma[rows[1:], rows[1:] - 1] = -cross_a[1:] / r2[1:]
+        Gamma[rows[:-1], rows[:-1]] += cross_b[:-1] / r2[:-1]
+        Th = np.zeros((n + 1, nv))
+        if self.free:
+            Th[:, n - 1] = sign
+        Th[1:] += sign[1:, None] * np.cumsum(2.0 * sign[1:, None] * Gamma, axis=0)
+        phi = 0.5 * (th[:-1] + th[1:])
         # each grid point against its arc: d = A / (1 + sqrt(1 + k A)), A = k |w|^2 - 2 w.n
         i = np.clip(np.searchsorted(s, st.SQ, side="right") - 1, 0, n - 1)
         rho = np.sqrt(r2)
@@ -318,11 +321,7 @@ def _elements(st: Stretch, s, theta0, tol, max_radius):
             return None
         lo = int(np.searchsorted(S, s[i], side="right"))  # first sample after the joint
         hi = int(np.searchsorted(S, s[i + 1], side="left")) - 1  # last sample before the next
-        inner = curve.p[lo : hi + 1]
-        far = float(e.distance(inner).max()) if len(inner) else 0.0
-        m = max(3, int(math.ceil(e.length / tol)) + 1)
-        back = float(curve.distance(e.sample(m), max(lo - 1, 0), min(hi + 1, len(S) - 1)).max())
-        if max(far, back) > tol:
+        if deviation_from_polyline(e, np.vstack([J[i], curve.p[lo : hi + 1], J[i + 1]])) > tol:
             return None
         out.append(e)
         c = J[i + 1] - J[i]
@@ -352,7 +351,7 @@ def _fit_stretch(st: Stretch, tol, theta_start, end, max_radius):
 
     # start from an arc welder's split of the stretch, finer until the G1 chain passes
     found = None
-    for share in (1.0, 0.8, 0.6, 0.45):
+    for share in (0.8, 0.6, 0.45):
         st.grid(min(st.b - st.a + 1, 4000))
         init = st.SQ[weld_joints(st.Q, share * tol)]
         if len(init) - 1 < n_min:

@@ -131,6 +131,27 @@ def sample_path(elements: Sequence[Element], step: float) -> np.ndarray:
     return np.concatenate(pts)
 
 
+def deviation_from_polyline(e: Element, points: np.ndarray) -> float:
+    """The largest distance, both ways, between an element and a polyline that runs from the
+    element's start to its end, in closed form: the polyline's points from the element, and the
+    element's points from the polyline. Each point of the element faces a point of the polyline
+    along its normal (the polyline's angle about an arc's centre, or its place along a line, runs
+    from one end of the element to the other), so both are the polyline's largest offset from
+    the element's circle or line. Along a segment the distance from the centre is convex, largest
+    at a vertex; a chord dips towards the centre by at most the radius less the centre's distance
+    from the segment. A line's offset is linear along a segment, largest at a vertex."""
+    P = np.asarray(points, float)
+    worst = float(e.distance(P).max())
+    if isinstance(e, Arc) and len(P) > 1:
+        c = np.asarray(e.center)
+        a, d = P[:-1] - c, np.diff(P, axis=0)
+        L2 = np.einsum("ij,ij->i", d, d)
+        t = np.clip(-np.einsum("ij,ij->i", a, d) / np.where(L2 > 0, L2, 1.0), 0.0, 1.0)
+        nearest = np.linalg.norm(a + t[:, None] * d, axis=1)
+        worst = max(worst, float(np.max(e.radius - nearest)))
+    return worst
+
+
 #: How many of `largest_distance_to_polyline`'s fine samples the first, coarse pass takes one of.
 COARSE_STRIDE = 16
 
@@ -287,10 +308,13 @@ def distance_to_polylines(q: np.ndarray, polylines: Sequence[np.ndarray], closed
     over all their vertices, then the two segments at the nearest vertex of its own polyline. (A
     tree per polyline costs far more: a point far from a polyline makes its nearest-vertex search
     visit much of it.) Points farther than `within` from every vertex get inf, which spares the
-    search for the far ones where only near distances matter (clearances)."""
+    search for the far ones where only near distances matter (clearances). A closed polyline may
+    end with its first point again."""
     from scipy.spatial import cKDTree
 
     lines = [np.asarray(p, float) for p in polylines]
+    if closed:  # a closed polyline may repeat its first point: one vertex, not two the tree splits
+        lines = [p[:-1] if len(p) > 2 and np.array_equal(p[0], p[-1]) else p for p in lines]
     P = np.concatenate(lines)
     start = np.repeat(np.cumsum([0] + [len(p) for p in lines[:-1]]), [len(p) for p in lines])
     size = np.repeat([len(p) for p in lines], [len(p) for p in lines])

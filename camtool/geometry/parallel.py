@@ -222,8 +222,16 @@ def _crossings(g: ParallelGeometry, pairs) -> list[tuple[float, float]]:
         pa, pb = pairs[members[0]][0], pairs[members[0]][2]
         start = np.array([[pairs[m][1], pairs[m][3]] for m in members], dtype=float)
         lo, hi = np.array([pa.t0, pb.t0]), np.array([pa.t1, pb.t1])
+        joint = np.zeros(len(members), bool)
+        if pa is not pb:
+            Pa_end, _ = _offset_and_tangent(g, pa, np.array([pa.t1]))
+            Pb_start, _ = _offset_and_tangent(g, pb, np.array([pb.t0]))
+            if np.linalg.norm(Pa_end[0] - Pb_start[0]) < _JOINT_M:
+                # the offsets touch there tangentially, where Newton's method only halves its
+                # error at each step: the joint is taken as it is
+                joint = (hi[0] - start[:, 0] < 0.01 * (hi[0] - lo[0])) & (start[:, 1] - lo[1] < 0.01 * (hi[1] - lo[1]))
         x = start.copy()
-        for _ in range(40):
+        for _ in range(40 if not joint.all() else 0):
             Pa, dPa = _offset_and_tangent(g, pa, x[:, 0])
             Pb, dPb = _offset_and_tangent(g, pb, x[:, 1])
             F = Pa - Pb
@@ -242,12 +250,7 @@ def _crossings(g: ParallelGeometry, pairs) -> list[tuple[float, float]]:
         if pa is pb:  # one offset meets itself trivially at ta = tb: that is no crossing
             met &= np.abs(x[:, 0] - x[:, 1]) > 1e-6 * (pa.t1 - pa.t0)
         x = np.where(met[:, None], x, start)  # no crossing found near the start: keep the sampled one
-        if pa is not pb:
-            Pa_end, _ = _offset_and_tangent(g, pa, np.array([pa.t1]))
-            Pb_start, _ = _offset_and_tangent(g, pb, np.array([pb.t0]))
-            if np.linalg.norm(Pa_end[0] - Pb_start[0]) < _JOINT_M:
-                near = (hi[0] - start[:, 0] < 0.01 * (hi[0] - lo[0])) & (start[:, 1] - lo[1] < 0.01 * (hi[1] - lo[1]))
-                x[near] = [pa.t1, pb.t0]
+        x[joint] = [pa.t1, pb.t0]
         for m, xy in zip(members, x):
             out[m] = (float(xy[0]), float(xy[1]))
     return out

@@ -96,7 +96,10 @@ class _Contour:
         C, C1, _ = curve(x)
         return np.linalg.norm(C - q, axis=1), within, C, C1
 
-    def signed_distance(self, q):
+    def signed_distance(self, q, gradient: bool = False):
+        """Signed distances of the points q (outside > 0); with `gradient`, also each one's
+        derivative in q: the unit vector from the nearest point found to q, signed as the
+        distance (the distance to a smooth curve or to a corner point grows along it)."""
         q = np.atleast_2d(q)
         _, i = self.tree.query(q)
         best = np.linalg.norm(q - self.p[i], axis=1)  # the nearest point itself (a corner)
@@ -109,7 +112,10 @@ class _Contour:
             tangent = np.where(take[:, None], C1, tangent)
         w = q - foot
         side = tangent[:, 0] * w[:, 1] - tangent[:, 1] * w[:, 0]  # > 0: left of the contour, inside
-        return np.where(side > 0, -best, best)
+        sign = np.where(side > 0, -1.0, 1.0)
+        if not gradient:
+            return sign * best
+        return sign * best, (sign / np.where(best > 0, best, 1.0))[:, None] * w
 
 
 def _turret(stops: int, rollers_per_index: int):
@@ -147,21 +153,25 @@ def simulate(contour1: ArrayLike, contour2: ArrayLike, stops: int, rollers_per_i
     alpha, tau_law = np.concatenate(alphas), np.concatenate(taus)
 
     def clearance(tau_follower):
-        """Clearance [n_alpha, n_rollers] of every roller to its plane's plate."""
+        """Clearance [n_alpha, n_rollers] of every roller to its plane's plate, and its
+        derivative in the follower angle (the distance's gradient along the roller centre's
+        velocity l (sin tau, -cos tau), turned into the cam frame)."""
         tau = tau_start[None, :] + tau_follower[:, None]
         bx, by = c - l * np.cos(tau), -l * np.sin(tau)
+        vx, vy = l * np.sin(tau), -l * np.cos(tau)
         ca, sa = np.cos(alpha)[:, None], np.sin(alpha)[:, None]
         x, y = ca * bx - sa * by, sa * bx + ca * by  # into the cam frame
-        out = np.empty(tau.shape)
+        u, v = ca * vx - sa * vy, sa * vx + ca * vy
+        out, rate = np.empty(tau.shape), np.empty(tau.shape)
         for p in (1, 2):
             m = plane == p
             q = np.stack([x[:, m].ravel(), y[:, m].ravel()], -1)
-            out[:, m] = (plates[p].signed_distance(q) - r).reshape(len(alpha), -1)
-        return out
+            d, grad = plates[p].signed_distance(q, gradient=True)
+            out[:, m] = (d - r).reshape(len(alpha), -1)
+            rate[:, m] = (grad[:, 0] * u[:, m].ravel() + grad[:, 1] * v[:, m].ravel()).reshape(len(alpha), -1)
+        return out, rate
 
-    h = 1e-6
-    g0 = clearance(tau_law)
-    slope = (clearance(tau_law + h) - clearance(tau_law - h)) / (2 * h)
+    g0, slope = clearance(tau_law)
     # a flank whose normal nearly passes through the follower centre (pressure angle near 90 deg)
     # does not hold the follower; it is not counted as a bound
     holds = np.abs(slope) > math.cos(math.radians(88.0)) * l
