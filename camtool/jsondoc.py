@@ -19,3 +19,10 @@ def jsonable(obj: Any) -> Any:
     if isinstance(obj, float) and not math.isfinite(obj):
         return None
     return obj
+
+
+def dumps(obj: Any) -> str:
+    """`obj` as the text of a JSON document, as every `--json` prints it and `batch` writes it."""
+    import json
+
+    return json.dumps(jsonable(obj), indent=2, ensure_ascii=False, allow_nan=False) + "\n"

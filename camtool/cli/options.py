@@ -6,7 +6,6 @@ inside the command body, so that `camtool --help` and `--version` stay fast.
 
 from __future__ import annotations
 
-import json
 import math
 import sys
 from collections.abc import Callable
@@ -45,9 +44,9 @@ def finish(result: JobResult, report: Callable[[Any, Console], None], as_json: b
 
 def emit_json(obj: Any) -> None:
     """Print `obj` as JSON on stdout."""
-    from ..jsondoc import jsonable
+    from ..jsondoc import dumps
 
-    sys.stdout.write(json.dumps(jsonable(obj), indent=2, ensure_ascii=False, allow_nan=False) + "\n")
+    sys.stdout.write(dumps(obj))
 
 
 def rs274_line(rs: dict) -> str:

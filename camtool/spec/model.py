@@ -1037,6 +1037,30 @@ class Spec(Section):
     )
     life: Life | None = Field(None, description="life of the followers, bearings and indexer (chapter 4)")
     reference: Reference | None = Field(None, description="a source's printed values, for the book comparison")
+    run: list[Literal["size", "life", "profile", "gcode"]] | None = Field(
+        None, min_length=1, description="the jobs `camtool batch` runs on this spec, in this order (default: every "
+        "job its sections allow)"
+    )
+
+    #: The sections each job needs (`require`'s command names them too).
+    JOB_SECTIONS: ClassVar[dict[str, tuple[str, ...]]] = {
+        "size": ("indexer", "timing", "load"), "life": ("life",), "profile": ("cam",), "gcode": ("machining",)}
+
+    def jobs(self) -> list[str]:
+        """The jobs `camtool batch` runs: the `run` list, or every job whose sections are here."""
+        if self.run is not None:
+            return list(dict.fromkeys(self.run))
+        return [job for job, needs in self.JOB_SECTIONS.items() if all(getattr(self, s) is not None for s in needs)]
+
+    @model_validator(mode="after")
+    def _runs_have_sections(self):
+        """Each job of `run` has the sections it needs."""
+        for job in self.run or ():
+            missing = [s for s in self.JOB_SECTIONS[job] if getattr(self, s) is None]
+            if missing:
+                raise ValueError(f"run: {job} needs the section{'s' if len(missing) > 1 else ''} "
+                                 f"{', '.join(missing)}; add {'them' if len(missing) > 1 else 'it'} or leave {job} out")
+        return self
 
     @model_validator(mode="after")
     def _sections_fit(self):
