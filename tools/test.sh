@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # The project's test command (README "Quick start", run by .ci/run on a fresh machine):
-# installs camtool with its test, plot and cad extras and the Debian packages below, then runs the
+# installs camtool with its test, plot, cad and dask extras and the Debian packages below, then runs the
 # whole suite.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -21,5 +21,5 @@ if [ ${#missing[@]} -gt 0 ]; then
     echo "${missing[*]} not found and cannot be installed here: the tests that need them will be skipped" >&2
   fi
 fi
-python3 -m pip install --quiet --disable-pip-version-check --root-user-action=ignore -e '.[test,plot,cad]'
+python3 -m pip install --quiet --disable-pip-version-check --root-user-action=ignore -e '.[test,plot,cad,dask]'
 python3 -m pytest -q "$@"

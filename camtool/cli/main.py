@@ -33,6 +33,7 @@ COMMANDS = {
     "profile": ("camtool.cli.profile", "profile"),
     "schema": ("camtool.cli.schema", "schema"),
     "size": ("camtool.cli.size", "size"),
+    "sweep": ("camtool.cli.sweep", "sweep"),
 }
 
 
