@@ -263,7 +263,10 @@ def _nearest_parameter(q, centres, ts):
 
     n = len(ts[0])
     X, T = np.concatenate(centres), np.concatenate(ts)
-    _, k = cKDTree(X).query(q)
+    # the boundary's points lie a roller radius from the centre paths: a tree left to its split
+    # planes (compact_nodes=False) prunes stretches of a path by them, and finds the same sample
+    # several times as fast (as in verify.conjugacy)
+    _, k = cKDTree(X, compact_nodes=False).query(q)
     path = k // n
     best, t_best = np.full(len(q), np.inf), T[k]
     for lo in (k - 1, k):
