@@ -26,3 +26,14 @@ def dumps(obj: Any) -> str:
     import json
 
     return json.dumps(jsonable(obj), indent=2, ensure_ascii=False, allow_nan=False) + "\n"
+
+
+def flatten(document: dict[str, Any], prefix: str = "") -> dict[str, Any]:
+    """A document's numbers, flags and texts by dotted key (`torque_Nm.design`); lists left out."""
+    out: dict[str, Any] = {}
+    for k, v in document.items():
+        if isinstance(v, dict):
+            out.update(flatten(v, f"{prefix}{k}."))
+        elif not isinstance(v, list):
+            out[f"{prefix}{k}"] = v
+    return out

@@ -89,8 +89,9 @@ def test_batch_of_every_outcome(runner, cli, tmp_path, monkeypatch):
     assert sorted(p.name for p in (out / "life").iterdir()) == ["life.json", "size.json"]
     assert sorted(p.name for p in (out / "plate").iterdir()) == ["gcode.json", "program.ngc"]
     assert (out / "plate" / "program.ngc").read_text().startswith("%")
-    written = json.loads((out / "a__same" / "size.json").read_text())
-    assert by[("a__same", "size")]["figures"] == {k: v for k, v in written.items() if not isinstance(v, (dict, list))}
+    written, figures = json.loads((out / "a__same" / "size.json").read_text()), by[("a__same", "size")]["figures"]
+    assert all(figures[k] == v for k, v in written.items() if not isinstance(v, (dict, list)))
+    assert figures["torque_Nm.design"] == written["torque_Nm"]["design"] and "inertia_parts" not in figures
     # the two specs named alike are the two examples, each in its own folder
     assert by[("a__same", "size")]["spec"].endswith(os.path.join("a", "same.yaml"))
     assert by[("a__same", "size")]["figures"] != by[("b__same", "size")]["figures"]

@@ -32,7 +32,7 @@ def _single_runs(path, job, axes, **kw):
 
 
 def _same(points, singles):
-    from camtool.api.sweep import flatten
+    from camtool.jsondoc import flatten
 
     assert len(points) == len(singles)
     for p, doc in zip(points, singles):

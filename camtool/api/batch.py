@@ -21,6 +21,7 @@ from pathlib import Path
 from typing import Any
 
 from ..errors import BadInput, CheckFailed, EXIT_BAD_INPUT, EXIT_CHECK_FAILED, EXIT_INTERNAL
+from ..jsondoc import flatten
 from .source import Source, open_spec
 
 SPEC_SUFFIXES = (".yaml", ".yml")
@@ -41,7 +42,7 @@ class JobRecord:
     failures: list[str] = field(default_factory=list)
     message: str | None = None  # an error's one-line message
     warnings: list[str] = field(default_factory=list)
-    figures: dict[str, Any] = field(default_factory=dict)  # the document's top-level numbers and flags
+    figures: dict[str, Any] = field(default_factory=dict)  # the document's numbers and flags (jsondoc.flatten)
     outputs: list[str] = field(default_factory=list)  # files written, relative to --out
 
     def to_dict(self) -> dict[str, Any]:
@@ -82,8 +83,10 @@ def folder_names(specs: Sequence[Path]) -> list[str]:
     return out
 
 
-def _figures(document: dict[str, Any]) -> dict[str, Any]:
-    return {k: v for k, v in document.items() if isinstance(v, (int, float, bool, str)) or v is None}
+def worker_context() -> Any:
+    """The multiprocessing context of camtool's workers: fork where there is one (a worker starts
+    with camtool imported, in milliseconds), else spawn."""
+    return multiprocessing.get_context("fork" if "fork" in multiprocessing.get_all_start_methods() else "spawn")
 
 
 def _artefacts(job: str, src: Source, step: bool) -> tuple[Any, dict[str, bytes | str]]:
@@ -137,7 +140,7 @@ def run_job(job: str, src: Source, out: Path, folder: str, force: bool = False, 
         return record("failed", EXIT_CHECK_FAILED, failures=[str(exc)])
     except Exception as exc:  # a bug: the record says so, the batch goes on
         return record("error", EXIT_INTERNAL, message=f"internal error: {exc.__class__.__name__}: {exc}")
-    figures, warnings = _figures(r.to_dict()), list(r.warnings)
+    figures, warnings = flatten(r.to_dict()), list(r.warnings)
     if r.failures:
         return record("failed", EXIT_CHECK_FAILED, failures=list(r.failures), warnings=warnings, figures=figures)
     where = out / folder
@@ -186,7 +189,7 @@ def _worker(path: Path, out: Path, folder: str, force: bool, step: bool, conn: A
 @dataclass
 class BatchResult:
     records: list[JobRecord]
-    interrupted: bool = False  # Ctrl-C: the records are those of the specs that finished
+    interrupted: bool = False  # Ctrl-C: the records are those of the jobs that ended
 
     @property
     def exit_code(self) -> int:
@@ -217,9 +220,7 @@ def run_batch(specs: Sequence[Path], out: str | os.PathLike[str], *, workers: in
 
     out = Path(out)
     workers = max(1, workers or os.cpu_count() or 1)
-    # fork where there is one: a worker starts with camtool imported, in milliseconds
-    method = "fork" if "fork" in multiprocessing.get_all_start_methods() else "spawn"
-    ctx: Any = multiprocessing.get_context(method)
+    ctx = worker_context()
     pending = list(zip(specs, folder_names(specs)))
     running: list[_Running] = []
     done: list[JobRecord] = []

@@ -20,6 +20,7 @@ from pathlib import Path
 from typing import Any
 
 from ..errors import BadInput, CheckFailed
+from ..jsondoc import flatten
 
 #: The most points a sweep evaluates (each is a whole job).
 MAX_POINTS = 10_000
@@ -149,17 +150,6 @@ def set_key(data: dict[str, Any], key: str, value: Any) -> None:
     node[last] = value
 
 
-def flatten(document: dict[str, Any], prefix: str = "") -> dict[str, Any]:
-    """A job's document as its numbers, flags and texts by dotted key (lists left out)."""
-    out: dict[str, Any] = {}
-    for k, v in document.items():
-        if isinstance(v, dict):
-            out.update(flatten(v, f"{prefix}{k}."))
-        elif not isinstance(v, list):
-            out[f"{prefix}{k}"] = v
-    return out
-
-
 def evaluate(data: dict[str, Any], base_dir: str, job: str, point: dict[str, Any]) -> dict[str, Any]:
     """One point: the job on the spec's data with the point's values set. Returns the reported
     keys (`figures`), the job's failures, and the error that stopped it (bad input, no program)."""
@@ -247,13 +237,13 @@ def _verdict(raw: dict[str, Any], objective: str | None, where: Sequence[Conditi
 
 
 def _run_local(tasks: list[tuple], workers: int) -> list[dict[str, Any]]:
-    import multiprocessing
     from concurrent.futures import ProcessPoolExecutor
+
+    from .batch import worker_context
 
     if workers == 1:
         return [evaluate(*t) for t in tasks]
-    method = "fork" if "fork" in multiprocessing.get_all_start_methods() else "spawn"
-    with ProcessPoolExecutor(max_workers=workers, mp_context=multiprocessing.get_context(method)) as pool:
+    with ProcessPoolExecutor(max_workers=workers, mp_context=worker_context()) as pool:
         return list(pool.map(evaluate, *zip(*tasks)))
 
 
