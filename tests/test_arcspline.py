@@ -255,3 +255,30 @@ def test_distance_to_a_closed_polyline_that_repeats_its_first_point():
     mid = 0.5 * (Q[1:] + Q[:-1])
     assert distance_to_polyline(mid, Q, True).max() < 1e-9
     assert distance_to_polyline(mid, Q[:-1], True).max() < 1e-9
+
+
+def test_biarc_deviation_in_closed_form_against_dense_sampling(monkeypatch):
+    """biarc._deviation splits the stretch where it crosses the normal at the joint and measures
+    each part against its arc in closed form: against sampling both ways densely (the elements
+    every 0.1 um against the stretch, the stretch against the elements), it is never below and
+    exceeds it by no more than the sampling's ripple, for biarcs of many spans on the wavy path."""
+    from camtool.fitting import biarc as module
+    from camtool.fitting.biarc import SampledCurve, _deviation, biarc
+
+    closed_forms = []
+    real = module.deviation_from_polyline
+    monkeypatch.setattr(module, "deviation_from_polyline", lambda e, p: closed_forms.append(e) or real(e, p))
+    Q, T = _wavy_tool_path()
+    curve = SampledCurve(Q, T)
+    checked = 0
+    for i, span in [(0, 7), (100, 40), (900, 120), (2500, 300), (4000, 25), (6000, 600)]:
+        j = i + span
+        els = biarc(Q[i], T[i], Q[j], T[j], 1e4)
+        closed = _deviation(curve, els, i, j, 1e-4)
+        pts = Q[i : j + 1]
+        there = min(e.distance(pts) for e in els) if len(els) == 1 else np.minimum(*(e.distance(pts) for e in els))
+        back = curve.distance(np.concatenate([e.sample(int(e.length / 1e-4) + 2) for e in els]), i, j)
+        sampled = max(float(np.max(there)), float(back.max()))
+        assert sampled - 1e-9 <= closed <= sampled + 1e-6
+        checked += len(els) == 2
+    assert checked >= 4 and len(closed_forms) >= 10  # the closed form measured them, not the sampling

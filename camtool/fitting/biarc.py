@@ -19,7 +19,7 @@ from numpy.typing import ArrayLike
 
 from .. import progress
 from ..search import last_true
-from .path import Arc, Element, Line
+from .path import Arc, Element, Line, deviation_from_polyline, end_tangent
 
 _J = np.array([[0.0, -1.0], [1.0, 0.0]])
 
@@ -106,8 +106,24 @@ class SampledCurve:
 
 
 def _deviation(curve: SampledCurve, elements, lo: int, hi: int, step: float) -> float:
-    """Two-sided largest distance between the elements and the curve's stretch lo..hi."""
+    """Two-sided largest distance between the elements (a biarc's one or two, from sample lo to
+    sample hi) and the curve's stretch lo..hi. In closed form (`path.deviation_from_polyline`):
+    the normal at a biarc's joint holds both centres, so the stretch is split where it crosses
+    that normal and each part is measured against its arc, a bound on the distance both ways
+    (a sample is nearer the biarc than its arc). Where the stretch does not cross the normal,
+    the elements are sampled every `step` against the stretch instead."""
     pts = curve.p[lo : hi + 1]
+    if len(elements) == 1:
+        return deviation_from_polyline(elements[0], pts)
+    if len(elements) == 2:
+        joint, t = np.asarray(elements[0].end), end_tangent(elements[0])
+        along = (pts - joint) @ t
+        cross = np.flatnonzero((along[:-1] < 0.0) & (along[1:] >= 0.0))
+        if len(cross) == 1:
+            k = int(cross[0])
+            x = pts[k] + (pts[k + 1] - pts[k]) * (-along[k] / (along[k + 1] - along[k]))
+            return max(deviation_from_polyline(elements[0], np.vstack([pts[: k + 1], x])),
+                       deviation_from_polyline(elements[1], np.vstack([x, pts[k + 1 :]])))
     d1 = np.full(len(pts), np.inf)
     samples = []
     for e in elements:
