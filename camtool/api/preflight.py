@@ -26,7 +26,7 @@ def preflight(spec: Spec, base_dir: Path | None = None) -> list[str]:
         except CheckFailed:
             pass  # a failed result (exit 3), not bad input
 
-    if all(getattr(spec, s) is not None for s in ("indexer", "timing", "load")):
+    if not spec.missing_sections("size"):
         from ..sizing.selection import size_indexer
 
         run(lambda: size_indexer(spec, base_dir))

@@ -8,28 +8,28 @@ inherited tangent reflected in the chord. The chain needs no tangents of the cur
 the whole tolerance band on both sides of the curve, where a biarc chain through the curve's
 points and tangents uses only part of it, so it needs half to two thirds of the blocks of biarcs.
 
-Where the joints go decides how many arcs are needed, and the problem has many local optima.
-The chain starts from an arc welder's split of the stretch: greedy arcs through three points of
-the curve each, every one as long as 0.8 of the tolerance allows, which shows where the curve is
-hard. (The G1 chain needs more arcs than the welder, which need not meet tangentially: started
-from the full tolerance's split it failed on every contour of the benchmarks, at the cost of
-the optimiser's longest runs, before the finer split passed.) For a given count SLSQP minimises the largest deviation in epigraph form (minimise e with
-|d_j| <= e at every grid sample j) over the joints' arc lengths and, where it is free, the first
-tangent. The Jacobian is exact: it carries the tangent through the chain of reflections. Where
-the stretch must meet its neighbour tangentially, the end tangent is an equality constraint; a
-closed curve must return to its own first tangent. The optimiser stops as soon as the chain is
-within 97 % of the tolerance. If no chain passes, the weld is made finer. Then the count goes
-down: a joint between two well-fitting arcs is dropped, or the joints are spread anew in the
-integral of |k'|^(1/3) ds, and the chain is optimised again while it still passes. On a curve
-whose curvature changes at the rate k', the best arc of length L in such a chain deviates by
-k'L^3/(36 sqrt 12), so arcs as long as |k'|^(-1/3) share the deviation evenly.
+Where the joints go decides how many arcs are needed, and the problem has many local optima. The
+chain starts from an arc welder's split of the stretch: greedy arcs through three points of the
+curve each, every one as long as 0.8 of the tolerance allows, which shows where the curve is hard.
+(The G1 chain needs more arcs than the welder, which need not meet tangentially: started from the
+full tolerance's split it failed on every contour of the benchmarks, at the cost of the optimiser's
+longest runs, before the finer split passed.) For a given count SLSQP minimises the largest
+deviation in epigraph form (minimise e with |d_j| <= e at every grid sample j) over the joints' arc
+lengths and, where it is free, the first tangent. The Jacobian is exact: it carries the tangent
+through the chain of reflections. Where the stretch must meet its neighbour tangentially, the end
+tangent is an equality constraint; a closed curve must return to its own first tangent. The
+optimiser stops as soon as the chain is within 97 % of the tolerance. If no chain passes, the weld
+is made finer. Then the count goes down: a joint between two well-fitting arcs is dropped, or the
+joints are spread anew in the integral of |k'|^(1/3) ds, and the chain is optimised again while it
+still passes. On a curve whose curvature changes at the rate k', the best arc of length L in such a
+chain deviates by k'L^3/(36 sqrt 12), so arcs as long as |k'|^(-1/3) share the deviation evenly.
 
 Every chain is verified on the dense samples before it is taken, both ways: the curve's samples
 against the arcs, and the arcs against the sampled polyline, in closed form for each arc from the
-distances to its centre (`path.deviation_from_polyline`). The
-optimiser sees ten samples per arc at first; where a chain fails the check, each arc's worst
-dense sample joins them and the chain is optimised again (an exchange step, as in Remez's
-method). A stretch where no chain passes keeps its biarcs, so the tolerance holds either way.
+distances to its centre (`path.deviation_from_polyline`). The optimiser sees ten samples per arc at
+first; where a chain fails the check, each arc's worst dense sample joins them and the chain is
+optimised again (an exchange step, as in Remez's method). A stretch where no chain passes keeps its
+biarcs, so the tolerance holds either way.
 """
 
 from __future__ import annotations

@@ -190,7 +190,7 @@ def life_analysis(spec: Spec, base_dir: Path | None = None,
         warnings.append("life: no oil given; a3 = 1")
 
     sizing = None
-    if all(getattr(spec, s) is not None for s in ("indexer", "timing", "load")):
+    if not spec.missing_sections("size"):
         from ..sizing.selection import size_indexer
 
         sizing = size_indexer(spec, base_dir)

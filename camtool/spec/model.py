@@ -1046,17 +1046,21 @@ class Spec(Section):
     JOB_SECTIONS: ClassVar[dict[str, tuple[str, ...]]] = {
         "size": ("indexer", "timing", "load"), "life": ("life",), "profile": ("cam",), "gcode": ("machining",)}
 
+    def missing_sections(self, job: str) -> list[str]:
+        """The sections `job` needs that this spec does not have."""
+        return [s for s in self.JOB_SECTIONS[job] if getattr(self, s) is None]
+
     def jobs(self) -> list[str]:
         """The jobs `camtool batch` runs: the `run` list, or every job whose sections are here."""
         if self.run is not None:
             return list(dict.fromkeys(self.run))
-        return [job for job, needs in self.JOB_SECTIONS.items() if all(getattr(self, s) is not None for s in needs)]
+        return [job for job in self.JOB_SECTIONS if not self.missing_sections(job)]
 
     @model_validator(mode="after")
     def _runs_have_sections(self):
         """Each job of `run` has the sections it needs."""
         for job in self.run or ():
-            missing = [s for s in self.JOB_SECTIONS[job] if getattr(self, s) is None]
+            missing = self.missing_sections(job)
             if missing:
                 raise ValueError(f"run: {job} needs the section{'s' if len(missing) > 1 else ''} "
                                  f"{', '.join(missing)}; add {'them' if len(missing) > 1 else 'it'} or leave {job} out")
