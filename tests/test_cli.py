@@ -135,7 +135,7 @@ def test_schema_is_json_schema(runner, cli):
     assert r.exit_code == 0
     doc = json.loads(r.output)
     assert doc["title"] == "Spec"
-    assert set(doc["properties"]) == {"name", "indexer", "timing", "load", "life_h", "catalogue", "cam", "machining", "life", "reference", "run"}
+    assert set(doc["properties"]) == {"name", "indexer", "timing", "load", "life_h", "catalogue", "cam", "machining", "life", "reference", "servo", "run"}
     assert doc["additionalProperties"] is False
 
 

@@ -14,8 +14,9 @@ not empty fails a required check (exit 3). See docs/api.md.
 
 from .gcode import gcode
 from .jobs import life, profile, size
-from .results import GcodeResult, JobResult, LifeResult, ProfileResult, SizeResult
+from .results import GcodeResult, JobResult, LifeResult, ProfileResult, ServoResult, SizeResult
+from .servo import servo
 from .source import SpecLike, open_spec
 
-__all__ = ["GcodeResult", "JobResult", "LifeResult", "ProfileResult", "SizeResult", "SpecLike", "gcode", "life",
-           "open_spec", "profile", "size"]
+__all__ = ["GcodeResult", "JobResult", "LifeResult", "ProfileResult", "ServoResult", "SizeResult", "SpecLike", "gcode",
+           "life", "open_spec", "profile", "servo", "size"]

@@ -94,6 +94,7 @@ def _artefacts(job: str, src: Source, step: bool) -> tuple[Any, dict[str, bytes 
     from ..jsondoc import dumps
     from .gcode import gcode
     from .jobs import life, profile, size
+    from .servo import servo
 
     spec = src.spec
     if job == "size":
@@ -103,6 +104,8 @@ def _artefacts(job: str, src: Source, step: bool) -> tuple[Any, dict[str, bytes 
     elif job == "profile":
         kind = spec.cam.kind if spec.cam is not None else None
         r = profile(spec, src.base_dir, solid=True, step=step and kind in ("barrel", "roller_gear"))
+    elif job == "servo":
+        r = servo(spec, src.base_dir)
     else:
         from ..spec.model import BarrelMachining
 

@@ -42,6 +42,20 @@ class LifeResult(JobResult):
 
 
 @dataclass(frozen=True, kw_only=True)
+class ServoResult(JobResult):
+    """`servo`: the feed drive's models, errors and matching checks (chapter 6)."""
+
+    analysis: Any  # servo.analysis.ServoAnalysis
+
+    def figure(self, fmt: str = "png") -> bytes:
+        """Step response, following error of a ramp and the Bode plot of the full model (png, jpg,
+        svg or pdf; needs matplotlib)."""
+        from ..plots.servo import plot_servo
+
+        return plot_servo(self.analysis, fmt)
+
+
+@dataclass(frozen=True, kw_only=True)
 class ProfileResult(JobResult):
     """`profile`: the checked and verified plates of a parallel indexer (3.3.1, chapter 8). The
     drawing and the point table are made when first asked for."""

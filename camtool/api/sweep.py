@@ -24,7 +24,7 @@ from ..jsondoc import flatten
 
 #: The most points a sweep evaluates (each is a whole job).
 MAX_POINTS = 10_000
-JOBS = ("size", "life", "profile", "gcode")
+JOBS = ("size", "life", "profile", "gcode", "servo")
 _OPS = {"<=": operator.le, ">=": operator.ge, "==": operator.eq, "!=": operator.ne, "<": operator.lt, ">": operator.gt}
 
 
@@ -155,6 +155,7 @@ def evaluate(data: dict[str, Any], base_dir: str, job: str, point: dict[str, Any
     keys (`figures`), the job's failures, and the error that stopped it (bad input, no program)."""
     from .gcode import gcode
     from .jobs import life, profile, size
+    from .servo import servo
 
     spec = copy.deepcopy(data)
     try:
@@ -164,6 +165,8 @@ def evaluate(data: dict[str, Any], base_dir: str, job: str, point: dict[str, Any
             result: Any = profile(spec, base_dir, solid=False)
         elif job == "gcode":
             result = gcode(spec, base_dir=base_dir)
+        elif job == "servo":
+            result = servo(spec, base_dir)
         else:
             result = (size if job == "size" else life)(spec, base_dir)
     except (BadInput, CheckFailed) as exc:

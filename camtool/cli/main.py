@@ -32,6 +32,7 @@ COMMANDS = {
     "life": ("camtool.cli.life", "life"),
     "profile": ("camtool.cli.profile", "profile"),
     "schema": ("camtool.cli.schema", "schema"),
+    "servo": ("camtool.cli.servo", "servo"),
     "size": ("camtool.cli.size", "size"),
     "sweep": ("camtool.cli.sweep", "sweep"),
 }

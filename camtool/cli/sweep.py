@@ -38,7 +38,7 @@ def _report(result, out) -> None:
 @spec_argument
 @click.option("--vary", "vary", multiple=True, required=True, metavar="KEY=START:STOP:N|KEY=A,B",
               help="A spec key by its dotted path and its values: N from START to STOP, or a list. Repeat for a grid.")
-@click.option("--job", type=click.Choice(["size", "life", "profile", "gcode"]), default=None,
+@click.option("--job", type=click.Choice(["size", "life", "profile", "gcode", "servo"]), default=None,
               help="The job at each point [default: profile with a cam section, else size].")
 @click.option("--objective", default=None, metavar="KEY", help="A reported JSON key to rank the points by (minimised).")
 @click.option("--maximize", is_flag=True, help="Maximise the objective instead.")

@@ -64,7 +64,9 @@ MAX_ITEMS = 100_000
 #: Units by the suffix of a field's name, for messages and the schema.
 UNITS = {"_mm": " mm", "_m": " m", "_kg": " kg", "_s": " s", "_N": " N", "_Nm": " N·m", "_deg": " deg",
          "_rpm": " r/min", "_per_min": " per minute", "_h": " h", "_cSt": " cSt", "_kgm2": " kg·m²", "_MPa": " MPa",
-         "_GPa": " GPa", "_C": " °C", "_pct": " %", "_HRC": " HRC", "_min": " mm/min"}
+         "_GPa": " GPa", "_C": " °C", "_pct": " %", "_HRC": " HRC", "_min": " mm/min", "_ohm": " Ω", "_H": " H",
+         "_Nm_per_A": " N·m/A", "_Nm_per_rad": " N·m/rad", "_Nm_s_per_rad": " N·m·s/rad", "_N_per_um": " N/µm",
+         "_N_s_per_m": " N·s/m", "_V_s_per_rad": " V·s/rad", "_1_s": " 1/s", "_rad_s": " rad/s", "_um": " µm"}
 
 
 def unit_of(field: str) -> str:
@@ -831,6 +833,118 @@ Machining = Annotated[
 ]
 
 
+# servo --------------------------------------------------------------------------------------
+
+
+class ServoMotor(Section):
+    """The DC servo motor of a feed drive (book 6.3, Eq 6-19..6-23)."""
+
+    inertia_kgm2: Annotated[float, Field(gt=0, le=100)] = Field(description="J_M, the rotor's inertia")
+    torque_constant_Nm_per_A: Annotated[float, Field(gt=0, le=1000)] = Field(description="k_T, torque per ampere")
+    resistance_ohm: Annotated[float, Field(gt=0, le=1000)] = Field(description="R_a, armature resistance")
+    inductance_H: Annotated[float, Field(gt=0, le=10)] = Field(description="L_a, armature inductance")
+    rated_torque_Nm: Annotated[float, Field(gt=0, le=1e5)] = Field(description="continuous rated torque")
+    rated_speed_rpm: Speed = Field(description="rated speed")
+    back_emf_V_s_per_rad: Annotated[float, Field(gt=0, le=1000)] | None = Field(
+        None, description="k_e, back EMF per rad/s; default k_T (equal in SI units for a DC motor)")
+    damping_Nm_s_per_rad: Annotated[float, Field(ge=0, le=1e4)] = Field(
+        0.0, description="f_a, the motor's viscous damping (Eq 6-19)")
+
+
+class GearStage(Section):
+    """A gear pair or a worm and wheel between the motor and the screw (6.2.2)."""
+
+    kind: Literal["gear", "worm"] = Field(description="gear: a gear pair; worm: a worm and its wheel")
+    ratio: PositiveRatio = Field(description="z2/z1, the speed of its input over the speed of its output")
+    inertia_kgm2: Annotated[float, Field(ge=0, le=100)] = Field(
+        0.0, description="what turns with its output shaft (the wheel, the shaft), about that shaft")
+    stiffness_Nm_per_rad: Annotated[float, Field(gt=0, le=1e12)] | None = Field(
+        None, description="torsional stiffness of its output shaft and mesh; default rigid")
+    damping_Nm_s_per_rad: Annotated[float, Field(ge=0, le=1e6)] = Field(
+        0.0, description="viscous damping on its output shaft")
+
+
+class ScrewStage(Section):
+    """The ball screw that drives the table: the last stage (6.2.1, Fig 6-1)."""
+
+    kind: Literal["screw"] = Field(description="screw: a ball screw and nut")
+    lead_mm: Annotated[float, Field(gt=0, le=1000)] = Field(description="L, table travel per screw turn")
+    inertia_kgm2: Annotated[float, Field(ge=0, le=100)] = Field(0.0, description="J_s, the screw about its axis")
+    stiffness_N_per_um: Annotated[float, Field(gt=0, le=1e6)] = Field(
+        description="k, axial stiffness of screw, nut and thrust bearings in series")
+    damping_Nm_s_per_rad: Annotated[float, Field(ge=0, le=1e6)] = Field(
+        0.0, description="viscous damping on the screw's shaft")
+
+
+def _stage_kind(value) -> str:
+    kind = value.get("kind") if isinstance(value, dict) else getattr(value, "kind", None)
+    return "screw" if kind == "screw" else "gear"
+
+
+ServoStage = Annotated[
+    Union[Annotated[GearStage, Tag("gear")], Annotated[ScrewStage, Tag("screw")]], Discriminator(_stage_kind)]
+
+
+class VelocityLoop(Section):
+    """The velocity loop around the motor (Eq 6-2, 6-41, 6-42)."""
+
+    amplifier_gain: Annotated[float, Field(gt=0, le=1e6)] = Field(
+        1000.0, description="k_A, the velocity amplifier's gain, V/V (book 6.4.2: 800-1000)")
+    tacho_V_s_per_rad: Annotated[float, Field(gt=0, le=100)] = Field(
+        0.005, description="k_V, the velocity feedback (tachogenerator), V per rad/s")
+
+
+#: The checks of the servo analysis (book 6.5, Table 6-1), by the names `servo.required` uses.
+SERVO_CHECKS = ("stable", "inertia_match", "frequency_ratio", "working_band", "mechanical_frequency",
+                "position_gain", "motor_speed", "motor_torque", "contour_error")
+
+
+class Servo(Section):
+    """The NC feed drive that cuts the cam: motor, transmission, table and loops (chapter 6)."""
+
+    motor: ServoMotor = Field(description="the DC servo motor")
+    stages: list[ServoStage] = Field(
+        min_length=1, max_length=20, description="from the motor to the table: gear or worm stages, then the screw")
+    table_mass_kg: Mass = Field(description="m, the table with the work and fixture")
+    guide_damping_N_s_per_m: Annotated[float, Field(ge=0, le=1e9)] = Field(
+        0.0, description="C_r, viscous damping of the guideways (Eq 6-15)")
+    friction_N: Annotated[float, Field(ge=0, le=1e7)] = Field(
+        0.0, description="f_c, solid friction of the guideways (Eq 6-24)")
+    friction_torque_Nm: Annotated[float, Field(ge=0, le=1e5)] = Field(
+        0.0, description="T_c, solid friction torque of the transmission at the motor shaft (Eq 6-24)")
+    position_gain_1_s: Annotated[float, Field(gt=0, le=10_000)] = Field(
+        description="k_s, the system gain of the position loop (Eq 6-40)")
+    velocity_loop: VelocityLoop = Field(default_factory=VelocityLoop, description="k_A and k_V")
+    loop: Literal["semi_closed", "closed"] = Field(
+        "semi_closed", description="semi_closed: the motor's encoder closes the loop; closed: a scale on the table")
+    encoder_resolution_um: Annotated[float, Field(gt=0, le=1000)] = Field(
+        1.0, description="the feedback's least count at the table")
+    feed_mm_min: Annotated[float, Field(gt=0, le=100_000)] | None = Field(
+        None, description="F, the feed whose following error is reported; default machining.feed_mm_min")
+    working_band_rad_s: tuple[Annotated[float, Field(ge=0, le=1e7)], Annotated[float, Field(gt=0, le=1e7)]] | None = (
+        Field(None, description="[low, high]: the frequencies the work excites, where no natural frequency may lie"))
+    required: list[Literal[SERVO_CHECKS]] = Field(  # type: ignore[valid-type]
+        default_factory=list, max_length=len(SERVO_CHECKS),
+        description="checks that fail the command (exit 3) rather than warn: " + ", ".join(SERVO_CHECKS[1:])
+        + " (stable always fails it)")
+
+    @field_validator("stages")
+    @classmethod
+    def _screw_last(cls, stages):
+        screws = [i for i, s in enumerate(stages) if s.kind == "screw"]
+        if screws != [len(stages) - 1]:
+            raise ValueError("the table is driven by one ball screw: end the stages with one stage of kind screw "
+                             "(gear and worm stages before it)")
+        return stages
+
+    @field_validator("working_band_rad_s")
+    @classmethod
+    def _band_ordered(cls, band):
+        if band is not None and not band[0] < band[1]:
+            raise ValueError("give [low, high] with low below high")
+        return band
+
+
 # life ---------------------------------------------------------------------------------------
 
 BearingKind = Literal["roller", "ball", "spherical_roller", "tapered_roller", "spherical_thrust_roller"]
@@ -1037,14 +1151,16 @@ class Spec(Section):
     )
     life: Life | None = Field(None, description="life of the followers, bearings and indexer (chapter 4)")
     reference: Reference | None = Field(None, description="a source's printed values, for the book comparison")
-    run: list[Literal["size", "life", "profile", "gcode"]] | None = Field(
+    servo: Servo | None = Field(None, description="the NC feed drive that cuts the cam (chapter 6)")
+    run: list[Literal["size", "life", "profile", "gcode", "servo"]] | None = Field(
         None, min_length=1, description="the jobs `camtool batch` runs on this spec, in this order (default: every "
         "job its sections allow)"
     )
 
     #: The sections each job needs (`require`'s command names them too).
     JOB_SECTIONS: ClassVar[dict[str, tuple[str, ...]]] = {
-        "size": ("indexer", "timing", "load"), "life": ("life",), "profile": ("cam",), "gcode": ("machining",)}
+        "size": ("indexer", "timing", "load"), "life": ("life",), "profile": ("cam",), "gcode": ("machining",),
+        "servo": ("servo",)}
 
     def missing_sections(self, job: str) -> list[str]:
         """The sections `job` needs that this spec does not have."""

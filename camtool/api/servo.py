@@ -1,0 +1,65 @@
+"""The `servo` job: the feed drive of the spec's servo section (book chapter 6), and, with a
+plate cam's machining section, the contour error its following error leaves on the program's
+tightest arc."""
+
+from __future__ import annotations
+
+import os
+from typing import TYPE_CHECKING
+
+from ..errors import BadInput
+from ..jsondoc import jsonable
+from .results import ServoResult
+from .source import SpecLike, about, open_spec
+
+if TYPE_CHECKING:
+    from ..servo.analysis import ContourArc
+    from .results import GcodeResult
+
+
+def servo(spec: SpecLike, base_dir: str | os.PathLike[str] | None = None) -> ServoResult:
+    """Models, errors and matching checks of the servo section at servo.feed_mm_min (default
+    machining.feed_mm_min). With a plate cam's machining section, its program is made (as
+    `gcode` makes it) and the tool centre's tightest arc run through the model."""
+    from ..servo.analysis import servo_analysis
+    from ..spec.model import PlateMachining
+
+    src = open_spec(spec, base_dir)
+    with about(src.label):
+        section = src.spec.require("servo", command="servo")
+        m = src.spec.machining
+        feed = section.feed_mm_min if section.feed_mm_min is not None else getattr(m, "feed_mm_min", None)
+        if feed is None:
+            raise BadInput("servo.feed_mm_min: missing; give the feed whose following error is reported (mm/min), "
+                           "or a machining section with its feed_mm_min")
+        arc = None
+        if isinstance(m, PlateMachining):
+            from .gcode import gcode
+
+            arc = tightest_arc(gcode(src.spec, base_dir=src.base_dir), m.tolerance_mm)
+        analysis = servo_analysis(section, feed, arc)
+    return ServoResult(failures=tuple(analysis.failures), warnings=tuple(analysis.warnings),
+                       document=jsonable(analysis.as_dict()), analysis=analysis)
+
+
+def tightest_arc(program: GcodeResult, tolerance_mm: float) -> ContourArc | None:
+    """The smallest arc the tool centre runs along a wall of the plate program: a programmed arc
+    of radius R offset by the register r under compensation, R - r where the arc turns towards
+    the tool's side (G41 and a counter-clockwise arc, G42 and a clockwise one), else R + r."""
+    from ..fitting.path import Arc
+    from ..servo.analysis import ContourArc
+
+    best: tuple[float, str] | None = None
+    for wall in program.job.walls:
+        for i, e in enumerate(wall.elements):
+            if not isinstance(e, Arc):
+                continue
+            r = e.radius
+            if wall.side is not None:
+                toward = (wall.side == "left") == e.ccw
+                r = r - wall.offset_mm if toward else r + wall.offset_mm
+            if r > 0 and (best is None or r < best[0]):
+                best = (r, f"{wall.name}, element {i + 1}")
+    if best is None:
+        return None
+    return ContourArc(radius_m=best[0] / 1000.0, tolerance_m=tolerance_mm / 1000.0, where=best[1])
