@@ -12,11 +12,12 @@ Bad input raises `camtool.errors.BadInput` (the CLI's exit 2); a result whose `f
 not empty fails a required check (exit 3). See docs/api.md.
 """
 
+from .analyze import analyze
 from .gcode import gcode
 from .jobs import life, profile, size
-from .results import GcodeResult, JobResult, LifeResult, ProfileResult, ServoResult, SizeResult
+from .results import AnalyzeResult, GcodeResult, JobResult, LifeResult, ProfileResult, ServoResult, SizeResult
 from .servo import servo
 from .source import SpecLike, open_spec
 
-__all__ = ["GcodeResult", "JobResult", "LifeResult", "ProfileResult", "ServoResult", "SizeResult", "SpecLike", "gcode",
-           "life", "open_spec", "profile", "servo", "size"]
+__all__ = ["AnalyzeResult", "GcodeResult", "JobResult", "LifeResult", "ProfileResult", "ServoResult", "SizeResult",
+           "SpecLike", "analyze", "gcode", "life", "open_spec", "profile", "servo", "size"]

@@ -56,6 +56,21 @@ class ServoResult(JobResult):
 
 
 @dataclass(frozen=True, kw_only=True)
+class AnalyzeResult(JobResult):
+    """`analyze`: a test rig's measurements against the theory, and their error analysis
+    (chapters 9-10)."""
+
+    analysis: Any  # accuracy.analysis.AccuracyAnalysis
+
+    def figure(self, fmt: str = "png") -> bytes:
+        """Measured against theoretical output, the error curve and the histogram of the dwell
+        errors with the fitted normal (png, jpg, svg or pdf; needs matplotlib)."""
+        from ..plots.accuracy import plot_accuracy
+
+        return plot_accuracy(self.analysis, fmt)
+
+
+@dataclass(frozen=True, kw_only=True)
 class ProfileResult(JobResult):
     """`profile`: the checked and verified plates of a parallel indexer (3.3.1, chapter 8). The
     drawing and the point table are made when first asked for."""

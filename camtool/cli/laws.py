@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import click
 
-from .options import console, emit_json, fmt, force_option, json_option
+from .options import console, emit_json, fmt, force_option, json_option, plot_target
 
 _UNBOUNDED_KEYS = ("Cv", "Am_pos", "Am_neg", "AVmax", "AVmin", "Jm_pos", "Jm_neg")
 
@@ -50,7 +50,6 @@ def laws(law_name: str | None, params: tuple[str, ...], plot_path: str | None, a
       camtool laws msc -p F=0.3333 --json
       camtool laws modified_sine --plot ms.png
     """
-    from ..atomic import Outputs
     from ..errors import BadInput
     from ..motion import get_law, law_names
     from ..motion.characteristics import characteristics
@@ -59,20 +58,14 @@ def laws(law_name: str | None, params: tuple[str, ...], plot_path: str | None, a
         raise BadInput("--plot needs a LAW, e.g. camtool laws modified_sine --plot ms.png")
     if params and not law_name:
         raise BadInput("--param needs a LAW, e.g. camtool laws msc -p F=0.5")
-    outputs = Outputs(force, **{"--plot": plot_path})
-    if plot_path:
-        from ..plots import figure_format
-
-        figure_fmt = figure_format(plot_path)
-        if as_json and outputs.uses_stdout:
-            raise BadInput("--plot -: --json writes to standard output too; give the figure a file name")
+    outputs, figure_fmt = plot_target(plot_path, force, as_json)
     try:
         selected = [get_law(law_name, **_parse_params(params))] if law_name else [get_law(n) for n in law_names()]
     except ValueError as exc:
         raise BadInput(str(exc)) from None
     rows = [(law, characteristics(law)) for law in selected]
 
-    if plot_path:
+    if figure_fmt is not None:
         from ..plots.motion import plot_law
 
         outputs.write({"--plot": plot_law(*rows[0], figure_fmt)})

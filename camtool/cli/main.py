@@ -25,6 +25,7 @@ EXIT_BROKEN_PIPE = 141  # the reader of the output went away (`camtool ... | hea
 
 # name -> (module, function); modules are imported only when the command is listed or run
 COMMANDS = {
+    "analyze": ("camtool.cli.analyze", "analyze"),
     "batch": ("camtool.cli.batch", "batch"),
     "check": ("camtool.cli.check", "check"),
     "gcode": ("camtool.cli.gcode", "gcode"),

@@ -42,6 +42,32 @@ def finish(result: JobResult, report: Callable[[Any, Console], None], as_json: b
         raise click.exceptions.Exit(EXIT_CHECK_FAILED)
 
 
+def plot_target(plot_path: str | None, force: bool, as_json: bool) -> tuple[Outputs, str | None]:
+    """The --plot output, checked before any work, and the figure's format (None without
+    --plot); a figure on standard output beside --json is refused."""
+    from ..atomic import Outputs
+    from ..errors import BadInput
+
+    outputs = Outputs(force, **{"--plot": plot_path})
+    if not plot_path:
+        return outputs, None
+    from ..plots import figure_format
+
+    figure_fmt = figure_format(plot_path)
+    if as_json and outputs.uses_stdout:
+        raise BadInput("--plot -: --json writes to standard output too; give the figure a file name")
+    return outputs, figure_fmt
+
+
+def finish_with_figure(result: Any, outputs: Outputs, figure_fmt: str | None, report: Callable[[Any, Console], None],
+                       as_json: bool) -> None:
+    """`finish`, the result's figure written first when --plot asked for it and every required
+    check passed (a failing command leaves no file)."""
+    if figure_fmt is not None and not result.failures:
+        outputs.write({"--plot": result.figure(figure_fmt)})
+    finish(result, report, as_json, err=outputs.uses_stdout)
+
+
 def emit_json(obj: Any) -> None:
     """Print `obj` as JSON on stdout."""
     from ..jsondoc import dumps

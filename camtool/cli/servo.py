@@ -4,7 +4,9 @@ from __future__ import annotations
 
 import click
 
-from .options import finish, fixed, fmt, force_option, json_option, key_value_table, spec_argument
+from .options import (
+    finish_with_figure, fixed, fmt, force_option, json_option, key_value_table, plot_target, spec_argument,
+)
 
 
 def _report(job, out) -> None:
@@ -70,18 +72,6 @@ def servo(spec: str, plot_path: str | None, as_json: bool, force: bool) -> None:
       camtool servo specs/feed-drive.yaml --json --plot servo.png
     """
     from ..api import servo as servo_job
-    from ..atomic import Outputs
-    from ..errors import BadInput
-
-    outputs = Outputs(force, **{"--plot": plot_path})
-    figure_fmt = None
-    if plot_path:
-        from ..plots import figure_format
-
-        figure_fmt = figure_format(plot_path)
-        if outputs.uses_stdout and as_json:
-            raise BadInput("--plot -: --json writes to standard output too; give the figure a file name")
+    outputs, figure_fmt = plot_target(plot_path, force, as_json)
     result = servo_job(spec)
-    if figure_fmt is not None and not result.failures:
-        outputs.write({"--plot": result.figure(figure_fmt)})
-    finish(result, _report, as_json, err=outputs.uses_stdout)
+    finish_with_figure(result, outputs, figure_fmt, _report, as_json)
