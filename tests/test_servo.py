@@ -14,7 +14,7 @@ from camtool import api
 from camtool.cli.main import cli
 from camtool.servo import loop as lp
 from camtool.servo.analysis import ContourArc, servo_analysis
-from camtool.servo.drive import feed_drive
+from camtool.servo.drive import feed_drive, flywheel_effect
 from camtool.spec.model import Servo
 
 #: The issue's example section.
@@ -58,6 +58,9 @@ def test_reflection_through_the_stages_by_hand():
     k_screw = 300e6 * (0.010 / (2 * math.pi)) ** 2 / 4
     assert d.torsional_stiffness_Nm_per_rad == pytest.approx(1 / (1 / k_gear + 1 / k_screw), rel=1e-12)
     assert d.stiffness_N_per_m == pytest.approx(d.torsional_stiffness_Nm_per_rad / p**2, rel=1e-12)
+    # GD^2 in kgf m^2 = 4 g J / g: a disc of 10 kg and 0.2 m diameter, J = m D^2 / 8, has the
+    # catalogues' GD^2 = m D^2 / 2 (its diameter of gyration D / sqrt 2)
+    assert flywheel_effect(10 * 0.2**2 / 8) == pytest.approx(10 * 0.2**2 / 2, rel=1e-12)
 
 
 def test_worm_and_rigid_stages_reflect_like_gears():

@@ -7,7 +7,6 @@ from __future__ import annotations
 import os
 from typing import TYPE_CHECKING
 
-from ..errors import BadInput
 from ..jsondoc import jsonable
 from .results import ServoResult
 from .source import SpecLike, about, open_spec
@@ -29,9 +28,7 @@ def servo(spec: SpecLike, base_dir: str | os.PathLike[str] | None = None) -> Ser
         section = src.spec.require("servo", command="servo")
         m = src.spec.machining
         feed = section.feed_mm_min if section.feed_mm_min is not None else getattr(m, "feed_mm_min", None)
-        if feed is None:
-            raise BadInput("servo.feed_mm_min: missing; give the feed whose following error is reported (mm/min), "
-                           "or a machining section with its feed_mm_min")
+        assert feed is not None, "a servo section has a feed or a machining section (spec.model.Spec._sections_fit)"
         arc = None
         if isinstance(m, PlateMachining):
             from .gcode import gcode

@@ -91,6 +91,8 @@ class ServoAnalysis:
                 "motor_inertia_kgm2": d.motor_inertia_kgm2, "transmission_inertia_kgm2": d.transmission_inertia_kgm2,
                 "table_inertia_kgm2": d.table_inertia_kgm2, "load_inertia_kgm2": d.load_inertia_kgm2,
                 "load_to_motor_inertia": d.load_inertia_kgm2 / d.motor_inertia_kgm2,
+                "motor_GD2_kgf_m2": dr.flywheel_effect(d.motor_inertia_kgm2),
+                "load_GD2_kgf_m2": dr.flywheel_effect(d.load_inertia_kgm2),
                 "damping_at_motor_Nm_s_per_rad": d.total_damping_Nm_s_per_rad,
                 "torsional_stiffness_Nm_per_rad": d.torsional_stiffness_Nm_per_rad,
                 "stiffness_N_per_um": d.stiffness_N_per_m * 1e-6, "travel_per_motor_rev_mm": d.travel_per_rad_m

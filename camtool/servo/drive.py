@@ -47,6 +47,13 @@ def table_inertia(mass_kg: float, travel_per_rad_m: float) -> float:
     return mass_kg * travel_per_rad_m**2
 
 
+def flywheel_effect(J_kgm2: float) -> float:
+    """GD^2 [kgf m^2] of an inertia J [kg m^2]: G D^2 = 4 g J in N m^2, so 4 J in kgf m^2, the
+    unit of the catalogues the book's Eq 6-4 writes for (GD^2 with G the weight, D the diameter
+    of gyration)."""
+    return 4.0 * J_kgm2
+
+
 @dataclass(frozen=True)
 class FeedDrive:
     """The drive referred to the motor shaft, SI units."""

@@ -1184,7 +1184,8 @@ class Spec(Section):
 
     @model_validator(mode="after")
     def _sections_fit(self):
-        """A machining section that mills the spec's cam needs a cam of its kind."""
+        """A machining section that mills the spec's cam needs a cam of its kind; a servo section
+        needs a feed, its own or the machining section's."""
         m, cam = self.machining, self.cam
         if isinstance(m, PlateMachining) and m.contour.source and not isinstance(cam, ParallelCam):
             raise ValueError(f"machining.contour.source: {m.contour.source} is a plate of a parallel cam; add a cam "
@@ -1196,6 +1197,9 @@ class Spec(Section):
             raise ValueError(f"machining.cutter_diameter_mm: {m.cutter_diameter_mm:g} mm is larger than the rollers "
                              f"({2.0 * cam.roller_radius_mm:g} mm); the cutter plays the roller: use its diameter or "
                              "a smaller one (two passes)")
+        if self.servo is not None and self.servo.feed_mm_min is None and m is None:
+            raise ValueError("servo.feed_mm_min: missing; give the feed whose following error is reported (mm/min), "
+                             "or a machining section with its feed_mm_min")
         if isinstance(m, BarrelMachining) and not isinstance(cam, BarrelCam):
             raise ValueError("machining.barrel: the groove milled is the cam's; add a cam section of kind barrel "
                              "(stops, index_angle_deg, roller_pitch_radius_mm, ... : see docs/barrel.md)")
