@@ -34,6 +34,7 @@ BASES = {
     "book-11.2-example1.yaml": ["gcode", "check"],
     "book-11.1-barrel-cam.yaml": ["gcode", "check"],
     "barrel-6stop.yaml": ["profile", "check"],
+    "feed-drive.yaml": ["servo", "check"],
 }
 
 WEIRD_VALUES = [
@@ -163,6 +164,9 @@ def _options(command: str, rng: random.Random) -> list[str]:
                 out += [opt, rng.choice(["{out}/" + name, "{out}/" + name, "{out}/same.out", "-", "{out}"])]
         if rng.random() < 0.2:
             out.append("--allow-infeasible")
+    elif command == "servo":
+        if rng.random() < 0.3:
+            out += ["--plot", rng.choice(["{out}/s.png", "{out}/s.svg", "-", "{out}/same.out", "{out}/s.txt"])]
     elif command == "gcode":
         if rng.random() < 0.5:
             out += ["-o", rng.choice(["{out}/p.nc", "{out}/p.nc", "-", "{out}/same.out"])]

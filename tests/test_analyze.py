@@ -338,3 +338,23 @@ def test_theory_from_the_indexer_section():
     d = api.analyze(BUNDLED, {"name": "rig", "indexer": indexer}).to_dict()
     expected = law_of(load_catalogue(None).configuration(Indexer.model_validate(indexer)).motion).label()
     assert d["law"] == expected
+
+
+def test_readings_that_match_the_theory_exactly(tmp_path):
+    """A perfect indexer read by a rig that rounds to whole degrees in the dwells: nothing
+    varies, the criteria are not evaluated, the command still reports (exit 0)."""
+    rig, theory = synthetic(noise_arcsec=0.0, turns=6)
+    inp, out = np.degrees(rig.input_rad), np.degrees(rig.output_rad)
+    dwell = np.abs(out - np.rint(out / 60.0) * 60.0) < 1e-6
+    out = np.where(dwell, np.rint(out / 60.0) * 60.0, out)
+    path = tmp_path / "flat.csv"
+    path.write_text(_rig_text(zip(inp, out)))
+    spec = tmp_path / "s.yaml"
+    spec.write_text("name: six\ncam: {kind: parallel, stops: 6, index_angle_deg: 120, center_distance_mm: 100,\n"
+                    "      roller_pitch_radius_mm: 45, roller_radius_mm: 8, roller_width_mm: 10, motion: {law: cycloid}}\n")
+    r = CliRunner().invoke(cli, ["analyze", str(path), "--spec", str(spec), "--phase-deg", "47", "--json"])
+    assert r.exit_code == 0, r.output
+    d = json.loads(r.output)
+    assert d["sigma_arcsec"] < 1e-6 and d["periodic_error"] is None and d["normal"] is None
+    r = CliRunner().invoke(cli, ["analyze", str(path), "--spec", str(spec), "--phase-deg", "47"])
+    assert r.exit_code == 0 and "not evaluated" in r.output

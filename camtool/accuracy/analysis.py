@@ -22,6 +22,8 @@ from . import statistics as st
 from .rig import RigData
 
 ARCSEC = math.pi / (180.0 * 3600.0)  # rad per arc-second
+#: A spread of the dwell errors below this [arcsec] is the rounding of the readings: no statistics.
+FLAT_ARCSEC = 1e-6
 
 
 @dataclass(frozen=True)
@@ -159,19 +161,25 @@ def analyse(rig: RigData, theory: IndexTheory, phase_rad: float | None = None, a
     kept[kept_idx] = True
     x = err[kept_idx] / ARCSEC
     m, s = st.mean(x), st.bessel_sigma(x)
-    abbe = st.abbe(x - m, alpha)
-    malikov = st.malikov(x - m, alpha)
+    # below the rounding of the readings nothing varies, and the criteria divide by the spread
+    varies = s > FLAT_ARCSEC
+    abbe = st.abbe(x - m, alpha) if varies else None
+    malikov = st.malikov(x - m, alpha) if varies else None
     # the random part: each row less its station's mean
     st_kept = station[kept_idx]
     random = x.copy()
     for k in np.unique(st_kept):
         random[st_kept == k] -= np.mean(x[st_kept == k])
-    try:
-        chi: st.ChiSquare | None = st.chi_square_normality(random, alpha)
-    except ValueError as exc:
-        chi = None
-        chi_problem = str(exc)
-    shape = st.skewness_kurtosis(random)
+    chi: st.ChiSquare | None = None
+    shape: dict[str, float | None] = dict.fromkeys(("skewness", "excess_kurtosis", "skewness_z", "kurtosis_z"))
+    if st.bessel_sigma(random) <= FLAT_ARCSEC:
+        chi_problem = f"the dwell readings do not vary about their stations' means (σ below {FLAT_ARCSEC:g}\")"
+    else:
+        shape = dict(st.skewness_kurtosis(random))
+        try:
+            chi = st.chi_square_normality(random, alpha)
+        except ValueError as exc:
+            chi_problem = str(exc)
     # each dwell's position, each station's
     occ = occurrence[kept_idx]
     dwells = []
@@ -201,10 +209,10 @@ def analyse(rig: RigData, theory: IndexTheory, phase_rad: float | None = None, a
     if share > max_outlier_share:
         analysis.warnings.append(f"Grubbs rejected {len(g.rejected)} of {len(dwell_idx)} dwell rows ({share:.1%}), "
                                  f"more than {max_outlier_share:.0%}: look at the rig before the statistics (10.3.1)")
-    if abbe.present:
+    if abbe is not None and abbe.present:
         analysis.warnings.append(f"Abbe's criterion finds a periodic systematic error ({abbe.value:.3g} > "
                                  f"{abbe.bound:.3g}, Eq 10-9)")
-    if malikov.present:
+    if malikov is not None and malikov.present:
         analysis.warnings.append(f"Malikov's criterion finds a progressive systematic error (|D| = "
                                  f"{abs(malikov.value):.4g}\" > {malikov.bound:.4g}\", Eq 10-10)")
     if chi is None:
@@ -227,8 +235,8 @@ def analyse(rig: RigData, theory: IndexTheory, phase_rad: float | None = None, a
         "outliers": [int(rig.lines[i]) for i in dwell_idx[g.rejected]],
         "outlier_values_arcsec": [float(err[i]) / ARCSEC for i in dwell_idx[g.rejected]],
         "grubbs_critical": g.criticals,
-        "periodic_error": abbe.present, "abbe": _criterion(abbe),
-        "progressive_error": malikov.present, "malikov": _criterion(malikov),
+        "periodic_error": None if abbe is None else abbe.present, "abbe": _criterion(abbe),
+        "progressive_error": None if malikov is None else malikov.present, "malikov": _criterion(malikov),
         "random_sigma_arcsec": st.bessel_sigma(random),
         "normal": None if chi is None else bool(chi.normal),
         "normality_of": "each dwell row less its station's mean",
@@ -245,7 +253,9 @@ def analyse(rig: RigData, theory: IndexTheory, phase_rad: float | None = None, a
     return analysis
 
 
-def _criterion(c: st.Criterion) -> dict[str, Any]:
+def _criterion(c: st.Criterion | None) -> dict[str, Any] | None:
+    if c is None:
+        return None
     return {"value": c.value, "bound": c.bound, "present": c.present, "book_bound": c.book_bound,
             "book_present": c.book_present}
 

@@ -21,13 +21,15 @@ def _report(job, out) -> None:
         ("mean, σ (Bessel, Eq 10-18) of the dwell errors", f"{d['mean_arcsec']:.3f}\", {d['sigma_arcsec']:.3f}\""),
         ("random part σ (each station's mean off)", f"{d['random_sigma_arcsec']:.3f}\""),
         (f"outliers (Grubbs, α = {d['alpha']:g})", ", ".join(f"line {n}" for n in d["outliers"]) or "none"),
-        ("periodic systematic error (Abbe, Eq 10-9)", f"{'yes' if d['periodic_error'] else 'no'} "
-         f"({d['abbe']['value']:.3g} against {d['abbe']['bound']:.3g}; the book's bound {d['abbe']['book_bound']:.3g})"),
-        ("progressive systematic error (Malikov, Eq 10-10)", f"{'yes' if d['progressive_error'] else 'no'} "
-         f"(D = {d['malikov']['value']:.4g}\" against {d['malikov']['bound']:.4g}\")"),
+        ("periodic systematic error (Abbe, Eq 10-9)", "not evaluated" if d["abbe"] is None else
+         f"{'yes' if d['periodic_error'] else 'no'} ({d['abbe']['value']:.3g} against {d['abbe']['bound']:.3g}; "
+         f"the book's bound {d['abbe']['book_bound']:.3g})"),
+        ("progressive systematic error (Malikov, Eq 10-10)", "not evaluated" if d["malikov"] is None else
+         f"{'yes' if d['progressive_error'] else 'no'} (D = {d['malikov']['value']:.4g}\" against "
+         f"{d['malikov']['bound']:.4g}\")"),
         ("normal (χ², 10.2.3)", "not evaluated" if d["normal"] is None else
          f"{'yes' if d['normal'] else 'no'} (χ² {d['chi2']:.4g}, {d['chi2_dof']} dof, p = {d['p_value']:.3g})"),
-        ("skewness, excess kurtosis", f"{d['skewness']:.3f}, {d['excess_kurtosis']:.3f}"),
+        ("skewness, excess kurtosis", f"{fmt(d['skewness'], 3)}, {fmt(d['excess_kurtosis'], 3)}"),
         ("indexing accuracy (stop positions about their mean)", f"±{d['indexing_accuracy_arcsec']:.2f}\""),
         ("largest error of one index", f"{fmt(d['index_step_error_arcsec'])}\""),
     ]

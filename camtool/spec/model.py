@@ -839,13 +839,13 @@ Machining = Annotated[
 class ServoMotor(Section):
     """The DC servo motor of a feed drive (book 6.3, Eq 6-19..6-23)."""
 
-    inertia_kgm2: Annotated[float, Field(gt=0, le=100)] = Field(description="J_M, the rotor's inertia")
-    torque_constant_Nm_per_A: Annotated[float, Field(gt=0, le=1000)] = Field(description="k_T, torque per ampere")
-    resistance_ohm: Annotated[float, Field(gt=0, le=1000)] = Field(description="R_a, armature resistance")
-    inductance_H: Annotated[float, Field(gt=0, le=10)] = Field(description="L_a, armature inductance")
+    inertia_kgm2: Annotated[float, Field(ge=1e-7, le=100)] = Field(description="J_M, the rotor's inertia")
+    torque_constant_Nm_per_A: Annotated[float, Field(ge=1e-3, le=1000)] = Field(description="k_T, torque per ampere")
+    resistance_ohm: Annotated[float, Field(ge=1e-3, le=1000)] = Field(description="R_a, armature resistance")
+    inductance_H: Annotated[float, Field(ge=1e-6, le=10)] = Field(description="L_a, armature inductance")
     rated_torque_Nm: Annotated[float, Field(gt=0, le=1e5)] = Field(description="continuous rated torque")
     rated_speed_rpm: Speed = Field(description="rated speed")
-    back_emf_V_s_per_rad: Annotated[float, Field(gt=0, le=1000)] | None = Field(
+    back_emf_V_s_per_rad: Annotated[float, Field(ge=1e-3, le=1000)] | None = Field(
         None, description="k_e, back EMF per rad/s; default k_T (equal in SI units for a DC motor)")
     damping_Nm_s_per_rad: Annotated[float, Field(ge=0, le=1e4)] = Field(
         0.0, description="f_a, the motor's viscous damping (Eq 6-19)")
@@ -858,7 +858,7 @@ class GearStage(Section):
     ratio: PositiveRatio = Field(description="z2/z1, the speed of its input over the speed of its output")
     inertia_kgm2: Annotated[float, Field(ge=0, le=100)] = Field(
         0.0, description="what turns with its output shaft (the wheel, the shaft), about that shaft")
-    stiffness_Nm_per_rad: Annotated[float, Field(gt=0, le=1e12)] | None = Field(
+    stiffness_Nm_per_rad: Annotated[float, Field(ge=1e-3, le=1e12)] | None = Field(
         None, description="torsional stiffness of its output shaft and mesh; default rigid")
     damping_Nm_s_per_rad: Annotated[float, Field(ge=0, le=1e6)] = Field(
         0.0, description="viscous damping on its output shaft")
@@ -868,9 +868,9 @@ class ScrewStage(Section):
     """The ball screw that drives the table: the last stage (6.2.1, Fig 6-1)."""
 
     kind: Literal["screw"] = Field(description="screw: a ball screw and nut")
-    lead_mm: Annotated[float, Field(gt=0, le=1000)] = Field(description="L, table travel per screw turn")
+    lead_mm: Annotated[float, Field(ge=0.01, le=1000)] = Field(description="L, table travel per screw turn")
     inertia_kgm2: Annotated[float, Field(ge=0, le=100)] = Field(0.0, description="J_s, the screw about its axis")
-    stiffness_N_per_um: Annotated[float, Field(gt=0, le=1e6)] = Field(
+    stiffness_N_per_um: Annotated[float, Field(ge=1e-3, le=1e6)] = Field(
         description="k, axial stiffness of screw, nut and thrust bearings in series")
     damping_Nm_s_per_rad: Annotated[float, Field(ge=0, le=1e6)] = Field(
         0.0, description="viscous damping on the screw's shaft")
@@ -888,9 +888,9 @@ ServoStage = Annotated[
 class VelocityLoop(Section):
     """The velocity loop around the motor (Eq 6-2, 6-41, 6-42)."""
 
-    amplifier_gain: Annotated[float, Field(gt=0, le=1e6)] = Field(
+    amplifier_gain: Annotated[float, Field(ge=1e-3, le=1e6)] = Field(
         1000.0, description="k_A, the velocity amplifier's gain, V/V (book 6.4.2: 800-1000)")
-    tacho_V_s_per_rad: Annotated[float, Field(gt=0, le=100)] = Field(
+    tacho_V_s_per_rad: Annotated[float, Field(ge=1e-6, le=100)] = Field(
         0.005, description="k_V, the velocity feedback (tachogenerator), V per rad/s")
 
 
@@ -905,14 +905,14 @@ class Servo(Section):
     motor: ServoMotor = Field(description="the DC servo motor")
     stages: list[ServoStage] = Field(
         min_length=1, max_length=20, description="from the motor to the table: gear or worm stages, then the screw")
-    table_mass_kg: Mass = Field(description="m, the table with the work and fixture")
+    table_mass_kg: Annotated[float, Field(ge=0.01, le=1e6)] = Field(description="m, the table with the work and fixture")
     guide_damping_N_s_per_m: Annotated[float, Field(ge=0, le=1e9)] = Field(
         0.0, description="C_r, viscous damping of the guideways (Eq 6-15)")
     friction_N: Annotated[float, Field(ge=0, le=1e7)] = Field(
         0.0, description="f_c, solid friction of the guideways (Eq 6-24)")
     friction_torque_Nm: Annotated[float, Field(ge=0, le=1e5)] = Field(
         0.0, description="T_c, solid friction torque of the transmission at the motor shaft (Eq 6-24)")
-    position_gain_1_s: Annotated[float, Field(gt=0, le=10_000)] = Field(
+    position_gain_1_s: Annotated[float, Field(ge=0.01, le=10_000)] = Field(
         description="k_s, the system gain of the position loop (Eq 6-40)")
     velocity_loop: VelocityLoop = Field(default_factory=VelocityLoop, description="k_A and k_V")
     loop: Literal["semi_closed", "closed"] = Field(
