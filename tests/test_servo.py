@@ -263,6 +263,18 @@ def test_tightest_arc_is_the_tool_centre_s(cut, radius):
         lp.circle_radial_error(radius / 1000, 0.3 / 60, 25.0) * 1000, rel=1e-12)
 
 
+def test_a_convex_corner_is_the_cutters_arc():
+    """A square cut outside under G41: the control carries the tool round each corner on an arc
+    of the register's radius (8 mm), the tightest the axes run."""
+    body = "\n".join("  " + line for line in ISSUE.strip().splitlines())
+    text = STADIUM % ("outside", body.replace("feed_mm_min: 1000", ""))
+    text = text.replace("elements: [{to: [40, 0]}, {to: [40, 40], center: [40, 20], dir: ccw}, {to: [0, 40]},\n"
+                        "               {to: [0, 0], center: [0, 20], dir: ccw}]",
+                        "elements: [{to: [40, 0]}, {to: [40, 40]}, {to: [0, 40]}, {to: [0, 0]}]")
+    assert "{to: [40, 40]}, {to: [0, 40]}" in text
+    assert api.servo(yaml.safe_load(text)).to_dict()["contour"]["radius_mm"] == pytest.approx(8.0, abs=1e-9)
+
+
 def test_command_on_the_bundled_spec(tmp_path):
     """`camtool servo specs/feed-drive.yaml --json --plot`: the issue's keys, a PNG, exit 0."""
     png = tmp_path / "servo.png"

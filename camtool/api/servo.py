@@ -40,23 +40,18 @@ def servo(spec: SpecLike, base_dir: str | os.PathLike[str] | None = None) -> Ser
 
 
 def tightest_arc(program: GcodeResult, tolerance_mm: float) -> ContourArc | None:
-    """The smallest arc the tool centre runs along a wall of the plate program: a programmed arc
-    of radius R offset by the register r under compensation, R - r where the arc turns towards
-    the tool's side (G41 and a counter-clockwise arc, G42 and a clockwise one), else R + r."""
-    from ..fitting.path import Arc
+    """The smallest arc the tool centre runs along a wall of the plate program: the programmed
+    path offset by the register under compensation (fitting.path.offset_path)."""
+    from ..fitting.path import Arc, offset_path
     from ..servo.analysis import ContourArc
 
     best: tuple[float, str] | None = None
     for wall in program.job.walls:
-        for i, e in enumerate(wall.elements):
-            if not isinstance(e, Arc):
-                continue
-            r = e.radius
-            if wall.side is not None:
-                toward = (wall.side == "left") == e.ccw
-                r = r - wall.offset_mm if toward else r + wall.offset_mm
-            if r > 0 and (best is None or r < best[0]):
-                best = (r, f"{wall.name}, element {i + 1}")
+        tool = (offset_path(wall.elements, wall.offset_mm, wall.side) if wall.side and wall.offset_mm > 0
+                else wall.elements)
+        for i, e in enumerate(tool):
+            if isinstance(e, Arc) and (best is None or e.radius < best[0]):
+                best = (e.radius, f"{wall.name}, element {i + 1}")
     if best is None:
         return None
     return ContourArc(radius_m=best[0] / 1000.0, tolerance_m=tolerance_mm / 1000.0, where=best[1])
