@@ -193,7 +193,8 @@ JSON_KEYS = {"max_pressure_angle_deg", "dwell_pressure_angle_deg", "min_curvatur
 @pytest.mark.slow
 def test_cli_outputs(runner, cli, tmp_path):
     dxf, csv, png = tmp_path / "c.dxf", tmp_path / "c.csv", tmp_path / "c.png"
-    r = runner.invoke(cli, ["profile", str(SPEC), "--json", "--dxf", str(dxf), "--csv", str(csv), "--plot", str(png)])
+    r = runner.invoke(cli, ["profile", str(SPEC), "--json", "--dxf", str(dxf), "--dxf-points", "--csv", str(csv),
+                            "--plot", str(png)])
     assert r.exit_code == 0, r.output
     d = json.loads(r.stdout)
     assert JSON_KEYS <= set(d)
@@ -213,7 +214,7 @@ def test_cli_outputs(runner, cli, tmp_path):
     rows = np.loadtxt(csv, delimiter=",", skiprows=1)
     for plate in (1, 2):
         pts = np.array([p[:2] for p in cams[f"CAM{plate}"].get_points()])
-        np.testing.assert_allclose(pts, rows[rows[:, 0] == plate][:, 1:], atol=1e-6)  # read back identically
+        np.testing.assert_allclose(pts, rows[rows[:, 0] == plate][:, 1:], atol=1e-6)  # the point form, read back
     assert len(msp.query("CIRCLE")) == 8
     assert {e.dxf.layer for e in msp.query("CIRCLE")} == {"ROLLERS1", "ROLLERS2"}
     assert {e.dxf.layer for e in msp.query("LWPOLYLINE")} >= {"PITCH1", "PITCH2"}

@@ -6,11 +6,13 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 # Debian packages of the real clients the tests run what camtool writes through: LinuxCNC's
 # rs274 (linuxcnc-uspace) reads every G-code program, LibreCAD (librecad) renders every drawing,
-# FreeCAD (freecad) reads every solid.
+# FreeCAD (freecad) reads every solid; pdftoppm (poppler-utils) turns the rendered pages into
+# images the tests look at.
 missing=()
 command -v rs274 >/dev/null 2>&1 || missing+=(linuxcnc-uspace)
 command -v librecad >/dev/null 2>&1 || missing+=(librecad)
 command -v freecadcmd >/dev/null 2>&1 || missing+=(freecad)
+command -v pdftoppm >/dev/null 2>&1 || missing+=(poppler-utils)
 if [ ${#missing[@]} -gt 0 ]; then
   if [ "$(id -u)" = 0 ] && command -v apt-get >/dev/null 2>&1; then
     echo "installing ${missing[*]} ..."

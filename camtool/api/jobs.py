@@ -213,7 +213,7 @@ def profile(spec: SpecLike, base_dir: str | os.PathLike[str] | None = None,
     import dataclasses
 
     from .. import progress
-    from ..geometry.design import design_parallel
+    from ..geometry.design import check_hub, design_parallel
     from ..verify.conjugacy import simulate_design
 
     src = open_spec(spec, base_dir)
@@ -235,8 +235,9 @@ def profile(spec: SpecLike, base_dir: str | os.PathLike[str] | None = None,
                 ribs = design_roller_gear(cam)
             return _roller_gear_result(ribs, solid, step)
         design = design_parallel(src.spec, src.base_dir)
+        check_hub(design, cam)
     with progress.task("simulating the mechanism"):
         design = dataclasses.replace(design, conjugacy=simulate_design(design))
     d = design.as_dict()
     return ProfileResult(failures=tuple(design.failures), warnings=tuple(d["warnings"]), document=jsonable(d),
-                         design=design)
+                         design=design, cam=cam, name=src.spec.name)

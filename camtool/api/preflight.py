@@ -38,6 +38,10 @@ def preflight(spec: Spec, base_dir: Path | None = None) -> list[str]:
         from ..geometry.design import geometry_from_spec
 
         run(lambda: geometry_from_spec(spec.cam))
+        if spec.cam.hub is not None:
+            from ..geometry.design import check_hub, design_parallel
+
+            run(lambda: check_hub(design_parallel(spec, base_dir), spec.cam))
     if spec.machining is not None:
         run(lambda: _machining(spec, base_dir))
     return list(dict.fromkeys(found))

@@ -76,19 +76,50 @@ class ProfileResult(JobResult):
     drawing and the point table are made when first asked for."""
 
     design: Any  # geometry.design.ParallelDesign
+    cam: Any = None  # spec.model.ParallelCam: the tolerance and hub of the drawing
+    name: str = "cam"  # the spec's name, in the drawing's data block
+
+    @cached_property
+    def fitted(self) -> list:
+        """Each plate's contour fitted as the drawing has it (drawing.plates.FittedPlate): the G1
+        arc spline within cam.chord_tolerance_mm, measured both ways against the true profile."""
+        from ..drawing.plates import fitted_plates
+
+        return fitted_plates(self.design, self.cam, fit=self._closed)
+
+    @property
+    def _closed(self) -> bool:
+        return all(p.closed for p in self.design.plates)
 
     @cached_property
     def dxf(self) -> bytes:
-        """The DXF drawing (R2010, mm) of both plates, their pitch curves and the rollers."""
-        from ..drawing.dxf import parallel_dxf
+        """The DXF drawing (R2010, mm, drawing.dxf.plates_dxf): the assembly in modelspace and a
+        sheet per plate beside it, each with its layout; the contours as fitted arcs (as points
+        when a plate does not close)."""
+        from ..drawing.dxf import plates_dxf
 
-        d = self.design
-        return parallel_dxf(
-            {k: d.drawn(v) for k, v in d.contours.items()},
-            {k: [d.drawn(line) for line in v] for k, v in d.pitch.items()},
-            {k: d.drawn(v) for k, v in d.rollers_at_start().items()},
-            d.geometry.roller_radius_m * 1000.0, d.geometry.center_distance_m * 1000.0,
-        )
+        return plates_dxf(self._drawing(self.fitted), points=not self._closed)
+
+    @cached_property
+    def dxf_points(self) -> bytes:
+        """The same drawing with the contours as point polylines, the form before fitted arcs."""
+        from ..drawing.dxf import plates_dxf
+        from ..drawing.plates import fitted_plates
+
+        return plates_dxf(self._drawing(fitted_plates(self.design, self.cam, fit=False)), points=True)
+
+    def pdf(self) -> bytes:
+        """The plates' sheets as a PDF, one page per plate, rendered from the DXF drawing by
+        ezdxf's drawing add-on with matplotlib."""
+        from ..plots.sheets import sheets_pdf
+
+        return sheets_pdf(self.dxf)
+
+    def _drawing(self, fitted: list) -> Any:
+        from .. import __version__
+        from ..drawing.plates import plates_drawing
+
+        return plates_drawing(self.design, self.cam, self.name, __version__, fitted)
 
     @cached_property
     def csv(self) -> str:

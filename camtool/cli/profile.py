@@ -139,7 +139,12 @@ def _report(job, out) -> None:
 @click.command()
 @spec_argument
 @click.option("--dxf", "dxf_path", type=click.Path(dir_okay=False),
-              help="Write a DXF drawing (mm, R2010): the plates, or a barrel cam's developed groove.")
+              help="Write a DXF drawing (mm, R2010): the plates (the assembly, and a sheet per plate with its "
+              "layout; contours as fitted arcs), or a barrel cam's developed groove.")
+@click.option("--dxf-points", is_flag=True,
+              help="With --dxf: a parallel cam's contours as point polylines instead of fitted arcs.")
+@click.option("--pdf", "pdf_path", type=click.Path(dir_okay=False),
+              help="Write the plates' sheets as a PDF, one page per plate (needs matplotlib).")
 @click.option("--csv", "csv_path", type=click.Path(dir_okay=False),
               help="Write the contour points (mm), or a barrel cam's machining coordinates (Eq 3-13, 3-14).")
 @click.option("--plot", "plot_path", type=click.Path(dir_okay=False),
@@ -153,8 +158,9 @@ def _report(job, out) -> None:
 @click.option("--allow-infeasible", is_flag=True, help="Exit 0 and write outputs even when a check fails.")
 @json_option
 @force_option
-def profile(spec: str, dxf_path: str | None, csv_path: str | None, plot_path: str | None, stl_path: str | None,
-            flanks_path: str | None, step_path: str | None, allow_infeasible: bool, as_json: bool, force: bool) -> None:
+def profile(spec: str, dxf_path: str | None, dxf_points: bool, pdf_path: str | None, csv_path: str | None,
+            plot_path: str | None, stl_path: str | None, flanks_path: str | None, step_path: str | None,
+            allow_infeasible: bool, as_json: bool, force: bool) -> None:
     """Synthesise the two conjugate plates of a parallel indexer (book 3.3.1, chapter 8), or
     check the groove of a barrel cam (3.3.2-3.3.4).
 
@@ -167,27 +173,33 @@ def profile(spec: str, dxf_path: str | None, csv_path: str | None, plot_path: st
 
     \b
     Example:
-      camtool profile specs/parallel-4stop.yaml --dxf cam.dxf
+      camtool profile specs/parallel-4stop.yaml --dxf cam.dxf --pdf cam.pdf
       camtool profile specs/parallel-4stop.yaml --json --csv cam.csv --plot cam.png
       camtool profile specs/barrel-6stop.yaml --dxf groove.dxf --csv groove.csv --stl cam.stl
       camtool profile specs/barrel-6stop.yaml --step cam.step --flanks-stl flanks.stl
     """
     from ..api import profile as profile_job
-    from ..api.results import RollerGearProfileResult, SolidCamResult
+    from ..api.results import ProfileResult, RollerGearProfileResult, SolidCamResult
     from ..atomic import Outputs
     from ..errors import EXIT_CHECK_FAILED, BadInput, CheckFailed
 
-    outputs = Outputs(force, **{"--dxf": dxf_path, "--csv": csv_path, "--plot": plot_path, "--stl": stl_path,
-                                "--flanks-stl": flanks_path, "--step": step_path})
+    outputs = Outputs(force, **{"--dxf": dxf_path, "--pdf": pdf_path, "--csv": csv_path, "--plot": plot_path,
+                                "--stl": stl_path, "--flanks-stl": flanks_path, "--step": step_path})
     if as_json and outputs.uses_stdout:
         raise BadInput("--json writes to standard output; give the other outputs file names")
+    if dxf_points and not dxf_path:
+        raise BadInput("--dxf-points: the point form of the --dxf drawing; give --dxf FILE too")
     figure_fmt = None
-    if plot_path:
-        from ..plots import figure_format
+    if plot_path or pdf_path:
+        from ..plots import figure_format, pyplot
 
-        figure_fmt = figure_format(plot_path)
+        figure_fmt = figure_format(plot_path) if plot_path else None
+        pyplot()  # --pdf draws with matplotlib as well
     result = profile_job(spec, step=bool(step_path))
     solid = result if isinstance(result, SolidCamResult) else None
+    if (dxf_points or pdf_path) and not isinstance(result, ProfileResult):
+        raise BadInput(f"{'--dxf-points' if dxf_points else '--pdf'}: the plates' drawing is a parallel cam's; "
+                       "this cam's drawing is --dxf (barrel) or its solid --stl")
     if isinstance(result, RollerGearProfileResult) and (dxf_path or csv_path):
         raise BadInput(f"{'--dxf' if dxf_path else '--csv'}: a roller-gear cam's drawing and tables are not built "
                        "yet; camtool profile checks its ribs and makes its solid (--stl, --flanks-stl)")
@@ -207,7 +219,12 @@ def profile(spec: str, dxf_path: str | None, csv_path: str | None, plot_path: st
     if writing:
         contents: dict[str, bytes | str | None] = {"--plot": result.figure(figure_fmt) if figure_fmt else None}
         if not isinstance(result, RollerGearProfileResult):  # its drawing and table were refused above
-            contents |= {"--dxf": result.dxf if dxf_path else None, "--csv": result.csv if csv_path else None}
+            drawing = None
+            if dxf_path:
+                drawing = result.dxf_points if dxf_points and isinstance(result, ProfileResult) else result.dxf
+            contents |= {"--dxf": drawing, "--csv": result.csv if csv_path else None}
+            if pdf_path and isinstance(result, ProfileResult):
+                contents["--pdf"] = result.pdf()
         if solid is not None:
             contents |= {"--stl": solid.stl if stl_path else None, "--step": solid.step if step_path else None,
                          "--flanks-stl": solid.flanks_stl if flanks_path else None}

@@ -132,6 +132,20 @@ def design_parallel(spec: Spec, base_dir: Path | None = None) -> ParallelDesign:
                           conjugacy=None, plates=plates)
 
 
+def check_hub(design: ParallelDesign, cam: ParallelCam) -> None:
+    """BadInput when the cam section's bore and keyway reach the plates' root circle: the hub
+    must leave material between them and the contour."""
+    h = cam.hub
+    if h is None or not all(p.closed for p in design.plates):
+        return
+    reach = 0.5 * h.bore_diameter_mm + (h.keyway_depth_mm or 0.0)
+    root = design.report.root_radius_m * 1000.0
+    if reach >= root:
+        what = "bore and keyway reach" if h.keyway_depth_mm else "bore reaches"
+        raise BadInput(f"cam.hub: the {what} {reach:.4g} mm from the centre, beyond the plates' root radius "
+                       f"{root:.4g} mm; make the bore smaller or the keyway shallower")
+
+
 def pressure_history(cam: ParallelCam) -> PressureAngle | None:
     """The follower's pressure angle phi(T, torque, indexing) [rad] of a parallel cam section
     over the cycle: during the index that of the governing flank of the torque's sense (3.3.1

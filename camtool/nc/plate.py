@@ -32,6 +32,7 @@ from ..spec.model import ArcTo, LineTo
 if TYPE_CHECKING:
     from pathlib import Path
 
+    from ..geometry.design import ParallelDesign
     from ..spec.model import PlateMachining, Spec
 
 CLEARANCE_Z_MM = 5.0
@@ -132,17 +133,11 @@ def spec_contour(spec: Spec, m: PlateMachining, base_dir: Path | None = None) ->
     c = m.contour
     if c.source:
         from ..geometry.design import design_parallel
-        from ..geometry.parallel import contour_points
 
         result = design_parallel(spec, base_dir)
         if not result.feasible:
             raise BadInput(f"machining.contour.source: the cam is infeasible ({result.report.problems[0]})")
-        # the true profile, far denser than the NC tolerance (chords of 0.1 % of it, 1e-5 mm at the finest)
-        plate = result.plates[int(c.source[-1]) - 1]
-        chord_mm = max(TRUE_CHORD_MM, TRUE_CHORD_SHARE * m.tolerance_mm)
-        pts, piece = contour_points(result.geometry, plate, chord_mm / 1000.0)
-        corners = piece_corners(pts, piece)
-        return Contour.from_points(result.drawn(pts), corners=corners)
+        return plate_contour(result, int(c.source[-1]), m.tolerance_mm)
     if c.points:
         from ..fitting.newton import densify
 
@@ -150,6 +145,17 @@ def spec_contour(spec: Spec, m: PlateMachining, base_dir: Path | None = None) ->
         return Contour.from_points(densify(c.points, m.tolerance_mm * 0.02))
     assert c.start is not None and c.elements is not None  # ContourSection holds one of the three
     return contour_from_elements(c.start, c.elements)
+
+
+def plate_contour(design: ParallelDesign, number: int, tolerance_mm: float) -> Contour:
+    """Plate `number` of a designed parallel cam as drawn, in mm: the true profile sampled far
+    denser than a fit to `tolerance_mm` (chords of TRUE_CHORD_SHARE of it, TRUE_CHORD_MM at the
+    finest), with its corners where two rollers' paths meet."""
+    from ..geometry.parallel import contour_points
+
+    chord_mm = max(TRUE_CHORD_MM, TRUE_CHORD_SHARE * tolerance_mm)
+    pts, piece = contour_points(design.geometry, design.plates[number - 1], chord_mm / 1000.0)
+    return Contour.from_points(design.drawn(pts), corners=piece_corners(pts, piece))
 
 
 def piece_corners(pts: np.ndarray, piece: np.ndarray, min_turn_deg: float = 0.5) -> list[int]:
@@ -305,7 +311,9 @@ class PlateJob:
     material: "Material"  # where the part's material is, for the gouge check
 
 
-def _fit(c: Contour, fit: str, tolerance: float):
+def fit_contour(c: Contour, fit: str, tolerance: float) -> list[Element]:
+    """The contour as lines and arcs within `tolerance` [mm]: its own elements when it is made of
+    them, else fitted by `fit` (arc_spline: the fewest G1 arcs; biarc; lines: chords)."""
     if c.exact is not None and fit != "lines":
         return list(c.exact)
     pts = np.vstack([c.points, c.points[:1]])
@@ -589,7 +597,7 @@ def _wall(plan: "PlatePlan", m, target, register: int | None, shared, arcs: bool
         target_curve = tool_true
         if tool_true.exact is None:
             target_curve = _rotate(tool_true, _start_index(tool_true, 2.0 * R))
-        elements, side, register = plan.directed(_fit(target_curve, m.fit, plan.fit_tolerance)), None, None
+        elements, side, register = plan.directed(fit_contour(target_curve, m.fit, plan.fit_tolerance)), None, None
     for scale in LEAD_SCALES:
         lead_in, lead_out = _leads(elements, side, off if side else 0.0, side or plan.side_of(tool), arcs, scale,
                                    m.cut == "groove")
@@ -623,7 +631,7 @@ def build_plate_job(name: str, contour: Contour, m: PlateMachining, arcs: bool =
     walls, registers = [], {}
     with progress.task(f"fitting the {m.fit.replace('_', ' ')}", total=len(targets)) as bar:
         if m.compensation != "none" and any(off > 0 for *_, off in targets):
-            shared = plan.directed(_fit(contour, m.fit, plan.fit_tolerance))  # one programmed path for every wall
+            shared = plan.directed(fit_contour(contour, m.fit, plan.fit_tolerance))  # one programmed path for every wall
         for k, target in enumerate(targets):
             bar.advance(0, f"fitting the {target[0]}" if shared is None else "leads")
             walls.append(_wall(plan, m, target, k + 1, shared, arcs))

@@ -339,6 +339,26 @@ class _CamCommon(Section):
                                description="the motion law of the index (book 3.1)")
 
 
+class Hub(Section):
+    """The bore and keyway of the plates (the drawing's hub), and where the keyway lies against
+    the start of the index."""
+
+    bore_diameter_mm: CamLength = Field(description="diameter of the bore")
+    keyway_width_mm: CamLength | None = Field(None, description="width of the keyway; none: a plain bore")
+    keyway_depth_mm: CamLength | None = Field(None, description="depth of the keyway beyond the bore (t2)")
+    keyway_angle_deg: Annotated[float, Field(ge=-360, le=360)] = Field(
+        0.0, description="the keyway's direction from the phase mark (the line of centres at the index start), "
+        "counter-clockwise as drawn")
+
+    @model_validator(mode="after")
+    def _keyway(self):
+        if (self.keyway_width_mm is None) != (self.keyway_depth_mm is None):
+            raise ValueError("give keyway_width_mm and keyway_depth_mm together (or neither, for a plain bore)")
+        if self.keyway_width_mm is not None and self.keyway_width_mm >= self.bore_diameter_mm:
+            raise ValueError("keyway_width_mm must be smaller than bore_diameter_mm")
+        return self
+
+
 class ParallelCam(_CamCommon):
     """The two conjugate plate cams of a parallel indexer (book 3.3.1 and chapter 8)."""
 
@@ -355,6 +375,7 @@ class ParallelCam(_CamCommon):
     points: Annotated[int, Field(ge=16, le=200_000)] | None = Field(
         None, description="or points per plate, even by arc length"
     )
+    hub: Hub | None = Field(None, description="the plates' bore and keyway, for the drawing")
 
     @model_validator(mode="after")
     def _geometry(self):
