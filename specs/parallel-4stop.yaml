@@ -13,3 +13,6 @@ cam:
   motion: {law: modified_sine}
   cam_rotation: ccw
   chord_tolerance_mm: 0.001
+  # the plates' bore and keyway on the drawing (camtool profile --dxf): a 30 mm bore with an
+  # 8 x 3.3 mm keyway (a shaft key of 8 x 7), its centre line 90 deg from the phase mark
+  hub: {bore_diameter_mm: 30, keyway_width_mm: 8, keyway_depth_mm: 3.3, keyway_angle_deg: 90}

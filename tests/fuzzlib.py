@@ -164,6 +164,10 @@ def _options(command: str, rng: random.Random) -> list[str]:
                 out += [opt, rng.choice(["{out}/" + name, "{out}/" + name, "{out}/same.out", "-", "{out}"])]
         if rng.random() < 0.2:
             out.append("--allow-infeasible")
+        if rng.random() < 0.15:
+            out += ["--pdf", rng.choice(["{out}/c.pdf", "{out}/same.out", "-"])]
+        if rng.random() < 0.15:
+            out.append("--dxf-points")
     elif command == "servo":
         if rng.random() < 0.3:
             out += ["--plot", rng.choice(["{out}/s.png", "{out}/s.svg", "-", "{out}/same.out", "{out}/s.txt"])]
