@@ -80,7 +80,7 @@ def test_mechanical_second_order_against_its_step_response():
     k / (m s^2 + C_r s + k): the overshoot exp(-pi xi / sqrt(1 - xi^2)) and the peak time
     pi / omega_d."""
     s = section(guide_damping_N_s_per_m=8.0e4)
-    a = servo_analysis(s, 1000)
+    a = servo_analysis(s, 1000 / 60_000)
     d = a.drive
     k, m, c = d.stiffness_N_per_m, d.table_mass_kg, d.guide_damping_N_s_per_m
     t = np.linspace(0, 20 / a.omega_n_rad_s, 20001)
@@ -127,7 +127,7 @@ def test_following_error_of_a_ramp(loop):
     """Eq 6-38: at the feed F the full model lags by F / k_s (Eq 6-40's k_s with every viscous
     damping in k_M); closed on the motor, the table lags by the spring's C_r F / k more."""
     s = section(guide_damping_N_s_per_m=2.0e5, loop=loop)
-    a = servo_analysis(s, 1000)
+    a = servo_analysis(s, 1000 / 60_000)
     A, B, C, _ = a.matrices()
     t = np.linspace(0, 12 / a.system_gain_1_s, 20001)
     e = lp.ramp_error(A, B, C, t, a.feed_m_s)
@@ -142,7 +142,7 @@ def test_positioning_error_and_servo_stiffness_are_the_final_values(loop):
     static compliance (Eq 6-48/6-49) times F_D: the full model's final value, and its
     simulation."""
     s = section(loop=loop, friction_N=300.0, friction_torque_Nm=0.1, guide_damping_N_s_per_m=5.0e4)
-    a = servo_analysis(s, 1000)
+    a = servo_analysis(s, 1000 / 60_000)
     d, c = a.drive, a.loop
     F_D = 300.0 + 0.1 / d.travel_per_rad_m
     assert a.friction_N == pytest.approx(F_D, rel=1e-12)
@@ -162,7 +162,7 @@ def test_positioning_error_and_servo_stiffness_are_the_final_values(loop):
 def test_first_order_loop_time_constant_and_start_acceleration():
     """Eq 6-30/6-35/6-36: with fast inner loops the table follows a step as 1 - exp(-k_s t)
     (63.2 % at T = 1/k_s), and a feed F commanded at once starts with the acceleration F k_s."""
-    a = servo_analysis(fast_inner_loops(), 1000)
+    a = servo_analysis(fast_inner_loops(), 1000 / 60_000)
     A, B, C, _ = a.matrices()
     k_s = a.system_gain_1_s
     t = np.linspace(0, 8 / k_s, 40001)
@@ -183,7 +183,7 @@ def test_contour_error_of_a_circle_against_simulation():
     about F^2 / (2 R k_s^2)."""
     s = fast_inner_loops()
     R, F = 0.005, 2.0 / 60
-    a = servo_analysis(s, F * 60_000, ContourArc(radius_m=R, tolerance_m=1e-5, where="test"))
+    a = servo_analysis(s, F, ContourArc(radius_m=R, tolerance_m=1e-5, where="test"))
     A, B, C, _ = a.matrices()
     w = F / R
     t = np.linspace(0, 2 * math.pi / w * 6, 60001)
@@ -205,16 +205,16 @@ def test_checks_warn_or_fail_as_required():
     """A table too heavy for the motor fails inertia_match: a warning, or a failure when
     servo.required names it; an unstable drive always fails."""
     heavy = section(table_mass_kg=2000)
-    a = servo_analysis(heavy, 1000)
+    a = servo_analysis(heavy, 1000 / 60_000)
     check = {c.name: c for c in a.checks}["inertia_match"]
     assert check.passed is False and check.value > 1 / 3
     assert any("load inertia" in w for w in a.warnings) and not a.failures
-    a = servo_analysis(section(table_mass_kg=2000, required=["inertia_match"]), 1000)
+    a = servo_analysis(section(table_mass_kg=2000, required=["inertia_match"]), 1000 / 60_000)
     assert any("load inertia" in f for f in a.failures)
     data = yaml.safe_load(ISSUE)
     data["motor"]["inductance_H"] = 0.05
     data["velocity_loop"] = {"amplifier_gain": 1e5, "tacho_V_s_per_rad": 0.05}
-    a = servo_analysis(Servo.model_validate(data), 1000)
+    a = servo_analysis(Servo.model_validate(data), 1000 / 60_000)
     assert max(np.real(a.poles)) > 0
     assert any("unstable" in f for f in a.failures)
 
@@ -223,12 +223,12 @@ def test_working_band_and_table_6_1():
     """A working band over the mechanical natural frequency fails working_band; a soft drive
     below Table 6-1's 500 rad/s fails mechanical_frequency; k_s outside 8-20 1/s position_gain."""
     soft = section(stages=[{"kind": "screw", "lead_mm": 10, "stiffness_N_per_um": 10}], working_band_rad_s=[100, 400])
-    a = servo_analysis(soft, 1000)
+    a = servo_analysis(soft, 1000 / 60_000)
     checks = {c.name: c.passed for c in a.checks}
     assert a.omega_n_rad_s < 500
     assert checks["mechanical_frequency"] is False and checks["working_band"] is False
     assert checks["position_gain"] is False  # 25 1/s
-    assert {c.name: c.passed for c in servo_analysis(section(), 1000).checks}["working_band"] is None
+    assert {c.name: c.passed for c in servo_analysis(section(), 1000 / 60_000).checks}["working_band"] is None
 
 
 STADIUM = """

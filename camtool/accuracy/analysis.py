@@ -117,13 +117,13 @@ class AccuracyAnalysis:
 
 
 def analyse(rig: RigData, theory: IndexTheory, phase_rad: float | None = None, alpha: float = 0.05,
-            dwell_margin: float = 0.1, window_deg: float | None = None, polyorder: int = 5,
+            dwell_margin: float = 0.1, window_rad: float | None = None, polyorder: int = 5,
             max_outlier_share: float = 0.05) -> AccuracyAnalysis:
     """Compare the rig's measurements with `theory` and analyse the dwell positions (10.1-10.3).
 
     phase_rad: the input angle where an index starts (None: fitted); alpha: Grubbs' risk and the
     chi-square test's level; dwell_margin: the share of each dwell left out at both ends (the
-    settling after an index); window_deg: the Savitzky-Golay window for the derivatives (default
+    settling after an index); window_rad: the Savitzky-Golay window for the derivatives (default
     a tenth of the index angle); max_outlier_share: more outliers than this share are warned of
     (10.3.1 (3): 1-5 %)."""
     from scipy.signal import savgol_filter
@@ -199,7 +199,7 @@ def analyse(rig: RigData, theory: IndexTheory, phase_rad: float | None = None, a
     accuracy = float(np.max(np.abs(positions - positions.mean())))
     step_error = float(np.max(np.abs(np.diff(positions)))) if len(positions) > 1 else None
     moving = ~dwell & (phi < th)
-    derivs = _derivatives(rig, theory, phase, moving, window_deg, polyorder, savgol_filter)
+    derivs = _derivatives(rig, theory, phase, moving, window_rad, polyorder, savgol_filter)
     analysis = AccuracyAnalysis(rig=rig, theory=theory, theory_output_rad=out, phase_rad=phase, phase_fitted=fitted, alpha=alpha,
                                 dwell_margin=dwell_margin, error_rad=err, dwell=dwell, station=station,
                                 occurrence=occurrence, outlier_rows=dwell_idx[g.rejected], kept=kept,
@@ -260,7 +260,8 @@ def _criterion(c: st.Criterion | None) -> dict[str, Any] | None:
             "book_present": c.book_present}
 
 
-def _derivatives(rig: RigData, theory: IndexTheory, phase: float, moving: np.ndarray, window_deg: float | None, polyorder: int, savgol_filter) -> dict[str, Any]:
+def _derivatives(rig: RigData, theory: IndexTheory, phase: float, moving: np.ndarray, window_rad: float | None,
+                 polyorder: int, savgol_filter) -> dict[str, Any]:
     """Velocity, acceleration and jerk of the output by the input angle, measured by
     Savitzky-Golay derivatives on a uniform grid of the input (the rows resampled there when the
     rig's steps vary), against the theory's, over the rows of the index."""
@@ -269,7 +270,7 @@ def _derivatives(rig: RigData, theory: IndexTheory, phase: float, moving: np.nda
     uniform = bool(np.allclose(np.diff(x), step, rtol=1e-6, atol=0.0))
     grid = x if uniform else np.arange(x[0], x[-1], step)
     yg = y if uniform else np.interp(grid, x, y)
-    window = theory.index_angle_rad / 10.0 if window_deg is None else math.radians(window_deg)
+    window = theory.index_angle_rad / 10.0 if window_rad is None else window_rad
     n = savgol_window(step, window, polyorder)
     if n > len(grid):
         return {"window_deg": math.degrees(window), "skipped": f"the window ({n} samples) is longer than the data"}

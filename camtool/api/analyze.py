@@ -49,7 +49,8 @@ def analyze(data: str | os.PathLike[str], spec: SpecLike, *, phase_deg: float | 
     with about(src.label):
         theory = index_theory(src.spec, src.base_dir)
     rig = read_rig(Path(data))
-    a = analyse(rig, theory, None if phase_deg is None else math.radians(phase_deg), alpha, dwell_margin, window_deg)
+    a = analyse(rig, theory, None if phase_deg is None else math.radians(phase_deg), alpha, dwell_margin,
+                None if window_deg is None else math.radians(window_deg))
     if tolerance_arcsec is not None:
         acc = a.document["indexing_accuracy_arcsec"]
         a.document["tolerance_arcsec"] = tolerance_arcsec

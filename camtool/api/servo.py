@@ -34,7 +34,7 @@ def servo(spec: SpecLike, base_dir: str | os.PathLike[str] | None = None) -> Ser
             from .gcode import gcode
 
             arc = tightest_arc(gcode(src.spec, base_dir=src.base_dir), m.tolerance_mm)
-        analysis = servo_analysis(section, feed, arc)
+        analysis = servo_analysis(section, feed / 60_000.0, arc)
     return ServoResult(failures=tuple(analysis.failures), warnings=tuple(analysis.warnings),
                        document=jsonable(analysis.as_dict()), analysis=analysis)
 

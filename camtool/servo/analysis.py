@@ -144,8 +144,8 @@ def bandwidth(A: np.ndarray, B: np.ndarray, C: np.ndarray, out: int, w_low: floa
     return math.exp(0.5 * (lo + hi))
 
 
-def servo_analysis(servo: Servo, feed_mm_min: float, arc: ContourArc | None = None) -> ServoAnalysis:
-    """Every figure and check of chapter 6 for the drive `servo` at the feed `feed_mm_min`; with
+def servo_analysis(servo: Servo, feed_m_s: float, arc: ContourArc | None = None) -> ServoAnalysis:
+    """Every figure and check of chapter 6 for the drive `servo` at the feed `feed_m_s`; with
     `arc`, the contour error on it against its tolerance (6.4.1 and the first-order loop's circle
     error, `loop.circle_radial_error`)."""
     d = dr.feed_drive(servo)
@@ -164,7 +164,7 @@ def servo_analysis(servo: Servo, feed_mm_min: float, arc: ContourArc | None = No
     c = lp.LoopParameters(k_T=k_T, k_e=k_e, R_a=R_a, L_a=L_a, k_A=k_A, k_V=k_V, k_N=k_N, closed=closed)
     A, B, C, _ = lp.state_space(d, c)
     out = 0  # the table's position
-    F = feed_mm_min / 60_000.0
+    F = feed_m_s
     e = lp.following_error(F, k_s)
     if not closed:
         e += d.guide_damping_N_s_per_m * F / k  # the spring carries the guideways' drag; the encoder does not see it

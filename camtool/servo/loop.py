@@ -13,8 +13,8 @@ the position amplifier (Eq 6-1), the velocity amplifier (Eq 6-2), the armature c
 U = L_a dI/dt + R_a I + k_e omega, the motor shaft with the transmission inertia
 (Eq 6-19, 6-20), the spring (Eq 6-16) and the table (Eq 6-15). Its characteristic polynomial
 is the fifth-order one of Eq 6-28/6-29, derived here rather than copied: the book's list of
-its coefficients is garbled in print (docs/errata.md). Neither the book's Eq 6-21 terms in L_a
-are dropped: the closed forms below are the approximations, the model is the reference.
+its coefficients is garbled in print (docs/errata.md). The model keeps the two terms in L_a
+that Eq 6-21 drops: the closed forms below are the approximations, the model is the reference.
 """
 
 from __future__ import annotations
