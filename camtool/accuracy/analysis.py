@@ -60,11 +60,20 @@ class IndexTheory:
         return np.mod(u, 2.0 * math.pi)
 
 
+#: The most rows the phase fit looks at (spread evenly over the file), so that a long file's fit
+#: stays well under a second.
+PHASE_FIT_ROWS = 20_000
+
+
 def fit_phase(theory: IndexTheory, rig: RigData) -> float:
     """The phase [rad] that brings the theory nearest the measurements in least squares (an
-    output offset fitted with it): a 0.25 degree grid, then golden-section search about the best."""
+    output offset fitted with it): a 0.25 degree grid, then golden-section search about the best,
+    over at most PHASE_FIT_ROWS rows."""
+    rows = np.unique(np.linspace(0, len(rig.input_rad) - 1, min(len(rig.input_rad), PHASE_FIT_ROWS)).astype(int))
+    x, y = rig.input_rad[rows], rig.output_rad[rows]
+
     def cost(phase: float) -> float:
-        r = rig.output_rad - theory.output(rig.input_rad, phase)[0]
+        r = y - theory.output(x, phase)[0]
         return float(np.sum((r - r.mean()) ** 2))
 
     grid = np.radians(np.arange(0.0, 360.0, 0.25))

@@ -145,7 +145,7 @@ def chi_square_normality(x: ArrayLike, alpha: float = 0.05) -> ChiSquare:
     """Pearson's chi-square test that x is normal with its own mean and sigma (10.2.3 (6) 3),
     Eq 10-20): K equal intervals over [min, max] (`bin_count`), the outer two open to infinity,
     the expected counts n (F(b_(i+1)) - F(b_i)) of the fitted normal; neighbouring intervals are
-    merged from the tails in until each expects at least MIN_EXPECTED. k - 3 degrees of freedom
+    merged until each expects at least MIN_EXPECTED. k - 3 degrees of freedom
     (the mean and sigma are estimated). The book's Eq 10-20 writes it in frequencies f_i = n_i/n,
     which divides the statistic by n; its program's f_i0 = n/k are the counts of a uniform
     distribution: docs/errata.md."""
@@ -171,21 +171,28 @@ def chi_square_normality(x: ArrayLike, alpha: float = 0.05) -> ChiSquare:
 
 
 def _merge_small(edges: np.ndarray, observed: np.ndarray, expected: np.ndarray):
-    """Merge intervals whose expected count is below MIN_EXPECTED into their inner neighbour,
-    working in from both tails, then any left in the middle into the smaller neighbour."""
-    e, o, x = list(edges), list(observed), list(expected)
-    changed = True
-    while changed and len(x) > 1:
-        changed = False
-        for i in range(len(x)):
-            if x[i] < MIN_EXPECTED:
-                j = i + 1 if i == 0 else i - 1 if i == len(x) - 1 else (i - 1 if x[i - 1] <= x[i + 1] else i + 1)
-                lo, hi = min(i, j), max(i, j)
-                x[lo] += x[hi]
-                o[lo] += o[hi]
-                del x[hi], o[hi], e[hi]
-                changed = True
-                break
+    """Group neighbouring intervals from the left until each group expects at least
+    MIN_EXPECTED values; a short group left at the right end joins the one before it (one pass,
+    so a long file's thousands of intervals stay cheap)."""
+    e, o, x = [float(edges[0])], [], []
+    acc_o = acc_x = 0.0
+    for k in range(len(expected)):
+        acc_o += observed[k]
+        acc_x += expected[k]
+        if acc_x >= MIN_EXPECTED:
+            e.append(float(edges[k + 1]))
+            o.append(acc_o)
+            x.append(acc_x)
+            acc_o = acc_x = 0.0
+    if acc_x > 0.0 or acc_o > 0.0:
+        if x:
+            o[-1] += acc_o
+            x[-1] += acc_x
+            e[-1] = float(edges[-1])
+        else:
+            e.append(float(edges[-1]))
+            o.append(acc_o)
+            x.append(acc_x)
     return np.array(e), np.array(o), np.array(x)
 
 
