@@ -282,3 +282,68 @@ def test_biarc_deviation_in_closed_form_against_dense_sampling(monkeypatch):
         assert sampled - 1e-9 <= closed <= sampled + 1e-6
         checked += len(els) == 2
     assert checked >= 4 and len(closed_forms) >= 10  # the closed form measured them, not the sampling
+
+
+def _band_problem(n, end="closure"):
+    """A chain of n arcs over the closed disc-cam stretch, its joints spread by the error model,
+    the first tangent free, with the optimiser's constraint functions."""
+    from camtool.fitting import arcspline as A
+
+    st = _stretch()
+    ch = ArcChain(st, n, None, end)
+    z0 = np.array([*equidistributed(st, n)[1:-1], math.atan2(*st.curve.t[st.a][::-1]), 0.0])
+    gap = 1e-3 * (st.SQ[-1] - st.SQ[0]) / n
+
+    def tangent(z):
+        th = ch.evaluate(z)[2]
+        return np.array([math.sin(th[-1] - th[0])])
+
+    def tangent_jac(z):
+        _, _, th, Th = ch.evaluate(z)
+        return (math.cos(th[-1] - th[0]) * (Th[-1] - Th[0]))[None, :]
+
+    def order(z):
+        s, _ = ch.unpack(z)
+        return np.diff(s) - gap
+
+    return A, ch, z0, tangent, tangent_jac, order
+
+
+def test_the_band_step_brings_a_chain_inside_the_aim():
+    """Levenberg-Marquardt on the samples' excess over the band (arcspline._into_band): from the
+    error model's joints (6.5 um off), a closed chain of 10 arcs over the disc cam comes inside
+    0.97 of 0.002 mm, back on its own first tangent, its joints in order."""
+    A, ch, z0, tangent, tangent_jac, order = _band_problem(10)
+    aim = 0.97 * 0.002
+    assert np.abs(ch.evaluate(z0)[0]).max() > aim  # the start is outside the band
+    z, last = A._into_band(ch, z0, aim, tangent, tangent_jac, order)
+    assert z is not None and last is z
+    assert np.abs(ch.evaluate(z)[0]).max() <= aim and z[-1] == pytest.approx(np.abs(ch.evaluate(z)[0]).max())
+    assert abs(tangent(z)[0]) <= 1e-7 and np.all(order(z) > 0)
+
+
+def test_the_band_step_gives_up_where_no_chain_is_near():
+    """Too few arcs for the band: it stops, and returns the point it reached, nearer the band
+    than the start (SLSQP goes on from there)."""
+    A, ch, z0, tangent, tangent_jac, order = _band_problem(8)
+    aim = 0.97 * 0.002
+    z, last = A._into_band(ch, z0, aim, tangent, tangent_jac, order)
+
+    def excess(zz):
+        d = ch.evaluate(zz)[0]
+        return float(np.sum(np.maximum(np.abs(d) - 0.98 * aim, 0.0) ** 2))
+
+    assert z is None
+    assert excess(last) < excess(z0)
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("tol, before", [(0.01, 20), (0.002, 33)])
+def test_an_ellipse_needs_no_more_arcs_than_before_the_band_step(tol, before):
+    """The 30 x 12 mm ellipse of bench/fitting_tolerances.py: G1 within the tolerance, in no more
+    arcs than SLSQP alone found (20 at 0.01 mm, 33 at 0.002 mm)."""
+    t = np.linspace(0.0, 2.0 * math.pi, 8001)
+    E = np.stack([30.0 * np.cos(t), 12.0 * np.sin(t)], -1)
+    els = fit_arc_spline(E, tangents_of(E), tol, closed=True)
+    assert len(els) <= before
+    assert distance_to_polyline(sample_path(els, tol / 4), E[:-1]).max() <= tol

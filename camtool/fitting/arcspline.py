@@ -13,16 +13,19 @@ chain starts from an arc welder's split of the stretch: greedy arcs through thre
 curve each, every one as long as 0.8 of the tolerance allows, which shows where the curve is hard.
 (The G1 chain needs more arcs than the welder, which need not meet tangentially: started from the
 full tolerance's split it failed on every contour of the benchmarks, at the cost of the optimiser's
-longest runs, before the finer split passed.) For a given count SLSQP minimises the largest
-deviation in epigraph form (minimise e with |d_j| <= e at every grid sample j) over the joints' arc
-lengths and, where it is free, the first tangent. The Jacobian is exact: it carries the tangent
-through the chain of reflections. Where the stretch must meet its neighbour tangentially, the end
-tangent is an equality constraint; a closed curve must return to its own first tangent. The
-optimiser stops as soon as the chain is within 97 % of the tolerance. If no chain passes, the weld
-is made finer. Then the count goes down: a joint between two well-fitting arcs is dropped, or the
-joints are spread anew in the integral of |k'|^(1/3) ds, and the chain is optimised again while it
-still passes. On a curve whose curvature changes at the rate k', the best arc of length L in such a
-chain deviates by k'L^3/(36 sqrt 12), so arcs as long as |k'|^(-1/3) share the deviation evenly.
+longest runs, before the finer split passed.) For a given count a band step first moves the
+joints' arc lengths and, where it is free, the first tangent to bring every grid sample inside the
+band (Levenberg-Marquardt on each sample's excess over it, cheap per iteration); where it stalls
+in a local minimum of the excess, SLSQP goes on from there and minimises the largest deviation in
+epigraph form (minimise e with |d_j| <= e at every grid sample j). The Jacobian is exact: it
+carries the tangent through the chain of reflections. Where the stretch must meet its neighbour
+tangentially, the end tangent is an equality constraint; a closed curve must return to its own
+first tangent. The optimiser stops as soon as the chain is within 97 % of the tolerance. If no
+chain passes, the weld is made finer. Then the count goes down: a joint between two well-fitting
+arcs is dropped, or the joints are spread anew in the integral of |k'|^(1/3) ds, and the chain is
+optimised again while it still passes. On a curve whose curvature changes at the rate k', the best
+arc of length L in such a chain deviates by k'L^3/(36 sqrt 12), so arcs as long as |k'|^(-1/3)
+share the deviation evenly.
 
 Every chain is verified on the dense samples before it is taken, both ways: the curve's samples
 against the arcs, and the arcs against the sampled polyline, in closed form for each arc from the
@@ -213,7 +216,8 @@ def _optimise(st: Stretch, s_init, theta_start, end, th_init=None, aim=None):
 
     theta_start: the fixed first tangent angle, or None (free); end: None (free), "closure" (the
     first tangent again) or a fixed angle; th_init: where a free first angle starts; aim: stop
-    once the deviation is below it. Returns
+    once the deviation is below it, by the band step (`_into_band`) first and, where that stalls,
+    SLSQP from where it stopped. Returns
     (s, theta_0, e, largest deviation of each arc) or None."""
     from scipy.optimize import minimize
 
@@ -293,9 +297,17 @@ def _optimise(st: Stretch, s_init, theta_start, end, th_init=None, aim=None):
         if len(history) > 40 and min(history[-40:]) > 0.99 * min(history[:-40]):
             raise StopIteration
 
-    r = minimize(lambda z: z[-1], z0, jac=lambda z: objective_grad, method="SLSQP", constraints=cons,
-                 callback=enough if aim is not None else None, options={"maxiter": 200, "ftol": 1e-12})
-    x = good[0] if good else r.x
+    quick, last = _into_band(ch, z0, aim, tangent, tangent_jac, order) if aim is not None else (None, z0)
+    if quick is not None:
+        x = quick
+    else:
+        # SLSQP from where the band step stalled: nearer the band than the start, and in the
+        # basin the band step found
+        z0 = np.array(last)
+        z0[-1] = float(np.abs(ch.evaluate(z0)[0]).max())
+        r = minimize(lambda z: z[-1], z0, jac=lambda z: objective_grad, method="SLSQP", constraints=cons,
+                     callback=enough if aim is not None else None, options={"maxiter": 200, "ftol": 1e-12})
+        x = good[0] if good else r.x
     v = ch.evaluate(x)
     s, th0 = ch.unpack(x)
     if v is None or np.any(np.diff(s) <= 0):
@@ -306,6 +318,65 @@ def _optimise(st: Stretch, s_init, theta_start, end, th_init=None, aim=None):
     per_arc = np.zeros(n)
     np.maximum.at(per_arc, arc, np.abs(v[0]))
     return s, th0, float(per_arc.max()), per_arc
+
+
+#: Iterations of the band step (`_into_band`).
+_BAND_ITERATIONS = 40
+#: The band step aims at this share of the optimiser's aim, so that a chain it finds is inside.
+_BAND_SHARE = 0.98
+
+
+def _into_band(ch: ArcChain, z0: np.ndarray, aim: float, tangent, tangent_jac,
+               order) -> tuple[np.ndarray | None, np.ndarray]:
+    """A chain inside the aim by Levenberg-Marquardt on each grid sample's signed excess over the
+    band, d_j - a sign(d_j) where |d_j| > a (a = _BAND_SHARE of the aim), with the end tangent's
+    equation as one more weighted row: a feasibility step whose iterations cost a small normal
+    system each, where SLSQP's minimax carries every sample's two rows. Returns (z, z) once every
+    sample is within the aim, the end tangent met and the joints in order (z's e the largest
+    deviation), else (None, where it stopped): it stalls (no step lowers the sum of squares) in
+    local minima of the excess, where SLSQP's minimax goes on from there."""
+    a = _BAND_SHARE * aim
+    weight = aim / 1e-3  # a thousandth of a radian of end tangent weighs one tolerance
+    z = np.array(z0, dtype=float)
+    nv = len(z) - 1
+
+    def residuals(zz):
+        v = ch.evaluate(zz)
+        if v is None or np.any(order(zz) <= 0.0):
+            return None
+        d, D = v[0], v[1][:, :nv]
+        on = np.abs(d) > a
+        r, J = d[on] - a * np.sign(d[on]), D[on]
+        if ch.end is not None:
+            r = np.append(r, weight * tangent(zz)[0])
+            J = np.vstack([J, weight * tangent_jac(zz)[:, :nv]])
+        return r, J, float(np.abs(d).max())
+
+    cur = residuals(z)
+    if cur is None:
+        return None, z
+    lam = 1e-3
+    for _ in range(_BAND_ITERATIONS):
+        r, J, worst = cur
+        if worst <= aim and (ch.end is None or abs(tangent(z)[0]) <= 1e-7):
+            z[-1] = worst
+            return z, z
+        A, g = J.T @ J, J.T @ r
+        for _ in range(6):
+            try:
+                step = np.linalg.solve(A + lam * (np.diag(np.diag(A)) + 1e-12 * np.eye(nv)), -g)
+            except np.linalg.LinAlgError:
+                return None, z
+            trial = z.copy()
+            trial[:nv] += step
+            nxt = residuals(trial)
+            if nxt is not None and float(nxt[0] @ nxt[0]) < float(r @ r):
+                z, cur, lam = trial, nxt, max(lam * 0.3, 1e-9)
+                break
+            lam *= 10.0
+        else:
+            return None, z
+    return None, z
 
 
 def _elements(st: Stretch, s, theta0, tol, max_radius):
