@@ -211,13 +211,14 @@ class ArcChain:
         return d, D, th, Th
 
 
-def _optimise(st: Stretch, s_init, theta_start, end, th_init=None, aim=None):
+def _optimise(st: Stretch, s_init, theta_start, end, th_init=None, aim=None, hopeless=None):
     """Joints and first tangent angle of n = len(s_init) - 1 arcs of least largest deviation.
 
     theta_start: the fixed first tangent angle, or None (free); end: None (free), "closure" (the
     first tangent again) or a fixed angle; th_init: where a free first angle starts; aim: stop
     once the deviation is below it, by the band step (`_into_band`) first and, where that stalls,
-    SLSQP from where it stopped. Returns
+    SLSQP from where it stopped, unless the band step stalled beyond `hopeless` times the aim.
+    Returns
     (s, theta_0, e, largest deviation of each arc) or None."""
     from scipy.optimize import minimize
 
@@ -305,6 +306,8 @@ def _optimise(st: Stretch, s_init, theta_start, end, th_init=None, aim=None):
         # basin the band step found
         z0 = np.array(last)
         z0[-1] = float(np.abs(ch.evaluate(z0)[0]).max())
+        if hopeless is not None and z0[-1] > hopeless * aim:
+            return None
         r = minimize(lambda z: z[-1], z0, jac=lambda z: objective_grad, method="SLSQP", constraints=cons,
                      callback=enough if aim is not None else None, options={"maxiter": 200, "ftol": 1e-12})
         x = good[0] if good else r.x
@@ -322,6 +325,11 @@ def _optimise(st: Stretch, s_init, theta_start, end, th_init=None, aim=None):
 
 #: Iterations of the band step (`_into_band`).
 _BAND_ITERATIONS = 40
+#: Where the band step stalls beyond this many aims on the way down, SLSQP is not tried: over
+#: the 20 benchmark fits it found a chain there only from stalls within 1.4 aims, and failed,
+#: slowly, from the rest; at 1.25 every fit keeps its count, at 1.1 the ellipse at 0.02 mm takes an
+#: arc more (docs/performance.md).
+_HOPELESS = 1.25
 #: The band step aims at this share of the optimiser's aim, so that a chain it finds is inside.
 _BAND_SHARE = 0.98
 
@@ -405,10 +413,10 @@ def _fit_stretch(st: Stretch, tol, theta_start, end, max_radius):
     """The fewest arcs found for the stretch, or None if no chain passes."""
     n_min = 2 if end is not None else 1
 
-    def solve(init, th_init=None):
+    def solve(init, th_init=None, hopeless=None):
         """(elements, s, theta0, per-arc deviation) if the chain from `init` passes, else None;
         and the optimiser's result."""
-        res = _optimise(st, init, theta_start, end, th_init, aim=_AIM * tol)
+        res = _optimise(st, init, theta_start, end, th_init, aim=_AIM * tol, hopeless=hopeless)
         for _ in range(3):
             if res is None or res[2] > _AIM * tol:
                 return None, res
@@ -442,7 +450,7 @@ def _fit_stretch(st: Stretch, tol, theta_start, end, max_radius):
         starts = [(np.delete(s, j), th0) for j in np.argsort(worst)[:2] + 1]
         starts.append((equidistributed(st, n - 1), None))
         for init, th in starts:
-            fewer, _ = solve(init, th)
+            fewer, _ = solve(init, th, hopeless=_HOPELESS)
             if fewer is not None:
                 break
         if fewer is None:
