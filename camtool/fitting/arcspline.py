@@ -327,9 +327,9 @@ def _optimise(st: Stretch, s_init, theta_start, end, th_init=None, aim=None, hop
 _BAND_ITERATIONS = 40
 #: Where the band step stalls beyond this many aims on the way down, SLSQP is not tried: over
 #: the 20 benchmark fits it found a chain there only from stalls within 1.4 aims, and failed,
-#: slowly, from the rest; at 1.25 every fit keeps its count, at 1.1 the ellipse at 0.02 mm takes an
-#: arc more (docs/performance.md).
-_HOPELESS = 1.25
+#: slowly, from the rest; from 1.15 up every fit keeps its count, at 1.12 the ellipse at 0.02 mm
+#: takes an arc more (docs/performance.md).
+_HOPELESS = 1.15
 #: The band step aims at this share of the optimiser's aim, so that a chain it finds is inside.
 _BAND_SHARE = 0.98
 
