@@ -181,13 +181,15 @@ class ArcChain:
         rho = np.sqrt(r2)
         k_arc = 2.0 * np.sin(phi - th[:-1]) / rho
         cos_arc = np.cos(phi - th[:-1])
-        t = np.stack([np.cos(th[i]), np.sin(th[i])], -1)
-        nrm = np.stack([-t[:, 1], t[:, 0]], -1)
-        w = st.Q - J[i]
-        W = np.einsum("ij,ij->i", w, w)
-        wn = np.einsum("ij,ij->i", w, nrm)
-        wt = np.einsum("ij,ij->i", w, t)
-        k, r, c, cs = k_arc[i], rho[i], C[i], cos_arc[i]
+        # per arc what its samples share, then gathered: the same operations on the same numbers
+        # as per sample, on n values instead of m
+        cos_t, sin_t = np.cos(th[:-1]), np.sin(th[:-1])
+        tx, ty, nx, ny = cos_t[i], sin_t[i], -sin_t[i], cos_t[i]
+        wx, wy = st.Q[:, 0] - J[i, 0], st.Q[:, 1] - J[i, 1]
+        W = wx * wx + wy * wy
+        wn = wx * nx + wy * ny
+        wt = wx * tx + wy * ty
+        k, r, cs = k_arc[i], rho[i], cos_arc[i]
         A = k * W - 2.0 * wn
         R = np.sqrt(np.maximum(1.0 + k * A, 1e-300))
         d = A / (1.0 + R)
@@ -195,13 +197,16 @@ class ArcChain:
         dk = -A * A / (2.0 * R * (1.0 + R) ** 2)
         Gk = dA * W + dk  # the derivative in k through A and directly
         # k = 2 sin(phi - theta) / rho; phi and rho move with both joints, w with the first
-        Ti, Tj = T[i], T[i + 1]
-        dot_a = np.einsum("ij,ij->i", c, Ti)
-        dot_b = np.einsum("ij,ij->i", c, Tj)
+        dot_a = C[:, 0] * T[:-1, 0] + C[:, 1] * T[:-1, 1]  # c . T_i, per arc
+        dot_b = C[:, 0] * T[1:, 0] + C[:, 1] * T[1:, 1]  # c . T_(i+1)
+        twocs_r = 2.0 * cos_arc / rho
+        k_r = k_arc / rho
+        fa = (twocs_r * (-cross_a / rho**2) + k_r * (dot_a / rho))[i]
+        fb = (twocs_r * (cross_b / rho**2) - k_r * (dot_b / rho))[i]
+        Tix, Tiy = T[:-1, 0][i], T[:-1, 1][i]
         coef_th = Gk * (-2.0 * cs / r) + dA * 2.0 * wt
-        coef_a = Gk * ((2.0 * cs / r) * (-cross_a[i] / r**2) + (k / r) * (dot_a / r)) \
-            - dA * np.einsum("ij,ij->i", 2.0 * k[:, None] * w - 2.0 * nrm, Ti)
-        coef_b = Gk * ((2.0 * cs / r) * (cross_b[i] / r**2) - (k / r) * (dot_b / r))
+        coef_a = Gk * fa - dA * ((2.0 * k * wx - 2.0 * nx) * Tix + (2.0 * k * wy - 2.0 * ny) * Tiy)
+        coef_b = Gk * fb
         D = coef_th[:, None] * Th[i]
         rows = np.arange(len(i))
         inner_a = i >= 1
