@@ -39,14 +39,25 @@ class IndexTheory:
         """tau_h = 2 pi / stops, the output's angle of one index."""
         return 2.0 * math.pi / self.stops
 
-    def output(self, input_rad: np.ndarray, phase_rad: float) -> tuple[np.ndarray, ...]:
-        """The output angle [rad] and its first three derivatives by the input angle [rad/rad^k]
-        at the input angles, the index starting where input - phase is a whole turn."""
+    def _place(self, input_rad: np.ndarray, phase_rad: float) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """(k, phi, T): the indexes begun before each input angle, the cam angle since the last
+        began, and the law's time T = phi / theta_h within [0, 1]."""
         u = np.asarray(input_rad, dtype=float) - phase_rad
         k = np.floor(u / (2.0 * math.pi))
         phi = u - 2.0 * math.pi * k
+        return k, phi, np.clip(phi / self.index_angle_rad, 0.0, 1.0)
+
+    def output_angle(self, input_rad: np.ndarray, phase_rad: float) -> np.ndarray:
+        """The output angle [rad] at the input angles, the index starting where input - phase is
+        a whole turn (the law's S alone: what the phase fit evaluates on its grid)."""
+        k, _, T = self._place(input_rad, phase_rad)
+        return self.output_step_rad * (k + self.law.curve.displacement(T))
+
+    def output(self, input_rad: np.ndarray, phase_rad: float) -> tuple[np.ndarray, ...]:
+        """The output angle [rad] and its first three derivatives by the input angle [rad/rad^k]
+        at the input angles."""
+        k, phi, T = self._place(input_rad, phase_rad)
         th = self.index_angle_rad
-        T = np.clip(phi / th, 0.0, 1.0)
         S, v, a, j = self.law(T)
         moving = phi < th
         tau = self.output_step_rad
@@ -73,7 +84,7 @@ def fit_phase(theory: IndexTheory, rig: RigData) -> float:
     x, y = rig.input_rad[rows], rig.output_rad[rows]
 
     def cost(phase: float) -> float:
-        r = y - theory.output(x, phase)[0]
+        r = y - theory.output_angle(x, phase)
         return float(np.sum((r - r.mean()) ** 2))
 
     grid = np.radians(np.arange(0.0, 360.0, 0.25))
@@ -139,7 +150,7 @@ def analyse(rig: RigData, theory: IndexTheory, phase_rad: float | None = None, a
 
     fitted = phase_rad is None
     phase = fit_phase(theory, rig) if phase_rad is None else phase_rad % (2.0 * math.pi)
-    out = theory.output(rig.input_rad, phase)[0]
+    out = theory.output_angle(rig.input_rad, phase)
     tau = theory.output_step_rad
     shift = round(float(np.mean(rig.output_rad - out)) / tau)  # the rig's zero on another station
     out = out + shift * tau
@@ -174,11 +185,17 @@ def analyse(rig: RigData, theory: IndexTheory, phase_rad: float | None = None, a
     varies = s > FLAT_ARCSEC
     abbe = st.abbe(x - m, alpha) if varies else None
     malikov = st.malikov(x - m, alpha) if varies else None
-    # the random part: each row less its station's mean
+    # each station's dwell error, and the random part: each row less its station's mean
     st_kept = station[kept_idx]
-    random = x.copy()
-    for k in np.unique(st_kept):
-        random[st_kept == k] -= np.mean(x[st_kept == k])
+    station_mean = np.zeros(theory.stops)
+    stations = []
+    for k in range(theory.stops):
+        v = x[st_kept == k]
+        if len(v):
+            station_mean[k] = np.mean(v)
+            stations.append({"station": k, "rows": int(len(v)), "mean_arcsec": float(station_mean[k]),
+                             "sigma_arcsec": float(np.std(v, ddof=1)) if len(v) > 1 else None})
+    random = x - station_mean[st_kept]
     chi: st.ChiSquare | None = None
     shape: dict[str, float | None] = dict.fromkeys(("skewness", "excess_kurtosis", "skewness_z", "kurtosis_z"))
     if st.bessel_sigma(random) <= FLAT_ARCSEC:
@@ -197,20 +214,14 @@ def analyse(rig: RigData, theory: IndexTheory, phase_rad: float | None = None, a
         dwells.append({"dwell": int(o) + 1, "station": int(station[rows[0]]), "first_line": int(rig.lines[rows[0]]),
                        "rows": int(len(rows)), "error_arcsec": float(np.mean(err[rows])) / ARCSEC})
     positions = np.array([d["error_arcsec"] for d in dwells])
-    stations = []
-    for k in range(theory.stops):
-        rows = kept_idx[station[kept_idx] == k]
-        if len(rows):
-            v = err[rows] / ARCSEC
-            stations.append({"station": k, "rows": int(len(rows)), "mean_arcsec": float(np.mean(v)),
-                             "sigma_arcsec": float(np.std(v, ddof=1)) if len(rows) > 1 else None,
-                             "dwells": int(sum(1 for d in dwells if d["station"] == k))})
+    for row in stations:
+        row["dwells"] = sum(1 for d in dwells if d["station"] == row["station"])
     accuracy = float(np.max(np.abs(positions - positions.mean())))
     step_error = float(np.max(np.abs(np.diff(positions)))) if len(positions) > 1 else None
     moving = ~dwell & (phi < th)
     derivs = _derivatives(rig, theory, phase, moving, window_rad, polyorder, savgol_filter)
-    analysis = AccuracyAnalysis(rig=rig, theory=theory, theory_output_rad=out, phase_rad=phase, phase_fitted=fitted, alpha=alpha,
-                                dwell_margin=dwell_margin, error_rad=err, dwell=dwell, station=station,
+    analysis = AccuracyAnalysis(rig=rig, theory=theory, theory_output_rad=out, phase_rad=phase, phase_fitted=fitted,
+                                alpha=alpha, dwell_margin=dwell_margin, error_rad=err, dwell=dwell, station=station,
                                 occurrence=occurrence, outlier_rows=dwell_idx[g.rejected], kept=kept,
                                 random_arcsec=random,
                                 derivatives=derivs)

@@ -133,6 +133,16 @@ class PiecewiseCurve:
         """Segment boundaries, including T = 0 and T = 1."""
         return np.array([s.t0 for s in self.segments] + [self.segments[-1].t1])
 
+    def _pieces(self, T: np.ndarray):
+        """(k, segment k, the mask of the T it holds, their time u from its start) for every
+        segment that holds some of T."""
+        last = len(self.segments) - 1
+        for k, seg in enumerate(self.segments):
+            upper = (T <= 1.0) if k == last else (T < seg.t1)  # t1 of the last may round below 1
+            m = (T >= seg.t0) & upper
+            if np.any(m):
+                yield k, seg, m, T[m] - seg.t0
+
     def __call__(self, T: Floats) -> Kinematics:
         T = np.asanyarray(T, dtype=float)
         S0, v0, scale = self._state
@@ -140,19 +150,23 @@ class PiecewiseCurve:
         v = np.zeros_like(T)
         a = np.zeros_like(T)
         j = np.zeros_like(T)
-        last = len(self.segments) - 1
-        for k, seg in enumerate(self.segments):
-            upper = (T <= 1.0) if k == last else (T < seg.t1)  # t1 of the last may round below 1
-            m = (T >= seg.t0) & upper
-            if not np.any(m):
-                continue
-            u = T[m] - seg.t0
+        for k, seg, m, u in self._pieces(T):
             S[m] = seg.displacement(u, S0[k], v0[k])
             v[m] = seg.velocity(u, v0[k])
             a[m] = seg.accel(u)
             j[m] = seg.jerk(u)
         S[T > 1.0] = 1.0 / scale
         return Kinematics(S * scale, v * scale, a * scale, j * scale)
+
+    def displacement(self, T: Floats) -> np.ndarray:
+        """S alone at T, as `__call__` gives it, for callers that need no derivative."""
+        T = np.asanyarray(T, dtype=float)
+        S0, v0, scale = self._state
+        S = np.zeros_like(T)
+        for k, seg, m, u in self._pieces(T):
+            S[m] = seg.displacement(u, S0[k], v0[k])
+        S[T > 1.0] = 1.0 / scale
+        return S * scale
 
     def limits(self, k: int) -> tuple[Kinematics, Kinematics]:
         """(v, a, j...) at the start and at the end of segment k, evaluated on that segment.
