@@ -90,7 +90,7 @@ def arcwelder_side(exe: str, path: np.ndarray, tol: float, folder: Path) -> tupl
                                                                         for x, y in closed[1:]))
     times = []
     for _ in range(3):
-        cpu, out = cpu_run([exe, str(src), str(dst), f"-r={2.0 * tol}"])
+        cpu, out = cpu_run([exe, str(src), str(dst), f"-r={2.0 * tol}", "-y", "-x=5", "-p=NONE"])
         times.append(cpu)
     elements = _welded_elements(dst.read_text())
     dev = max(largest_distance_to_polyline(elements, path, max(tol / 4, 1e-4)),

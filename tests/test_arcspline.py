@@ -76,6 +76,20 @@ def test_chain_jacobian_matches_finite_differences(free_start):
         assert Th[:, j] == pytest.approx((a[2] - b[2]) / (2 * h), abs=1e-7)
 
 
+def test_values_alone_are_those_evaluated_with_the_jacobian():
+    """ArcChain.values (deviations and joint angles, no Jacobian) gives the very numbers that
+    evaluate gives, asked first or after it."""
+    st, n = _stretch(), 6
+    z = np.array([*equidistributed(st, n)[1:-1], 1.5, 0.0])
+    first = ArcChain(st, n, None, "closure")
+    d, th = first.values(z)
+    full = first.evaluate(z)
+    assert np.array_equal(d, full[0]) and np.array_equal(th, full[2]) and full[1].shape == (len(d), n + 1)
+    other = ArcChain(st, n, None, "closure")
+    D = other.evaluate(z)
+    assert np.array_equal(other.values(z)[0], d) and np.array_equal(D[1], full[1])
+
+
 @pytest.mark.slow
 @pytest.mark.parametrize("tol", [0.01, 0.002])
 def test_closed_arc_spline_is_g1_within_tolerance_and_beats_welding(tol):
@@ -335,6 +349,25 @@ def test_the_band_step_gives_up_where_no_chain_is_near():
 
     assert z is None
     assert excess(last) < excess(z0)
+
+
+def test_the_band_step_gives_up_after_ten_iterations_when_dropping_a_joint_is_hopeless(monkeypatch):
+    """Given the bound beyond which no SLSQP follows (dropping a joint), a band step still beyond
+    1.3 times that bound at its tenth iteration stops there: it returns the point a ten-iteration
+    run reaches, where the full run goes on to a lower excess."""
+    A, ch, z0, tangent, tangent_jac, order = _band_problem(8)
+    aim = 0.97 * 0.002
+
+    def worst(zz):
+        return float(np.abs(ch.values(zz)[0]).max())
+
+    z, early = A._into_band(ch, z0, aim, tangent, tangent_jac, order, hopeless=A._HOPELESS)
+    _, full = A._into_band(ch, z0, aim, tangent, tangent_jac, order)
+    monkeypatch.setattr(A, "_BAND_ITERATIONS", A._GIVE_UP_AFTER)
+    _, ten = A._into_band(ch, z0, aim, tangent, tangent_jac, order)
+    assert z is None and np.array_equal(early, ten)
+    assert worst(early) > A._GIVE_UP * A._HOPELESS * aim
+    assert worst(full) < worst(early)
 
 
 @pytest.mark.slow

@@ -84,7 +84,9 @@ class Stretch:
         dense = copy.copy(self)
         dense._use(np.arange(self.a, self.b + 1))
         n = len(s) - 1
-        d = ArcChain(dense, n, theta0, None).evaluate(np.array([*s[1:-1], 0.0]))[0]
+        v = ArcChain(dense, n, theta0, None).values(np.array([*s[1:-1], 0.0]))
+        assert v is not None  # the chain's joints are apart: it was evaluated on the grid
+        d = v[0]
         arc = np.clip(np.searchsorted(s, dense.SQ, side="right") - 1, 0, n - 1)
         order = np.lexsort((-np.abs(d), arc))
         return dense.idx[order[np.r_[True, arc[order][1:] != arc[order][:-1]]]]
@@ -136,45 +138,48 @@ class ArcChain:
         self.end = end  # None, "closure" or a fixed angle
         self.nv = n - 1 + self.free + 1
         self._key: bytes | None = None
-        self._value: tuple = ()
+        self._value: dict | None = None
 
     def unpack(self, z: np.ndarray) -> tuple[np.ndarray, float | None]:
         s = np.concatenate([[self.st.SQ[0]], z[: self.n - 1], [self.st.SQ[-1]]])
         return s, (z[self.n - 1] if self.free else self.theta_start)
 
-    def evaluate(self, z: np.ndarray) -> tuple:
-        """(d, D, theta, Theta): the grid's signed deviations and their Jacobian, the tangent
-        angles at the joints and theirs; None where two joints meet."""
+    def values(self, z: np.ndarray) -> tuple | None:
+        """(d, theta): the grid's signed deviations and the tangent angles at the joints; None
+        where two joints meet."""
+        parts = self._parts(z)
+        return None if parts is None else (parts["d"], parts["th"])
+
+    def evaluate(self, z: np.ndarray) -> tuple | None:
+        """(d, D, theta, Theta): `values` and their Jacobians; None where two joints meet."""
+        parts = self._parts(z)
+        if parts is None:
+            return None
+        if "D" not in parts:
+            parts["D"], parts["Th"] = self._jacobian(parts)
+        return parts["d"], parts["D"], parts["th"], parts["Th"]
+
+    def _parts(self, z: np.ndarray) -> dict | None:
+        """The values at z and what their derivatives share, for the last z asked."""
         key = z.tobytes()
-        if key == self._key:
-            return self._value
-        self._key, self._value = key, self._evaluate(z)
+        if key != self._key:
+            self._key, self._value = key, self._values(z)
         return self._value
 
-    def _evaluate(self, z):
-        st, n, nv = self.st, self.n, self.nv
+    def _values(self, z):
+        st, n = self.st, self.n
         s, th0 = self.unpack(z)
         J, T = st.joints(s)
         C = J[1:] - J[:-1]
         r2 = np.einsum("ij,ij->i", C, C)
         if np.any(r2 <= 0.0):
             return None
-        cross_a = C[:, 0] * T[:-1, 1] - C[:, 1] * T[:-1, 0]  # c x T_i
-        cross_b = C[:, 0] * T[1:, 1] - C[:, 1] * T[1:, 0]  # c x T_(i+1)
         # each arc leaves along the tangent reflected in its chord: theta_(i+1) = 2 gamma_i -
         # theta_i for the chord's angle gamma_i (mod 2 pi, which neither the arcs nor the
         # derivatives see), so (-1)^i theta_i runs as a sum; gamma_i moves with both joints
         sign = np.where(np.arange(n + 1) % 2 == 0, 1.0, -1.0)
         gamma = np.arctan2(C[:, 1], C[:, 0])
         th = sign * (th0 + np.concatenate([[0.0], np.cumsum(2.0 * sign[1:] * gamma)]))
-        Gamma = np.zeros((n, nv))
-        rows = np.arange(n)
-        Gamma[rows[1:], rows[1:] - 1] = -cross_a[1:] / r2[1:]
-        Gamma[rows[:-1], rows[:-1]] += cross_b[:-1] / r2[:-1]
-        Th = np.zeros((n + 1, nv))
-        if self.free:
-            Th[:, n - 1] = sign
-        Th[1:] += sign[1:, None] * np.cumsum(2.0 * sign[1:, None] * Gamma, axis=0)
         phi = 0.5 * (th[:-1] + th[1:])
         # each grid point against its arc: d = A / (1 + sqrt(1 + k A)), A = k |w|^2 - 2 w.n
         i = np.clip(np.searchsorted(s, st.SQ, side="right") - 1, 0, n - 1)
@@ -188,11 +193,31 @@ class ArcChain:
         wx, wy = st.Q[:, 0] - J[i, 0], st.Q[:, 1] - J[i, 1]
         W = wx * wx + wy * wy
         wn = wx * nx + wy * ny
-        wt = wx * tx + wy * ty
-        k, r, cs = k_arc[i], rho[i], cos_arc[i]
+        k = k_arc[i]
         A = k * W - 2.0 * wn
         R = np.sqrt(np.maximum(1.0 + k * A, 1e-300))
         d = A / (1.0 + R)
+        return {"d": d, "th": th, "sign": sign, "T": T, "C": C, "r2": r2, "i": i, "rho": rho, "k_arc": k_arc,
+                "cos_arc": cos_arc, "tx": tx, "ty": ty, "nx": nx, "ny": ny, "wx": wx, "wy": wy, "W": W,
+                "k": k, "A": A, "R": R}
+
+    def _jacobian(self, p: dict) -> tuple[np.ndarray, np.ndarray]:
+        n, nv = self.n, self.nv
+        T, C, r2, i, rho, sign = p["T"], p["C"], p["r2"], p["i"], p["rho"], p["sign"]
+        cross_a = C[:, 0] * T[:-1, 1] - C[:, 1] * T[:-1, 0]  # c x T_i
+        cross_b = C[:, 0] * T[1:, 1] - C[:, 1] * T[1:, 0]  # c x T_(i+1)
+        Gamma = np.zeros((n, nv))
+        rows = np.arange(n)
+        Gamma[rows[1:], rows[1:] - 1] = -cross_a[1:] / r2[1:]
+        Gamma[rows[:-1], rows[:-1]] += cross_b[:-1] / r2[:-1]
+        Th = np.zeros((n + 1, nv))
+        if self.free:
+            Th[:, n - 1] = sign
+        Th[1:] += sign[1:, None] * np.cumsum(2.0 * sign[1:, None] * Gamma, axis=0)
+        k_arc, cos_arc, k, A, R, W = p["k_arc"], p["cos_arc"], p["k"], p["A"], p["R"], p["W"]
+        wx, wy, nx, ny = p["wx"], p["wy"], p["nx"], p["ny"]
+        wt = wx * p["tx"] + wy * p["ty"]
+        r, cs = rho[i], cos_arc[i]
         dA = ((1.0 + R) - A * k / (2.0 * R)) / (1.0 + R) ** 2
         dk = -A * A / (2.0 * R * (1.0 + R) ** 2)
         Gk = dA * W + dk  # the derivative in k through A and directly
@@ -213,7 +238,7 @@ class ArcChain:
         D[rows[inner_a], i[inner_a] - 1] += coef_a[inner_a]
         inner_b = i + 1 <= n - 1
         D[rows[inner_b], i[inner_b]] += coef_b[inner_b]
-        return d, D, th, Th
+        return D, Th
 
 
 def _optimise(st: Stretch, s_init, theta_start, end, th_init=None, aim=None, hopeless=None):
@@ -236,14 +261,14 @@ def _optimise(st: Stretch, s_init, theta_start, end, th_init=None, aim=None, hop
     gap = 1e-3 * (st.SQ[-1] - st.SQ[0]) / n
     th0 = theta_start if theta_start is not None else th_init if th_init is not None else _angle(st.curve.t[st.a])
     z0 = np.array([*s_init[1:-1], *([th0] if theta_start is None else []), 0.0])
-    first = ch.evaluate(z0)
+    first = ch.values(z0)
     if first is None:
         return None
     z0[-1] = float(np.abs(first[0]).max())
     m = len(st.Q)
 
     def dev(z):
-        v = ch.evaluate(z)
+        v = ch.values(z)
         return np.full(2 * m, -1.0) if v is None else np.concatenate([z[-1] - v[0], z[-1] + v[0]])
 
     def dev_jac(z):
@@ -255,11 +280,11 @@ def _optimise(st: Stretch, s_init, theta_start, end, th_init=None, aim=None, hop
         return G
 
     def tangent(z):
-        v = ch.evaluate(z)
+        v = ch.values(z)
         if v is None:
             return np.array([1.0])
-        target = v[2][0] if end == "closure" else end
-        return np.array([math.sin(v[2][-1] - target)])
+        target = v[1][0] if end == "closure" else end
+        return np.array([math.sin(v[1][-1] - target)])
 
     def tangent_jac(z):
         v = ch.evaluate(z)
@@ -292,7 +317,7 @@ def _optimise(st: Stretch, s_init, theta_start, end, th_init=None, aim=None, hop
     def enough(z):
         """Stop as soon as the chain is inside the aim with its end tangent met, or once the
         deviation has not fallen by 1 % in 40 iterations."""
-        v = ch.evaluate(z)
+        v = ch.values(z)
         if v is None:
             return
         e = float(np.abs(v[0]).max())
@@ -303,20 +328,23 @@ def _optimise(st: Stretch, s_init, theta_start, end, th_init=None, aim=None, hop
         if len(history) > 40 and min(history[-40:]) > 0.99 * min(history[:-40]):
             raise StopIteration
 
-    quick, last = _into_band(ch, z0, aim, tangent, tangent_jac, order) if aim is not None else (None, z0)
+    quick, last = (_into_band(ch, z0, aim, tangent, tangent_jac, order, hopeless) if aim is not None
+                   else (None, z0))
     if quick is not None:
         x = quick
     else:
         # SLSQP from where the band step stalled: nearer the band than the start, and in the
         # basin the band step found
         z0 = np.array(last)
-        z0[-1] = float(np.abs(ch.evaluate(z0)[0]).max())
+        v = ch.values(z0)
+        assert v is not None  # the band step moves only to chains it could evaluate
+        z0[-1] = float(np.abs(v[0]).max())
         if hopeless is not None and z0[-1] > hopeless * aim:
             return None
         r = minimize(lambda z: z[-1], z0, jac=lambda z: objective_grad, method="SLSQP", constraints=cons,
                      callback=enough if aim is not None else None, options={"maxiter": 200, "ftol": 1e-12})
         x = good[0] if good else r.x
-    v = ch.evaluate(x)
+    v = ch.values(x)
     s, th0 = ch.unpack(x)
     if v is None or np.any(np.diff(s) <= 0):
         return None
@@ -337,43 +365,60 @@ _BAND_ITERATIONS = 40
 _HOPELESS = 1.15
 #: The band step aims at this share of the optimiser's aim, so that a chain it finds is inside.
 _BAND_SHARE = 0.98
+#: Dropping a joint, the band step gives up after this many iterations while it is still beyond
+#: _GIVE_UP times the hopeless bound: over the 20 benchmark fits, of the 78 band steps that
+#: stalled while dropping a joint, none still beyond 1.5 aims at the tenth iteration got below
+#: the hopeless bound and on to a chain (docs/performance.md).
+_GIVE_UP_AFTER, _GIVE_UP = 10, 1.3
 
 
-def _into_band(ch: ArcChain, z0: np.ndarray, aim: float, tangent, tangent_jac,
-               order) -> tuple[np.ndarray | None, np.ndarray]:
+def _into_band(ch: ArcChain, z0: np.ndarray, aim: float, tangent, tangent_jac, order,
+               hopeless: float | None = None) -> tuple[np.ndarray | None, np.ndarray]:
     """A chain inside the aim by Levenberg-Marquardt on each grid sample's signed excess over the
     band, d_j - a sign(d_j) where |d_j| > a (a = _BAND_SHARE of the aim), with the end tangent's
     equation as one more weighted row: a feasibility step whose iterations cost a small normal
     system each, where SLSQP's minimax carries every sample's two rows. Returns (z, z) once every
     sample is within the aim, the end tangent met and the joints in order (z's e the largest
     deviation), else (None, where it stopped): it stalls (no step lowers the sum of squares) in
-    local minima of the excess, where SLSQP's minimax goes on from there."""
+    local minima of the excess, where SLSQP's minimax goes on from there. With `hopeless` (the
+    bound beyond which the caller tries no SLSQP), it gives up after _GIVE_UP_AFTER iterations
+    while still beyond _GIVE_UP times that bound."""
     a = _BAND_SHARE * aim
     weight = aim / 1e-3  # a thousandth of a radian of end tangent weighs one tolerance
     z = np.array(z0, dtype=float)
     nv = len(z) - 1
 
-    def residuals(zz):
-        v = ch.evaluate(zz)
+    def excess(zz):
+        """(residuals, which samples are beyond the band, largest deviation) at zz, or None."""
+        v = ch.values(zz)
         if v is None or np.any(order(zz) <= 0.0):
             return None
-        d, D = v[0], v[1][:, :nv]
+        d = v[0]
         on = np.abs(d) > a
-        r, J = d[on] - a * np.sign(d[on]), D[on]
+        r = d[on] - a * np.sign(d[on])
         if ch.end is not None:
             r = np.append(r, weight * tangent(zz)[0])
-            J = np.vstack([J, weight * tangent_jac(zz)[:, :nv]])
-        return r, J, float(np.abs(d).max())
+        return r, on, float(np.abs(d).max())
 
-    cur = residuals(z)
+    def jacobian(zz, on):
+        """The residuals' Jacobian, asked only where a step was taken."""
+        J = ch.evaluate(zz)[1][on, :nv]
+        if ch.end is not None:
+            J = np.vstack([J, weight * tangent_jac(zz)[:, :nv]])
+        return J
+
+    cur = excess(z)
     if cur is None:
         return None, z
     lam = 1e-3
-    for _ in range(_BAND_ITERATIONS):
-        r, J, worst = cur
+    for iteration in range(_BAND_ITERATIONS):
+        r, on, worst = cur
         if worst <= aim and (ch.end is None or abs(tangent(z)[0]) <= 1e-7):
             z[-1] = worst
             return z, z
+        if hopeless is not None and iteration >= _GIVE_UP_AFTER and worst > _GIVE_UP * hopeless * aim:
+            return None, z
+        J = jacobian(z, on)
         A, g = J.T @ J, J.T @ r
         for _ in range(6):
             try:
@@ -382,7 +427,7 @@ def _into_band(ch: ArcChain, z0: np.ndarray, aim: float, tangent, tangent_jac,
                 return None, z
             trial = z.copy()
             trial[:nv] += step
-            nxt = residuals(trial)
+            nxt = excess(trial)
             if nxt is not None and float(nxt[0] @ nxt[0]) < float(r @ r):
                 z, cur, lam = trial, nxt, max(lam * 0.3, 1e-9)
                 break
