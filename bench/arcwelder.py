@@ -6,14 +6,20 @@ The contour: the tool-centre path of r = 50 + 6 sin(phi) + 2 cos(2 phi) (mm) off
 5 mm, as a closed polyline of chords 0.05 mm long (6946 points). camtool reads it as a spec's
 point list (`machining.contour.points`, compensation none) and fits it within the tolerance
 (`camtool gcode --json`: its blocks and its measured deviation from the true path). ArcWelder
-(the C++ arc welder, where an `ArcWelder` or `arcwelder` program is on PATH) gets the same
-path as G1 moves with `-r` twice the tolerance (its band's width), and its output is measured
-against the same true path here. Times are each process's CPU seconds, medians of 3; without
-ArcWelder only camtool's side is printed.
+(the C++ arc welder, where an `ArcWelder` or `arcwelder` program is on PATH or named by the
+ARCWELDER variable) gets the same path as G1 moves with `-r` twice the tolerance (its band's
+width), `-y` (these moves extrude nothing, and it welds such travel moves only when told) and `-x=5` (five
+decimals out, where its default three would round away a quarter of 0.002 mm), and its output is
+measured against the same true path here. Times are each process's CPU seconds, medians of 3; without
+ArcWelder only camtool's side is printed. Beside them: the CPU of a process that only imports
+what `camtool gcode` must (the floor no Python program with these libraries gets under), and of
+the job itself in this process (`api.gcode`: reading the spec, the fit, the program, its
+verification) without the start-up.
 """
 
 import json
 import math
+import os
 import re
 import resource
 import shutil
@@ -21,6 +27,7 @@ import statistics
 import subprocess
 import sys
 import tempfile
+import time
 from pathlib import Path
 
 import numpy as np
@@ -51,7 +58,38 @@ def cpu_run(cmd: list[str]) -> tuple[float, subprocess.CompletedProcess]:
     return (after.ru_utime - before.ru_utime) + (after.ru_stime - before.ru_stime), out
 
 
-def camtool_side(path: np.ndarray, tol: float, folder: Path) -> tuple[int, float, float]:
+#: What any `camtool gcode` process imports before it reads a spec: the interpreter's floor.
+FLOOR = "import numpy, pydantic, scipy.spatial, scipy.optimize, camtool.spec.model"
+
+
+def floor_cpu() -> float:
+    """CPU seconds of a process that imports FLOOR and does nothing else (median of 3), with
+    BLAS on one thread as `camtool` runs it."""
+    env = {**os.environ, "OPENBLAS_NUM_THREADS": os.environ.get("OPENBLAS_NUM_THREADS", "1")}
+    times = []
+    for _ in range(3):
+        before = resource.getrusage(resource.RUSAGE_CHILDREN)
+        subprocess.run([sys.executable, "-c", FLOOR], check=True, env=env)
+        after = resource.getrusage(resource.RUSAGE_CHILDREN)
+        times.append((after.ru_utime - before.ru_utime) + (after.ru_stime - before.ru_stime))
+    return statistics.median(times)
+
+
+def job_cpu(spec: Path) -> float:
+    """CPU seconds of `api.gcode` on the spec in this process, its imports done (median of 3):
+    the job without the interpreter's start-up."""
+    from camtool import api
+
+    api.gcode(spec)
+    times = []
+    for _ in range(3):
+        t = time.process_time()
+        api.gcode(spec)
+        times.append(time.process_time() - t)
+    return statistics.median(times)
+
+
+def camtool_side(path: np.ndarray, tol: float, folder: Path) -> tuple[int, float, float, float]:
     spec = folder / f"wavy-{tol:g}.yaml"
     lines = "\n".join(f"      - [{x:.5f}, {y:.5f}]" for x, y in path)
     spec.write_text(f"name: wavy tool path\nmachining:\n  dialect: fanuc\n  cutter_diameter_mm: 10\n"
@@ -62,7 +100,7 @@ def camtool_side(path: np.ndarray, tol: float, folder: Path) -> tuple[int, float
         times.append(cpu)
         doc = json.loads(out.stdout)
     assert doc is not None
-    return doc["arcs"] + doc["lines"], doc["max_deviation_mm"], statistics.median(times)
+    return doc["arcs"] + doc["lines"], doc["max_deviation_mm"], statistics.median(times), job_cpu(spec)
 
 
 def _welded_elements(text: str) -> list:
@@ -101,17 +139,19 @@ def arcwelder_side(exe: str, path: np.ndarray, tol: float, folder: Path) -> tupl
 def main() -> None:
     tolerances = [float(a) for a in sys.argv[1:]] or [0.002, 0.005, 0.01, 0.02]
     path = tool_path()
-    exe = shutil.which("ArcWelder") or shutil.which("arcwelder")
+    exe = os.environ.get("ARCWELDER") or shutil.which("ArcWelder") or shutil.which("arcwelder")
     print(f"tool path of {len(path)} points at {STEP_MM} mm; ArcWelder: {exe or 'not installed, camtool alone'}")
-    print(f"{'tolerance':>10} | camtool: blocks / deviation / CPU s" + (" | ArcWelder: moves / deviation / CPU s"
-                                                                      if exe else ""))
+    print(f"a process that imports numpy, pydantic, scipy.spatial, scipy.optimize and the spec model: "
+          f"{floor_cpu():.2f} CPU s")
+    print(f"{'tolerance':>10} | camtool: blocks / deviation / CPU s / job in-process s"
+          + (" | ArcWelder: moves / deviation / CPU s | time ratios: process, job" if exe else ""))
     with tempfile.TemporaryDirectory() as tmp:
         for tol in tolerances:
-            n, dev, cpu = camtool_side(path, tol, Path(tmp))
-            row = f"{tol:>10g} | {n:4d} / {dev:.5f} / {cpu:.2f}"
+            n, dev, cpu, job = camtool_side(path, tol, Path(tmp))
+            row = f"{tol:>10g} | {n:4d} / {dev:.5f} / {cpu:.2f} / {job:.2f}"
             if exe:
                 m, d2, c2 = arcwelder_side(exe, path, tol, Path(tmp))
-                row += f" | {m:4d} / {d2:.5f} / {c2:.3f}   camtool {cpu / c2:.1f}x ArcWelder's time"
+                row += f" | {m:4d} / {d2:.5f} / {c2:.3f} | {cpu / c2:5.1f}x {job / c2:5.1f}x"
             print(row)
 
 

@@ -258,3 +258,20 @@ def test_contour_points_bounded(monkeypatch):
     plate, _ = parallel.synthesise(g)
     with pytest.raises(BadInput, match="cam.chord_tolerance_mm: a piece of the contour would need"):
         parallel.contour_points(g, plate, 1e-8)
+
+
+@pytest.mark.parametrize("told, threads", [(None, [1]), ("2", [2])])
+def test_a_camtool_process_runs_blas_on_one_thread_unless_told(told, threads):
+    """The entry point sets OPENBLAS_NUM_THREADS=1 before numpy loads, unless it is set."""
+    import os
+
+    script = ("from camtool.cli.main import main\n"
+              "try:\n    main(['laws', 'cycloid', '--json'])\nexcept SystemExit:\n    pass\n"
+              "from threadpoolctl import threadpool_info\n"
+              "print(sorted({i['num_threads'] for i in threadpool_info() if i['user_api'] == 'blas'}))\n")
+    env = {k: v for k, v in os.environ.items() if k not in ("OPENBLAS_NUM_THREADS", "OMP_NUM_THREADS")}
+    if told is not None:
+        env["OPENBLAS_NUM_THREADS"] = told
+    out = subprocess.run([sys.executable, "-c", script], capture_output=True, text=True, env=env, timeout=120)
+    assert out.returncode == 0, out.stderr
+    assert out.stdout.strip().splitlines()[-1] == repr(threads)

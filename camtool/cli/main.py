@@ -168,7 +168,12 @@ def cli() -> None:
 
 
 def main(argv: Sequence[str] | None = None) -> None:
-    """Console-script entry point."""
+    """Console-script entry point. A camtool process runs BLAS on one thread unless
+    OPENBLAS_NUM_THREADS says otherwise: its matrices are small (the arc spline pins its own to
+    one thread in any case), and the threads OpenBLAS starts with numpy and again with SciPy
+    cost some 0.2 s of CPU a command while they wait (docs/performance.md)."""
+    if "numpy" not in sys.modules:  # OpenBLAS reads the variable when it loads
+        os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")
     sys.exit(cli.main(args=argv, prog_name="camtool", standalone_mode=True))
 
 

@@ -37,6 +37,8 @@ biarcs, so the tolerance holds either way.
 
 from __future__ import annotations
 
+import contextlib
+import contextvars
 import copy
 import math
 from collections.abc import Iterable
@@ -250,8 +252,6 @@ def _optimise(st: Stretch, s_init, theta_start, end, th_init=None, aim=None, hop
     SLSQP from where it stopped, unless the band step stalled beyond `hopeless` times the aim.
     Returns
     (s, theta_0, e, largest deviation of each arc) or None."""
-    from scipy.optimize import minimize
-
     progress.tick()
     n = len(s_init) - 1
     if end is not None and n - 1 + (theta_start is None) < 1:
@@ -341,6 +341,7 @@ def _optimise(st: Stretch, s_init, theta_start, end, th_init=None, aim=None, hop
         z0[-1] = float(np.abs(v[0]).max())
         if hopeless is not None and z0[-1] > hopeless * aim:
             return None
+        minimize = _minimize()
         r = minimize(lambda z: z[-1], z0, jac=lambda z: objective_grad, method="SLSQP", constraints=cons,
                      callback=enough if aim is not None else None, options={"maxiter": 200, "ftol": 1e-12})
         x = good[0] if good else r.x
@@ -509,6 +510,29 @@ def _fit_stretch(st: Stretch, tol, theta_start, end, max_radius):
     return found[0]
 
 
+#: While a fit runs, the stack that holds its BLAS threads (`fit_arc_spline`).
+_PINS: contextvars.ContextVar[contextlib.ExitStack | None] = contextvars.ContextVar("_PINS", default=None)
+
+
+def _blas_on_one_thread():
+    from threadpoolctl import threadpool_limits
+
+    return threadpool_limits(limits=1, user_api="blas")
+
+
+def _minimize():
+    """scipy.optimize.minimize, imported when SLSQP is first needed (0.3 s, where the band step
+    alone fits most chains), with the BLAS that SciPy brings held to one thread as well for the
+    rest of the fit: the limit holds only libraries loaded when it is set."""
+    from scipy.optimize import minimize
+
+    pins = _PINS.get()
+    if pins is not None:
+        pins.enter_context(_blas_on_one_thread())
+        _PINS.set(None)  # once a fit
+    return minimize
+
+
 def fit_arc_spline(points: ArrayLike, tangents: ArrayLike, tolerance: float, max_radius: float = 1e4,
                    breaks: Iterable[int] = (), closed: bool = False) -> list[Element]:
     """The G1 chain of fewest single arcs (lines where flat) within the tolerance of a densely
@@ -522,14 +546,14 @@ def fit_arc_spline(points: ArrayLike, tangents: ArrayLike, tolerance: float, max
     threads make about ten times slower (3.0 ms a step against 0.29 ms), and whose sums they
     order by the machine's core count, so that the chain found, even its arcs' count, would
     depend on the machine (22 arcs on two threads, 23 on one, for a curve at 0.002 mm). SciPy
-    brings its own BLAS, which the limit reaches only once it is loaded: it is imported first."""
-    import importlib
-
-    from threadpoolctl import threadpool_limits
-
-    importlib.import_module("scipy.optimize")  # its BLAS loaded, so that the limit holds it too
-    with threadpool_limits(limits=1, user_api="blas"):
-        return _fit_arc_spline(points, tangents, tolerance, max_radius, breaks, closed)
+    brings its own BLAS, held too from when SLSQP first runs (`_minimize`)."""
+    with contextlib.ExitStack() as pins:
+        pins.enter_context(_blas_on_one_thread())
+        token = _PINS.set(pins)
+        try:
+            return _fit_arc_spline(points, tangents, tolerance, max_radius, breaks, closed)
+        finally:
+            _PINS.reset(token)
 
 
 def _fit_arc_spline(points: ArrayLike, tangents: ArrayLike, tolerance: float, max_radius: float,
