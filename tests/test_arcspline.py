@@ -222,6 +222,36 @@ def test_the_two_pass_deviation_finds_what_sampling_everywhere_finds(tol):
         assert largest_distance_to_polyline(path, Q, step, True) == pytest.approx(everywhere, abs=1e-6)
 
 
+def test_the_second_pass_searches_only_the_peaks_that_may_hold_the_largest(monkeypatch):
+    """Coarse peaks lower than the largest by more than the distance can rise between coarse
+    samples are not searched again (fitting.path._rise_between): on the wavy tool path at
+    0.002 mm the second pass takes under 3 % of the samples the first pass stands for (every
+    peak searched, it took some 19 %), and finds the very value that searching every peak
+    finds. A polyline with a sharp corner makes the bound large: every peak is searched."""
+    import camtool.fitting.path as P
+
+    Q, T = _wavy_tool_path()
+    path = fit_arc_spline(Q, T, 0.002, closed=True)
+    step = 0.002 / 4
+    asked = []
+    measure = P.distance_to_polyline
+    monkeypatch.setattr(P, "distance_to_polyline", lambda q, *a: asked.append(len(q)) or measure(q, *a))
+    found = P.largest_distance_to_polyline(path, Q, step, True)
+    first, second = asked
+    assert second < 0.03 * first * P.COARSE_STRIDE
+    monkeypatch.setattr(P, "_rise_between", lambda *a: math.inf)
+    assert P.largest_distance_to_polyline(path, Q, step, True) == found
+    square = np.array([[0.0, 0.0], [10.0, 0.0], [10.0, 10.0], [0.0, 10.0]])
+    dense = np.concatenate([a + np.linspace(0.0, 1.0, 200, endpoint=False)[:, None] * (b - a)
+                            for a, b in zip(square, np.roll(square, -1, axis=0))])
+    assert measure_bound(P, dense) > 1.0
+
+
+def measure_bound(P, points):
+    """fitting.path._rise_between for a path of lines, samples 16 x 0.0005 mm apart."""
+    return P._rise_between([], points, True, 16 * 0.0005)
+
+
 @pytest.mark.parametrize("seed", range(6))
 def test_deviation_from_polyline_is_the_hausdorff_distance(seed):
     """fitting.path.deviation_from_polyline (closed form from the centre's distances) against

@@ -160,12 +160,14 @@ def largest_distance_to_polyline(elements: Sequence[Element], points: np.ndarray
                                  closed: bool = True) -> float:
     """The largest distance from a path to a densely sampled polyline, as sampling the path every
     `step` finds it, in two passes: every COARSE_STRIDE-th of those samples first, then all of
-    them about each coarse local maximum (the interval either side of it) and at every
-    element's ends (where a corner may put a peak). The distance from a smooth element to a
-    smooth curve has its peaks where the coarse samples rise to them; so the second pass finds
-    the largest value the samples at `step` everywhere find, at a sixteenth of the queries, to
-    within the ripple of the distance to a polyline between its vertices (its chord sag: below
-    1e-6 mm on a contour sampled at 0.05 mm with radii over 1 mm)."""
+    them about each coarse local maximum that could hold the largest value (the interval either
+    side of it) and at every element's ends (where a corner may put a peak). The distance from a
+    smooth element to a smooth curve has its peaks where the coarse samples rise to them, and
+    rises between two of them by at most `_rise_between` (its curvature bound, with the polyline's
+    ripple): a coarse peak lower than the largest coarse value by more cannot hold the largest.
+    So the second pass finds the largest value the samples at `step` everywhere find, at a small
+    share of the queries, to within the ripple of the distance to a polyline between its
+    vertices (its chord sag: below 1e-6 mm on a contour sampled at 0.05 mm with radii over 1 mm)."""
     fine, coarse, owner = [], [], []
     for k, e in enumerate(elements):
         n = max(2, int(math.ceil(e.length / step)) + 1)
@@ -175,11 +177,13 @@ def largest_distance_to_polyline(elements: Sequence[Element], points: np.ndarray
         owner.append(np.full(len(coarse[-1]), k))
     P = np.concatenate([f[c] for f, c in zip(fine, coarse)])
     d = distance_to_polyline(P, points, closed)
-    # local maxima of the coarse distances along the whole path, and every element's ends
+    # local maxima of the coarse distances along the whole path that may hold the largest, and
+    # every element's ends
     rise = np.r_[True, d[1:] >= d[:-1]]
     fall = np.r_[d[:-1] >= d[1:], True]
     ends = np.concatenate([np.r_[True, np.zeros(len(c) - 2, bool), True] if len(c) > 1 else [True] for c in coarse])
-    peaks = np.flatnonzero((rise & fall) | ends)
+    high = d >= d.max() - _rise_between(elements, points, closed, COARSE_STRIDE * step)
+    peaks = np.flatnonzero((rise & fall & high) | ends)
     own = np.concatenate(owner)
     starts = np.cumsum([0] + [len(c) for c in coarse[:-1]])
     picked = []
@@ -191,6 +195,30 @@ def largest_distance_to_polyline(elements: Sequence[Element], points: np.ndarray
         picked.append(fine[k][lo : hi + 1])
     near = distance_to_polyline(np.concatenate(picked), points, closed)
     return float(max(d.max(), near.max()))
+
+
+def _rise_between(elements: Sequence[Element], points: np.ndarray, closed: bool, h: float) -> float:
+    """How far the distance from the path to the polyline can rise between two samples h apart
+    above the higher of them: K h^2 / 8 for a distance whose second derivative along the path
+    is at most K, the sum of the largest curvatures of the path (1/R of its arcs) and of the
+    polyline (each vertex's turn over its segments' mean length), with twice the polyline's
+    largest chord sag for its ripple. A sharp corner in the polyline makes it large, and then
+    every coarse peak is searched."""
+    P = np.asarray(points, float)
+    if closed:  # round the seam, a repeated first point taken once
+        P = P[:-1] if len(P) > 2 and np.array_equal(P[0], P[-1]) else P
+        P = np.vstack([P[-1:], P, P[:1]])
+    seg = np.diff(P, axis=0)
+    L = np.linalg.norm(seg, axis=1)
+    if len(L) < 2 or not np.all(L > 0):
+        return math.inf
+    a, b = seg[:-1], seg[1:]
+    turn = np.abs(np.arctan2(a[:, 0] * b[:, 1] - a[:, 1] * b[:, 0], np.einsum("ij,ij->i", a, b)))
+    kappa = turn / (0.5 * (L[:-1] + L[1:]))
+    k_poly = float(kappa.max(initial=0.0))
+    k_path = max((1.0 / e.radius for e in elements if isinstance(e, Arc)), default=0.0)
+    sag = float(np.max(np.maximum(L[:-1], L[1:]) ** 2 * kappa)) / 8.0
+    return (k_poly + k_path) * h * h / 8.0 + 2.0 * sag
 
 
 def distance_to_path(q: np.ndarray, elements: Sequence[Element]) -> np.ndarray:

@@ -127,7 +127,9 @@ def verify_plate(text: str, job: PlateJob, integer_unit: float | None, tolerance
             row.update(side=side, register=mv[0].register if side else None, offset_mm=offset,
                        max_deviation_mm=deviation(tool, w.tool_centre_true, step),
                        wall_distance_mm=_wall_distances(tool, w.wall_true), uncut_mm=uncut, uncut_at=at)
-            row["programmed_deviation_mm"] = deviation(path, w.path_true, step)
+            # uncompensated, the programmed path is the tool centre's, against the same curve
+            same = tool is path and w.path_true is w.tool_centre_true
+            row["programmed_deviation_mm"] = row["max_deviation_mm"] if same else deviation(path, w.path_true, step)
             arcs += sum(isinstance(e, Arc) for e in path)
             lines += sum(isinstance(e, Line) for e in path)
         rows.append(row)
