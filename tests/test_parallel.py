@@ -385,3 +385,71 @@ def test_cam_body_keys_carry_their_units(runner, cli):
     assert body["max_outer_radius_mm"] == pytest.approx(c - math.sqrt(l**2 - (H - 2 * r) ** 2 / 4))
     assert body["min_outer_radius_mm"] == pytest.approx(c - l)
     assert d["outer_radius_mm"] > body["max_outer_radius_mm"]  # a reference of the radial type, no bound here
+
+
+@pytest.mark.parametrize("n, Gm, theta_deg, lc, r, law", [
+    (6, 1, 178.6, 0.343, 0.0032, "simple_harmonic"),  # a dwell of 1.4 deg into the next roller's index
+    (10, 1, 178.9, 0.394, 0.0048, "modified_sine"),
+    (3, 2, 328.1, 0.565, 0.0202, "poly4567"),  # an index into its own dwell
+    (10, 1, 75.5, 0.613, 0.0034, "modified_constant_velocity"),  # an index leaving the dwell circle
+])
+def test_where_offsets_continue_each_other_the_contour_closes_whatever_the_sampling(monkeypatch, n, Gm, theta_deg,
+                                                                                   lc, r, law):
+    """Where one roller's path runs into the next path (a dwell into an index, an index into its
+    dwell), their offsets touch tangentially and Newton's method stalls short of the joint: the
+    joint is taken. Where an index leaves the circle of the dwell arcs tangentially, the other
+    dwell's offset crosses it there (the same stall, some 1e-9 m apart), and vertices of the
+    dwell offsets break the run of the index's: it goes on through them. So the plates close
+    within checks.CONTOUR_STEP_M and the design is feasible at every sampling of the paths for
+    the topology, the same contours to it (at 6001, 4001, 8001 or 12001 samples each of these
+    had stepped by 0.03-0.25 mm, "a crossing that could not be solved exactly", or had an offset
+    crossing itself, an undercut, and failed)."""
+    import camtool.geometry.parallel as P
+
+    g = design(n, Gm, theta_deg, 0.1, lc, r, law)
+    contours = []
+    for samples in (4001, 6001, 8001, 12001):
+        monkeypatch.setattr(P, "_PATH_SAMPLES", samples)
+        plates = synthesise(g)
+        assert checks.problems(g, plates, first_only=True)[0] == []
+        assert max(p.largest_step_m for p in plates) < checks.CONTOUR_STEP_M
+        contours.append([contour_points(g, p, 1e-6)[0] for p in plates])
+    from camtool.fitting.path import distance_to_polyline
+
+    for other in contours[1:]:  # the same plates, wherever their point lists start
+        for a, b in zip(contours[0], other):
+            assert max(distance_to_polyline(a, b).max(), distance_to_polyline(b, a).max()) < checks.CONTOUR_STEP_M
+
+
+@settings(max_examples=10, deadline=None, derandomize=True)
+@given(
+    st.sampled_from([(2, 1), (4, 1), (6, 1), (10, 1), (2, 2), (3, 2), (4, 2), (6, 2), (8, 2), (4, 3), (6, 3)]),
+    st.floats(60.0, 330.0),
+    st.floats(0.25, 0.75),
+    st.floats(0.05, 0.95),
+    st.sampled_from(["cycloid", "modified_sine", "modified_constant_velocity", "poly4567", "simple_harmonic"]),
+)
+def test_whether_a_design_is_feasible_does_not_depend_on_the_sampling_of_its_paths(stops_gm, theta_deg, lc, r_share,
+                                                                                     law):
+    """Random valid designs (a half-turn cam below 180 deg, rollers clear of each other): the
+    same verdict, feasible or not, with the roller paths sampled at the default and at 8001
+    points for the body's topology, and where feasible the same contours to CONTOUR_STEP_M."""
+    import camtool.geometry.parallel as P
+    from camtool.fitting.path import distance_to_polyline
+
+    n, Gm = stops_gm
+    assume(Gm > 1 or theta_deg < 180.0)
+    r = r_share * lc * 0.1 * math.sin(math.pi / (n * Gm))
+    g = ParallelGeometry(n, Gm, math.radians(theta_deg), 0.1, lc * 0.1, r, get_law(law))
+    verdicts, contours = [], []
+    for samples in (P._PATH_SAMPLES, 8001):
+        with pytest.MonkeyPatch.context() as mp:
+            mp.setattr(P, "_PATH_SAMPLES", samples)
+            plates = synthesise(g)
+        feasible = not checks.problems(g, plates, first_only=True)[0]
+        verdicts.append(feasible)
+        contours.append([contour_points(g, p, 1e-6)[0] for p in plates] if feasible else None)
+    assert verdicts[0] == verdicts[1]
+    if verdicts[0]:
+        for a, b in zip(*contours):
+            assert max(distance_to_polyline(a, b).max(), distance_to_polyline(b, a).max()) < checks.CONTOUR_STEP_M

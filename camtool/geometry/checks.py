@@ -18,7 +18,7 @@ from ..search import last_true
 from ..motion.characteristics import time_at_displacement
 from ..motion.laws import MotionLaw
 from .contact import contacts, dwell_pressure_angle, governing_pressure_angle
-from .parallel import ParallelGeometry, Plate, RollerPath, path_points, synthesise
+from .parallel import TOUCH_M, ParallelGeometry, Plate, RollerPath, path_points, synthesise
 
 #: Table 3-3: recommended l/c by stops n, for the cycloid and the modified sine; one-turn type
 #: (Gm = 2, theta_h,min = 150 deg) and half-turn type (Gm = 1, theta_h,min = 75 deg).
@@ -39,8 +39,9 @@ TABLE_3_3_HALF_TURN = {
     14: {"cycloid": (0.59, 0.59), "modified_sine": (0.59, 0.61)},
     16: {"modified_sine": (0.63, 0.64)},
 }
-#: Largest step [m] allowed between two consecutive pieces of a contour (their crossing solved).
-CONTOUR_STEP_M = 1e-9
+#: Largest step [m] allowed between two consecutive pieces of a contour (their crossing solved:
+#: the offsets meet there to parallel.TOUCH_M).
+CONTOUR_STEP_M = TOUCH_M
 #: The rule of thumb of 3.2.2: the pitch curve's radius of curvature at least 3 roller radii.
 CURVATURE_RULE = 3.0
 

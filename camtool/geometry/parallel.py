@@ -30,7 +30,7 @@ from ..arrays import Floats
 
 from ..errors import BadInput
 from ..motion.laws import MotionLaw
-from .plane import is_ccw, rotations, three_point_curvature
+from .plane import is_ccw, three_point_curvature
 
 J = np.array([[0.0, -1.0], [1.0, 0.0]])  # rotation by +90 deg
 
@@ -107,16 +107,21 @@ def path_points(g: ParallelGeometry, p: RollerPath, t: Floats) -> tuple[np.ndarr
         dtau = g.output_angle_rad * k.v
         d2tau = g.output_angle_rad * k.a
         dalpha = g.index_angle_rad
-    B = roller_centre(tau, c, l)
-    B_tau = np.stack([l * np.sin(tau), -l * np.cos(tau)], -1)
-    B_tautau = np.stack([l * np.cos(tau), l * np.sin(tau)], -1)
-    dB = B_tau * dtau[..., None]
-    d2B = B_tautau * (dtau**2)[..., None] + B_tau * d2tau[..., None]
-    R = rotations(alpha)
-    X = np.einsum("...ij,...j->...i", R, B)
-    RdB = np.einsum("...ij,...j->...i", R, dB)
-    dX = dalpha * (X @ J.T) + RdB
-    d2X = -(dalpha**2) * X + 2.0 * dalpha * (RdB @ J.T) + np.einsum("...ij,...j->...i", R, d2B)
+    # B = roller_centre(tau) = (c - l cos tau, -l sin tau), its derivatives in tau, and each
+    # turned by alpha, written out by components (2 x 2 matrices per sample cost more)
+    cos_t, sin_t = np.cos(tau), np.sin(tau)
+    Bx, By = c - l * cos_t, -l * sin_t
+    Btx, Bty = l * sin_t, -l * cos_t  # dB/dtau
+    dBx, dBy = Btx * dtau, Bty * dtau
+    d2Bx = l * cos_t * dtau**2 + Btx * d2tau
+    d2By = l * sin_t * dtau**2 + Bty * d2tau
+    ca, sa = np.cos(alpha), np.sin(alpha)
+    Xx, Xy = ca * Bx - sa * By, sa * Bx + ca * By
+    Rx, Ry = ca * dBx - sa * dBy, sa * dBx + ca * dBy  # R dB
+    X = np.stack([Xx, Xy], -1)
+    dX = np.stack([dalpha * -Xy + Rx, dalpha * Xx + Ry], -1)  # dalpha J X + R dB
+    d2X = np.stack([-(dalpha**2) * Xx + 2.0 * dalpha * -Ry + (ca * d2Bx - sa * d2By),
+                    -(dalpha**2) * Xy + 2.0 * dalpha * Rx + (sa * d2Bx + ca * d2By)], -1)
     return X, dX, d2X
 
 
@@ -124,18 +129,19 @@ def offset_points(g: ParallelGeometry, p: RollerPath, t: Floats) -> tuple[np.nda
     """Contact point on the cam (the roller centre moved by r along the left normal),
     the unit normal pointing from the cam into the roller, and the path's signed curvature
     (positive when it turns towards the cam body)."""
-    P, normal, kappa, _ = _offset(g, p, t)
+    _, P, normal, kappa, _ = _offset(g, p, t)
     return P, normal, kappa
 
 
 def _offset(g: ParallelGeometry, p: RollerPath, t):
-    """`offset_points` and dP/dt = dX/dt (1 - r kappa), the contact curve's own derivative."""
+    """The roller centre X, `offset_points` and dP/dt = dX/dt (1 - r kappa), the contact curve's
+    own derivative."""
     X, dX, d2X = path_points(g, p, t)
     speed = np.linalg.norm(dX, axis=-1)
     left = (dX / speed[..., None]) @ J.T
     kappa = (dX[..., 0] * d2X[..., 1] - dX[..., 1] * d2X[..., 0]) / speed**3
     r = g.roller_radius_m
-    return X + r * left, -left, kappa, dX * (1.0 - r * kappa)[..., None]
+    return X, X + r * left, -left, kappa, dX * (1.0 - r * kappa)[..., None]
 
 
 def paths(g: ParallelGeometry) -> list[RollerPath]:
@@ -200,20 +206,26 @@ _MAX_STEP_M = 0.5e-3  # longest chord of a sampled contour, whatever its curvatu
 MAX_CONTOUR_POINTS = 200_000
 _PATH_SAMPLES = 6001  # samples of each roller path for the topology of the body
 _MEET_M = 1e-14  # Newton's method stops when two offsets are this close
+#: Two offsets this close [m] meet: where they touch tangentially (a path's end on another's
+#: offset, or on the circle of the dwell arcs) Newton's method converges slowly and stalls, by
+#: rounding, some 1e-9 m apart, a point the contour passes to a hundred-thousandth of its finest
+#: chord tolerance
+TOUCH_M = 1e-8
 _JOINT_M = 1e-9  # two paths whose ends are this close continue each other (a dwell into an index)
 
 
 def _offset_and_tangent(g: ParallelGeometry, p: RollerPath, t):
     """Contact point P and dP/dt of the offset of a path."""
-    P, _, _, dP = _offset(g, p, t)
+    _, P, _, _, dP = _offset(g, p, t)
     return P, dP
 
 
-def _crossings(g: ParallelGeometry, pairs) -> list[tuple[float, float]]:
+def _crossings(g: ParallelGeometry, pairs) -> list[tuple[float, float, bool]]:
     """For each (pa, ta, pb, tb): the parameters where the offsets of paths pa and pb (or of one
     path at two parameters) meet, by Newton's method from the nearby start (ta, tb), vectorised
-    over the pairs of the same two paths. A path that continues into the next one (the end of a
-    dwell is the start of the next index) meets it at the joint."""
+    over the pairs of the same two paths, and whether they were found (else the start is kept). A
+    path that continues into the next one (the end of a dwell is the start of the next index)
+    meets it at the joint."""
     out: list = [None] * len(pairs)
     groups: dict = {}
     for m, (pa, _, pb, _) in enumerate(pairs):
@@ -223,10 +235,12 @@ def _crossings(g: ParallelGeometry, pairs) -> list[tuple[float, float]]:
         start = np.array([[pairs[m][1], pairs[m][3]] for m in members], dtype=float)
         lo, hi = np.array([pa.t0, pb.t0]), np.array([pa.t1, pb.t1])
         joint = np.zeros(len(members), bool)
+        continues = False  # pa's end is pb's start
         if pa is not pb:
             Pa_end, _ = _offset_and_tangent(g, pa, np.array([pa.t1]))
             Pb_start, _ = _offset_and_tangent(g, pb, np.array([pb.t0]))
-            if np.linalg.norm(Pa_end[0] - Pb_start[0]) < _JOINT_M:
+            continues = bool(np.linalg.norm(Pa_end[0] - Pb_start[0]) < _JOINT_M)
+            if continues:
                 # the offsets touch there tangentially, where Newton's method only halves its
                 # error at each step: the joint is taken as it is
                 joint = (hi[0] - start[:, 0] < 0.01 * (hi[0] - lo[0])) & (start[:, 1] - lo[1] < 0.01 * (hi[1] - lo[1]))
@@ -246,14 +260,32 @@ def _crossings(g: ParallelGeometry, pairs) -> list[tuple[float, float]]:
             x = np.clip(x - np.where(ok[:, None], np.stack([da, db], -1), 0.0), lo, hi)
         Pa, _ = _offset_and_tangent(g, pa, x[:, 0])
         Pb, _ = _offset_and_tangent(g, pb, x[:, 1])
-        met = np.linalg.norm(Pa - Pb, axis=1) < 1e3 * _MEET_M
+        met = np.linalg.norm(Pa - Pb, axis=1) < TOUCH_M
         if pa is pb:  # one offset meets itself trivially at ta = tb: that is no crossing
             met &= np.abs(x[:, 0] - x[:, 1]) > 1e-6 * (pa.t1 - pa.t0)
+        if continues:
+            # Newton's method heading for the joint, where the offsets touch tangentially, stalls
+            # short of it (its error halves until rounding stops it, some 1e-9 m off): what it
+            # heads for is the joint, wherever in the paths' parameters the sampled start lay
+            span = hi - lo
+            before = np.linalg.norm((start - [pa.t1, pb.t0]) / span, axis=1)
+            after = np.linalg.norm((x - [pa.t1, pb.t0]) / span, axis=1)
+            joint |= after < 1e-3 * before
         x = np.where(met[:, None], x, start)  # no crossing found near the start: keep the sampled one
         x[joint] = [pa.t1, pb.t0]
-        for m, xy in zip(members, x):
-            out[m] = (float(xy[0]), float(xy[1]))
+        for m, xy, found in zip(members, x, met | joint):
+            out[m] = (float(xy[0]), float(xy[1]), bool(found))
     return out
+
+
+def _unswept(g: ParallelGeometry, p: RollerPath, ta: float, tb: float, plate_paths, centres, ts) -> bool:
+    """Whether the offset of path p between ta and tb lies on the body's boundary: no roller of
+    the plate reaches into it by more than TOUCH_M (inside a loop of a self-crossing offset its
+    own roller does)."""
+    _, q, _, _, _ = _offset(g, p, np.linspace(ta, tb, 9)[1:-1])
+    path, t = _nearest_parameter(q, centres, ts)
+    X = np.array([path_points(g, plate_paths[i], np.array([ti]))[0][0] for i, ti in zip(path, t)])
+    return bool(np.all(np.linalg.norm(q - X, axis=1) >= g.roller_radius_m - TOUCH_M))
 
 
 def _nearest_parameter(q, centres, ts):
@@ -301,8 +333,7 @@ def envelope(g: ParallelGeometry, plate: int) -> Plate:
     ts, centres, offsets, bands = [], [], [], []
     for p in plate_paths:
         t = np.linspace(p.t0, p.t1, _PATH_SAMPLES)
-        X, _, _ = path_points(g, p, t)
-        P, _, _ = offset_points(g, p, t)
+        X, P, _, _, _ = _offset(g, p, t)
         ts.append(t)
         centres.append(X)
         offsets.append(P)
@@ -358,7 +389,14 @@ def envelope(g: ParallelGeometry, plate: int) -> Plate:
         raise ValueError(f"plate {plate}: no stretch of the contour follows a roller path forwards")
     pairs = [(plate_paths[path_of[e]], t_of[e], plate_paths[path_of[runs[(m + 1) % len(runs)][0]]],
               t_of[runs[(m + 1) % len(runs)][0]]) for m, (_, e) in enumerate(runs)]
-    cuts = _crossings(g, pairs)  # (t where run m ends, t where run m + 1 starts)
+    cuts = _crossings(g, pairs)  # (t where run m ends, t where run m + 1 starts, solved)
+    for m, (pa, ta, pb, tb) in enumerate(pairs):
+        # two runs of one offset, the second later along it, with no crossing between them: one
+        # run that vertices of other offsets broke, offsets that lie on it to rounding (the start
+        # of an index leaves the circle of the dwell arcs tangentially); where no roller sweeps
+        # the stretch between them, the piece goes on through it
+        if pa is pb and not cuts[m][2] and tb > ta and _unswept(g, pa, ta, tb, plate_paths, centres, ts):
+            cuts[m] = (ta, ta, True)
     pieces = [[path_of[runs[(m + 1) % len(runs)][0]], cuts[m][1], cuts[(m + 1) % len(runs)][0]]
               for m in range(len(runs))]
     # drop the empty pieces that two nearly coincident crossings leave, and join what they split
@@ -392,15 +430,20 @@ def synthesise(g: ParallelGeometry) -> tuple[Plate, Plate]:
 PIECE_SURVEY_POINTS = 2001
 
 
+def _survey(g: ParallelGeometry, piece: Piece) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """A piece's parameters at PIECE_SURVEY_POINTS, its contact points there and their chords."""
+    t = np.linspace(piece.t0, piece.t1, PIECE_SURVEY_POINTS)
+    P, _, _ = offset_points(g, piece.path, t)
+    return t, P, np.linalg.norm(np.diff(P, axis=0), axis=1)
+
+
 def sample_piece(g: ParallelGeometry, piece: Piece, chord_tolerance_m: float, min_points: int = 8) -> np.ndarray:
     """Parameters along a piece such that the chord sag stays below the tolerance.
 
     The sag of a chord of length s on a curve of radius rho is s^2 / (8 rho); the step is set
     from the largest curvature of the piece (sampled densely first).
     """
-    t = np.linspace(piece.t0, piece.t1, PIECE_SURVEY_POINTS)
-    P, _, _ = offset_points(g, piece.path, t)
-    seg = np.linalg.norm(np.diff(P, axis=0), axis=1)
+    t, P, seg = _survey(g, piece)
     length = float(seg.sum())
     # curvature of the contact curve from three-point circles
     kappa = float(np.max(np.abs(three_point_curvature(P[:-2], P[1:-1], P[2:])))) if len(P) > 2 else 0.0
@@ -413,20 +456,12 @@ def sample_piece(g: ParallelGeometry, piece: Piece, chord_tolerance_m: float, mi
             f"{chord_tolerance_m * 1000:.3g} mm (at most {MAX_CONTOUR_POINTS}); allow at least "
             f"{chord_tolerance_m * 1000 * (n / MAX_CONTOUR_POINTS) ** 2:.2g} mm, or give cam.points"
         )
-    # equal arc-length spacing
+    return _even_params(t, seg, n)
+
+
+def _even_params(t: np.ndarray, seg: np.ndarray, n: int) -> np.ndarray:
+    """n parameters spread evenly by arc length over a piece's survey (`_survey`)."""
     s = np.concatenate([[0.0], np.cumsum(seg)])
-    return np.interp(np.linspace(0.0, length, n), s, t)
-
-
-def _piece_length(g: ParallelGeometry, piece: Piece) -> float:
-    P, _, _ = offset_points(g, piece.path, np.linspace(piece.t0, piece.t1, PIECE_SURVEY_POINTS))
-    return float(np.sum(np.linalg.norm(np.diff(P, axis=0), axis=1)))
-
-
-def _even_params(g: ParallelGeometry, piece: Piece, n: int):
-    t = np.linspace(piece.t0, piece.t1, PIECE_SURVEY_POINTS)
-    P, _, _ = offset_points(g, piece.path, t)
-    s = np.concatenate([[0.0], np.cumsum(np.linalg.norm(np.diff(P, axis=0), axis=1))])
     return np.interp(np.linspace(0.0, s[-1], n), s, t)
 
 
@@ -437,10 +472,11 @@ def contour_points(g: ParallelGeometry, plate: Plate, chord_tolerance_m: float |
     spread evenly by arc length."""
     pts, which = [], []
     pieces = [p for p in plate.pieces if p.t1 - p.t0 > 1e-15]
-    lengths = [_piece_length(g, p) for p in pieces] if count else []
+    surveys = [_survey(g, p) for p in pieces] if count else []
+    lengths = [float(seg.sum()) for _, _, seg in surveys]
     for i, piece in enumerate(pieces):
         if count:
-            t = _even_params(g, piece, max(3, int(round(count * lengths[i] / sum(lengths)))) + 1)
+            t = _even_params(surveys[i][0], surveys[i][2], max(3, int(round(count * lengths[i] / sum(lengths)))) + 1)
         else:
             assert chord_tolerance_m is not None  # a chord tolerance or a count
             t = sample_piece(g, piece, chord_tolerance_m)
