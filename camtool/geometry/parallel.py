@@ -32,8 +32,6 @@ from ..errors import BadInput
 from ..motion.laws import MotionLaw
 from .plane import is_ccw, three_point_curvature
 
-J = np.array([[0.0, -1.0], [1.0, 0.0]])  # rotation by +90 deg
-
 
 def start_angles(stops: int, rollers_per_index: int) -> np.ndarray:
     """tau_0 of rollers Gn = 1 .. Gm + 2 [rad] (Eq 3-1, Eq 3-3: tau_h = 2 pi / n)."""
@@ -92,21 +90,27 @@ class RollerPath:
 
 def path_points(g: ParallelGeometry, p: RollerPath, t: Floats) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """Roller centre X, dX/dt, d2X/dt2 in the cam frame at parameters t (vectorised)."""
+    Xx, Xy, dXx, dXy, d2Xx, d2Xy = _path_components(g, p, t)
+    return np.stack([Xx, Xy], -1), np.stack([dXx, dXy], -1), np.stack([d2Xx, d2Xy], -1)
+
+
+def _path_components(g: ParallelGeometry, p: RollerPath, t: Floats) -> tuple[np.ndarray, ...]:
+    """`path_points` by components: X_x, X_y, dX_x, dX_y, d2X_x, d2X_y."""
     t = np.asanyarray(t, dtype=float)
     c, l = g.center_distance_m, g.pitch_radius_m
     base = p.index * g.cycle_angle_rad
-    if p.kind == "dwell":
-        alpha = t
-        tau = np.full_like(t, p.tau0)
-        dtau = d2tau = np.zeros_like(t)
-        dalpha = 1.0
-    else:
-        k = g.law(np.clip(t, 0.0, 1.0))
-        alpha = base + g.index_angle_rad * t
-        tau = p.tau0 + g.output_angle_rad * k.S
-        dtau = g.output_angle_rad * k.v
-        d2tau = g.output_angle_rad * k.a
-        dalpha = g.index_angle_rad
+    if p.kind == "dwell":  # the centre B held, turned by alpha = t: a circle about the cam centre
+        held = np.full(1, p.tau0)
+        Bx, By = (c - l * np.cos(held))[0], (-l * np.sin(held))[0]
+        ca, sa = np.cos(t), np.sin(t)
+        Xx, Xy = ca * Bx - sa * By, sa * Bx + ca * By
+        return Xx, Xy, -Xy, Xx, -Xx, -Xy
+    k = g.law(np.clip(t, 0.0, 1.0))
+    alpha = base + g.index_angle_rad * t
+    tau = p.tau0 + g.output_angle_rad * k.S
+    dtau = g.output_angle_rad * k.v
+    d2tau = g.output_angle_rad * k.a
+    dalpha = g.index_angle_rad
     # B = roller_centre(tau) = (c - l cos tau, -l sin tau), its derivatives in tau, and each
     # turned by alpha, written out by components (2 x 2 matrices per sample cost more)
     cos_t, sin_t = np.cos(tau), np.sin(tau)
@@ -118,11 +122,9 @@ def path_points(g: ParallelGeometry, p: RollerPath, t: Floats) -> tuple[np.ndarr
     ca, sa = np.cos(alpha), np.sin(alpha)
     Xx, Xy = ca * Bx - sa * By, sa * Bx + ca * By
     Rx, Ry = ca * dBx - sa * dBy, sa * dBx + ca * dBy  # R dB
-    X = np.stack([Xx, Xy], -1)
-    dX = np.stack([dalpha * -Xy + Rx, dalpha * Xx + Ry], -1)  # dalpha J X + R dB
-    d2X = np.stack([-(dalpha**2) * Xx + 2.0 * dalpha * -Ry + (ca * d2Bx - sa * d2By),
-                    -(dalpha**2) * Xy + 2.0 * dalpha * Rx + (sa * d2Bx + ca * d2By)], -1)
-    return X, dX, d2X
+    return (Xx, Xy, dalpha * -Xy + Rx, dalpha * Xx + Ry,  # dX = dalpha X turned by +90 deg + R dB
+            -(dalpha**2) * Xx + 2.0 * dalpha * -Ry + (ca * d2Bx - sa * d2By),
+            -(dalpha**2) * Xy + 2.0 * dalpha * Rx + (sa * d2Bx + ca * d2By))
 
 
 def offset_points(g: ParallelGeometry, p: RollerPath, t: Floats) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
@@ -136,12 +138,14 @@ def offset_points(g: ParallelGeometry, p: RollerPath, t: Floats) -> tuple[np.nda
 def _offset(g: ParallelGeometry, p: RollerPath, t):
     """The roller centre X, `offset_points` and dP/dt = dX/dt (1 - r kappa), the contact curve's
     own derivative."""
-    X, dX, d2X = path_points(g, p, t)
-    speed = np.linalg.norm(dX, axis=-1)
-    left = (dX / speed[..., None]) @ J.T
-    kappa = (dX[..., 0] * d2X[..., 1] - dX[..., 1] * d2X[..., 0]) / speed**3
+    Xx, Xy, dXx, dXy, d2Xx, d2Xy = _path_components(g, p, t)
+    speed = np.sqrt(dXx * dXx + dXy * dXy)
+    ux, uy = dXx / speed, dXy / speed  # the left normal: u turned by +90 deg, (-u_y, u_x)
+    kappa = (dXx * d2Xy - dXy * d2Xx) / speed**3
     r = g.roller_radius_m
-    return X, X + r * left, -left, kappa, dX * (1.0 - r * kappa)[..., None]
+    shrink = 1.0 - r * kappa
+    return (np.stack([Xx, Xy], -1), np.stack([Xx - r * uy, Xy + r * ux], -1), np.stack([uy, -ux], -1), kappa,
+            np.stack([dXx * shrink, dXy * shrink], -1))
 
 
 def paths(g: ParallelGeometry) -> list[RollerPath]:
@@ -204,7 +208,7 @@ class Plate:
 _MAX_STEP_M = 0.5e-3  # longest chord of a sampled contour, whatever its curvature
 #: Most points a sampled piece of a plate contour may have (the spec's `points` allows as many).
 MAX_CONTOUR_POINTS = 200_000
-_PATH_SAMPLES = 6001  # samples of each roller path for the topology of the body
+_PATH_SAMPLES = 4001  # samples of each roller path for the topology of the body (docs/performance.md)
 _MEET_M = 1e-14  # Newton's method stops when two offsets are this close
 #: Two offsets this close [m] meet: where they touch tangentially (a path's end on another's
 #: offset, or on the circle of the dwell arcs) Newton's method converges slowly and stalls, by

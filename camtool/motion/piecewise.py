@@ -65,31 +65,44 @@ class Segment:
         c = np.asarray(self.poly or (0.0,), dtype=float)
         return c, P.polyder(c), P.polyint(c), P.polyint(c, 2)
 
-    def accel(self, u: Floats) -> np.ndarray:
+    def _sin(self, u: Floats) -> list[np.ndarray]:
+        """sin(omega u + phase) of each sine."""
+        return [np.sin(s.omega * u + s.phase) for s in self.sines]
+
+    def _cos(self, u: Floats) -> list[np.ndarray]:
+        """cos(omega u + phase) of each sine."""
+        return [np.cos(s.omega * u + s.phase) for s in self.sines]
+
+    def accel(self, u: Floats, sin: list[np.ndarray] | None = None) -> np.ndarray:
         a = P.polyval(u, self._coefficients[0])
-        for s in self.sines:
-            a = a + s.amplitude * np.sin(s.omega * u + s.phase)
+        for s, sn in zip(self.sines, self._sin(u) if sin is None else sin):
+            a = a + s.amplitude * sn
         return a
 
-    def jerk(self, u: Floats) -> np.ndarray:
+    def jerk(self, u: Floats, cos: list[np.ndarray] | None = None) -> np.ndarray:
         j = P.polyval(u, self._coefficients[1])
-        for s in self.sines:
-            j = j + s.amplitude * s.omega * np.cos(s.omega * u + s.phase)
+        for s, cs in zip(self.sines, self._cos(u) if cos is None else cos):
+            j = j + s.amplitude * s.omega * cs
         return j
 
-    def velocity(self, u: Floats, v0: float) -> np.ndarray:
+    def velocity(self, u: Floats, v0: float, cos: list[np.ndarray] | None = None) -> np.ndarray:
         v = v0 + P.polyval(u, self._coefficients[2])
-        for s in self.sines:
+        for s, cs in zip(self.sines, self._cos(u) if cos is None else cos):
             c = s.amplitude / s.omega
-            v = v + c * (np.cos(s.phase) - np.cos(s.omega * u + s.phase))
+            v = v + c * (np.cos(s.phase) - cs)
         return v
 
-    def displacement(self, u: Floats, S0: float, v0: float) -> np.ndarray:
+    def displacement(self, u: Floats, S0: float, v0: float, sin: list[np.ndarray] | None = None) -> np.ndarray:
         S = S0 + v0 * u + P.polyval(u, self._coefficients[3])
-        for s in self.sines:
+        for s, sn in zip(self.sines, self._sin(u) if sin is None else sin):
             c = s.amplitude / s.omega
-            S = S + c * (u * np.cos(s.phase) - (np.sin(s.omega * u + s.phase) - np.sin(s.phase)) / s.omega)
+            S = S + c * (u * np.cos(s.phase) - (sn - np.sin(s.phase)) / s.omega)
         return S
+
+    def kinematics(self, u: Floats, S0: float, v0: float) -> tuple[np.ndarray, ...]:
+        """(S, v, a, j) at u, each sine's sin and cos computed once for the four."""
+        sin, cos = self._sin(u), self._cos(u)
+        return self.displacement(u, S0, v0, sin), self.velocity(u, v0, cos), self.accel(u, sin), self.jerk(u, cos)
 
 
 @dataclass(frozen=True)
@@ -151,10 +164,7 @@ class PiecewiseCurve:
         a = np.zeros_like(T)
         j = np.zeros_like(T)
         for k, seg, m, u in self._pieces(T):
-            S[m] = seg.displacement(u, S0[k], v0[k])
-            v[m] = seg.velocity(u, v0[k])
-            a[m] = seg.accel(u)
-            j[m] = seg.jerk(u)
+            S[m], v[m], a[m], j[m] = seg.kinematics(u, S0[k], v0[k])
         S[T > 1.0] = 1.0 / scale
         return Kinematics(S * scale, v * scale, a * scale, j * scale)
 
