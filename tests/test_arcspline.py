@@ -239,17 +239,14 @@ def test_the_second_pass_searches_only_the_peaks_that_may_hold_the_largest(monke
     found = P.largest_distance_to_polyline(path, Q, step, True)
     first, second = asked
     assert second < 0.03 * first * P.COARSE_STRIDE
+    bound = P._rise_between
     monkeypatch.setattr(P, "_rise_between", lambda *a: math.inf)
     assert P.largest_distance_to_polyline(path, Q, step, True) == found
     square = np.array([[0.0, 0.0], [10.0, 0.0], [10.0, 10.0], [0.0, 10.0]])
     dense = np.concatenate([a + np.linspace(0.0, 1.0, 200, endpoint=False)[:, None] * (b - a)
                             for a, b in zip(square, np.roll(square, -1, axis=0))])
-    assert measure_bound(P, dense) > 1.0
-
-
-def measure_bound(P, points):
-    """fitting.path._rise_between for a path of lines, samples 16 x 0.0005 mm apart."""
-    return P._rise_between([], points, True, 16 * 0.0005)
+    assert bound(path, Q, True, P.COARSE_STRIDE * step) < 1e-4  # the wavy path: under 0.1 um
+    assert bound([], dense, True, P.COARSE_STRIDE * step) > 5 * 0.002  # the square's corners: every peak
 
 
 @pytest.mark.parametrize("seed", range(6))

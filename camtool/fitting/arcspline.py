@@ -521,9 +521,10 @@ def _blas_on_one_thread():
 
 
 def _minimize():
-    """scipy.optimize.minimize, imported when SLSQP is first needed (0.3 s, where the band step
-    alone fits most chains), with the BLAS that SciPy brings held to one thread as well for the
-    rest of the fit: the limit holds only libraries loaded when it is set."""
+    """scipy.optimize.minimize, imported when SLSQP is first needed (the import takes 0.07-0.3 s,
+    and at loose tolerances the band step alone fits every chain), with the BLAS that SciPy
+    brings held to one thread as well for the rest of the fit: the limit holds only libraries
+    loaded when it is set."""
     from scipy.optimize import minimize
 
     pins = _PINS.get()

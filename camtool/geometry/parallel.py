@@ -212,8 +212,8 @@ _PATH_SAMPLES = 4001  # samples of each roller path for the topology of the body
 _MEET_M = 1e-14  # Newton's method stops when two offsets are this close
 #: Two offsets this close [m] meet: where they touch tangentially (a path's end on another's
 #: offset, or on the circle of the dwell arcs) Newton's method converges slowly and stalls, by
-#: rounding, some 1e-9 m apart, a point the contour passes to a hundred-thousandth of its finest
-#: chord tolerance
+#: rounding, some 1e-9 m apart. No more than the finest chord tolerance a spec may ask (1e-5 mm),
+#: a hundredth of the default 0.001 mm.
 TOUCH_M = 1e-8
 _JOINT_M = 1e-9  # two paths whose ends are this close continue each other (a dwell into an index)
 
