@@ -76,14 +76,22 @@ def _render(writer, program) -> str:
         raise BadInput(f"machining.dialect: {exc}") from None
 
 
-def _plate(src, m, name: str, arc_format: str, integer_units: float | None) -> GcodeResult:
-    from ..dialects.base import count_blocks, get_dialect
+def plate_job(src, m, name: str, arc_format: str = "ij", integer_units: float | None = None):
+    """(job, writer): the plate program of the machining section `m` for the dialect `name`,
+    before it is written and read back (`gcode`, and the servo job, which needs its paths only)."""
+    from ..dialects.base import get_dialect
     from ..nc.plate import build_plate_job, spec_contour
-    from ..verify.job import plate_failures, verify_plate
 
     contour = spec_contour(src.spec, m, src.base_dir)
     writer = get_dialect(name, arc_format=arc_format, integer_unit=integer_units)
-    job = build_plate_job(src.spec.name, contour, m, arcs=name != "bk211", resolution=writer.unit)
+    return build_plate_job(src.spec.name, contour, m, arcs=name != "bk211", resolution=writer.unit), writer
+
+
+def _plate(src, m, name: str, arc_format: str, integer_units: float | None) -> GcodeResult:
+    from ..dialects.base import count_blocks
+    from ..verify.job import plate_failures, verify_plate
+
+    job, writer = plate_job(src, m, name, arc_format, integer_units)
     text = _render(writer, job.program)
     report = verify_plate(text, job, integer_units, m.tolerance_mm, name, writer.unit)
     failures = plate_failures(report, m.tolerance_mm)
