@@ -8,12 +8,18 @@ from __future__ import annotations
 
 import math
 import os
+from typing import TYPE_CHECKING
 
 from ..errors import BadInput
 from ..spec.model import BarrelMachining, RollerGearMachining
 from .results import GcodeResult
 from ..jsondoc import jsonable
-from .source import SpecLike, about, open_spec
+from .source import Source, SpecLike, about, open_spec
+
+if TYPE_CHECKING:
+    from ..dialects.base import Dialect
+    from ..nc.plate import PlateJob
+    from ..spec.model import PlateMachining
 
 #: The least increments `integer_units` accepts [mm]: IS-C (0.0001) to a whole millimetre.
 INTEGER_UNIT_RANGE_MM = (1e-4, 1.0)
@@ -76,7 +82,8 @@ def _render(writer, program) -> str:
         raise BadInput(f"machining.dialect: {exc}") from None
 
 
-def plate_job(src, m, name: str, arc_format: str = "ij", integer_units: float | None = None):
+def plate_job(src: Source, m: PlateMachining, name: str, arc_format: str = "ij",
+              integer_units: float | None = None) -> tuple[PlateJob, Dialect]:
     """(job, writer): the plate program of the machining section `m` for the dialect `name`,
     before it is written and read back (`gcode`, and the servo job, which needs its paths only)."""
     from ..dialects.base import get_dialect
