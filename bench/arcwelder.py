@@ -32,7 +32,8 @@ from pathlib import Path
 
 import numpy as np
 
-from camtool.fitting.path import Arc, Line, distance_to_path, largest_distance_to_polyline
+from camtool.fitting.path import Arc, Line
+from camtool.verify.backplot import deviation
 
 STEP_MM, OFFSET_MM = 0.05, 5.0
 
@@ -131,8 +132,7 @@ def arcwelder_side(exe: str, path: np.ndarray, tol: float, folder: Path) -> tupl
         cpu, out = cpu_run([exe, str(src), str(dst), f"-r={2.0 * tol}", "-y", "-x=5", "-p=NONE"])
         times.append(cpu)
     elements = _welded_elements(dst.read_text())
-    dev = max(largest_distance_to_polyline(elements, path, max(tol / 4, 1e-4)),
-              float(distance_to_path(closed, elements).max()))
+    dev = deviation(elements, path, max(tol / 4, 1e-4))
     return len(elements), dev, statistics.median(times)
 
 

@@ -30,12 +30,12 @@ class FittedPlate:
 
 
 def fitted_plates(design: ParallelDesign, cam: ParallelCam, fit: bool = True) -> list[FittedPlate]:
-    """Each plate's contour fitted within the cam's chord tolerance and measured both ways: the
-    fit sampled against the true polyline (fitting.path.largest_distance_to_polyline) and the
-    true points against the fit (fitting.path.distance_to_path). Without `fit`, the plates with
-    their point contours only (the drawing's point form)."""
-    from ..fitting.path import Arc, distance_to_path, largest_distance_to_polyline
+    """Each plate's contour fitted within the cam's chord tolerance and measured both ways
+    against the true profile, as a program is (verify.backplot.deviation). Without `fit`, the
+    plates with their point contours only (the drawing's point form)."""
+    from ..fitting.path import Arc
     from ..nc.plate import fit_contour, plate_contour
+    from ..verify.backplot import deviation as two_way_deviation
 
     tol = cam.chord_tolerance_mm or DEFAULT_TOLERANCE_MM
     rollers = design.rollers_at_start()
@@ -46,8 +46,7 @@ def fitted_plates(design: ParallelDesign, cam: ParallelCam, fit: bool = True) ->
             contour = plate_contour(design, n, tol)
             P = contour.points
             elements = fit_contour(contour, "arc_spline", tol)
-            deviation = max(largest_distance_to_polyline(elements, P, tol / 4.0),
-                            float(distance_to_path(P, elements).max()))
+            deviation = two_way_deviation(elements, P, tol / 4.0)
         else:
             P, elements, deviation = design.drawn(design.contours[n]), [], 0.0
         r = np.hypot(P[:, 0], P[:, 1])

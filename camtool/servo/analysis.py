@@ -125,23 +125,21 @@ def _complex(z: complex) -> list[float]:
 
 def bandwidth(A: np.ndarray, B: np.ndarray, C: np.ndarray, out: int, w_low: float, w_high: float) -> float:
     """The first frequency [rad/s] at which |x_out / x_c| falls below 1/sqrt 2, searched on a
-    logarithmic grid and refined by bisection in log w."""
+    logarithmic grid and refined by bisection in log w (search.bisect_roots)."""
+    from ..search import bisect_roots
+
+    half_power = 1.0 / math.sqrt(2.0)
     w = np.geomspace(w_low, w_high, 400)
     g = np.abs(lp.frequency_response(A, B, C, w, out=out))
-    below = np.nonzero(g < 1.0 / math.sqrt(2.0))[0]
+    below = np.nonzero(g < half_power)[0]
     if len(below) == 0:
         return math.inf
     j = int(below[0])
     if j == 0:
         return float(w[0])
-    lo, hi = math.log(w[j - 1]), math.log(w[j])
-    for _ in range(50):
-        mid = 0.5 * (lo + hi)
-        if abs(lp.frequency_response(A, B, C, np.array([math.exp(mid)]), out=out)[0]) < 1.0 / math.sqrt(2.0):
-            hi = mid
-        else:
-            lo = mid
-    return math.exp(0.5 * (lo + hi))
+    root = bisect_roots(lambda x: np.abs(lp.frequency_response(A, B, C, np.exp(x), out=out)) - half_power,
+                        np.array([math.log(w[j - 1])]), np.array([math.log(w[j])]), tol=1e-15)
+    return math.exp(float(root[0]))
 
 
 def servo_analysis(servo: Servo, feed_m_s: float, arc: ContourArc | None = None) -> ServoAnalysis:

@@ -55,13 +55,9 @@ def velocity_loop_time_constant(T_M: float, k_A: float, k_M: float, k_V: float) 
     return T_M / (1.0 + k_A * k_M * k_V)
 
 
-def system_gain(p: float, k_A: float, k_M: float, k_N: float, k_V: float) -> float:
-    """k_s = p k_A k_M k_N / (1 + k_A k_M k_V) [1/s] (Eq 6-40, p = L / 2 pi)."""
-    return p * k_A * k_M * k_N / (1.0 + k_A * k_M * k_V)
-
-
 def position_amplifier_gain(k_s: float, p: float, k_A: float, k_M: float, k_V: float) -> float:
-    """k_N [V/m] that gives the system gain k_s: Eq 6-40 solved for k_N."""
+    """k_N [V/m] that gives the system gain k_s = p k_A k_M k_N / (1 + k_A k_M k_V) (Eq 6-40,
+    p = L / 2 pi), solved for k_N."""
     return k_s * (1.0 + k_A * k_M * k_V) / (p * k_A * k_M)
 
 
