@@ -160,7 +160,7 @@ def analyse(rig: RigData, theory: IndexTheory, phase_rad: float | None = None, a
     margin = dwell_margin * (2.0 * math.pi - th)
     dwell = (phi >= th + margin) & (phi <= 2.0 * math.pi - margin)
     station = np.mod(np.rint(out / tau).astype(int), theory.stops)
-    turn = np.floor((rig.input_rad - phase) / (2.0 * math.pi)).astype(int)
+    turn = theory._place(rig.input_rad, phase)[0].astype(int)  # the indexes begun before each row
     occurrence = np.where(dwell, turn - turn.min(), -1)
     dwell_idx = np.nonzero(dwell)[0]
     if len(dwell_idx) < st.MIN_EXPECTED * 4:
