@@ -7,6 +7,21 @@ ROOT = Path(__file__).resolve().parents[1]
 SPECS = ROOT / "specs"
 
 
+def _importable(name: str) -> bool:
+    import importlib.util
+
+    try:
+        return importlib.util.find_spec(name) is not None
+    except ImportError:
+        return False
+
+
+#: A test that draws (--plot, --pdf, the DXF's rendering) needs the plot extra; without it the
+#: test is skipped, visibly, and the command's refusal is tested by `no_matplotlib` below.
+needs_matplotlib = pytest.mark.skipif(not _importable("matplotlib"),
+                                      reason="matplotlib not installed (the plot extra: pip install -e '.[plot]')")
+
+
 def printed(value: float, text: str) -> bool:
     """True when `value` agrees with the book's printed number `text` to its printed digits."""
     digits = len(text.split(".")[1]) if "." in text else 0

@@ -17,6 +17,7 @@ from camtool.accuracy.analysis import IndexTheory, analyse
 from camtool.accuracy.rig import parse_angle, parse_rig
 from camtool.cli.main import cli
 from camtool.motion.laws import get_law
+from conftest import needs_matplotlib
 
 ROOT = Path(__file__).resolve().parents[1]
 BUNDLED = ROOT / "specs" / "rig" / "parallel-4stop-rig.csv"
@@ -287,6 +288,7 @@ def test_bundled_rig_file_is_the_scripts_and_its_errors_are_found(tmp_path):
         assert d["stations"][k]["mean_arcsec"] == pytest.approx(e + 0.5 * indexes_before(d, k), abs=0.15), k
 
 
+@needs_matplotlib
 def test_command_json_and_plot(tmp_path):
     png = tmp_path / "rig.png"
     r = CliRunner().invoke(cli, ["analyze", str(BUNDLED), "--spec", str(SPEC), "--json", "--plot", str(png)])
@@ -298,6 +300,7 @@ def test_command_json_and_plot(tmp_path):
     assert png.read_bytes()[:4] == b"\x89PNG"
 
 
+@needs_matplotlib
 def test_command_failures_and_bad_input(tmp_path):
     png = tmp_path / "rig.png"
     r = CliRunner().invoke(cli, ["analyze", str(BUNDLED), "--spec", str(SPEC), "--tolerance-arcsec", "2",

@@ -29,8 +29,13 @@ def resample(P, step):
     return np.stack([np.interp(s, S, P[:, 0]), np.interp(s, S, P[:, 1])], -1)
 
 
-def _stretch(n_samples=20001, grid=400):
+def _stretch(n_samples=20001, grid=400, nudge=None):
+    """The closed disc-cam stretch and its grid; with nudge (a seed), every point moved by a
+    random amount within +-1e-14 mm."""
     P = disc_cam_tool_centre(n_samples)
+    if nudge is not None:
+        P = P + np.random.default_rng(nudge).uniform(-1e-14, 1e-14, P.shape)
+        P[-1] = P[0]
     S = np.concatenate([[0.0], np.cumsum(np.linalg.norm(np.diff(P, axis=0), axis=1))])
     st = Stretch(SampledCurve(P, tangents_of(P)), S, 0, len(P) - 1)
     st.grid(grid)
@@ -121,6 +126,23 @@ def test_arc_spline_keeps_corners():
     assert len(els) == 2
     assert els[0].radius == pytest.approx(30.0, abs=0.005) and els[0].ccw
     assert els[1].start == pytest.approx((-30, 0), abs=1e-9) and els[1].end == pytest.approx((30, 0), abs=1e-9)
+
+
+def test_welding_a_closed_curve_warns_nothing():
+    """A closed curve whose last point repeats its first: the welder's first try spans the whole
+    curve, a run with no chord to measure from, and measures it from its point without dividing
+    by the zero chord (it had printed numpy's "invalid value encountered in divide")."""
+    import warnings
+
+    from camtool.fitting.weld import weld_joints
+
+    t = np.linspace(0.0, 2.0 * math.pi, 200)
+    P = np.stack([10.0 * np.cos(t), 10.0 * np.sin(t)], -1)
+    P[-1] = P[0]
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        joints = weld_joints(P, 0.01)
+    assert joints[0] == 0 and joints[-1] == len(P) - 1 and len(joints) >= 3
 
 
 def test_welder_on_a_circle_and_a_wave():
@@ -325,12 +347,13 @@ def test_biarc_deviation_in_closed_form_against_dense_sampling(monkeypatch):
     assert checked >= 4 and len(closed_forms) >= 10  # the closed form measured them, not the sampling
 
 
-def _band_problem(n, end="closure"):
-    """A chain of n arcs over the closed disc-cam stretch, its joints spread by the error model,
-    the first tangent free, with the optimiser's constraint functions."""
+def _band_problem(n, end="closure", nudge=None):
+    """A chain of n arcs over the closed disc-cam stretch (nudged by 1e-14 mm with a seed), its
+    joints spread by the error model, the first tangent free, with the optimiser's constraint
+    functions."""
     from camtool.fitting import arcspline as A
 
-    st = _stretch()
+    st = _stretch(nudge=nudge)
     ch = ArcChain(st, n, None, end)
     z0 = np.array([*equidistributed(st, n)[1:-1], math.atan2(*st.curve.t[st.a][::-1]), 0.0])
     gap = 1e-3 * (st.SQ[-1] - st.SQ[0]) / n
@@ -378,23 +401,46 @@ def test_the_band_step_gives_up_where_no_chain_is_near():
     assert excess(last) < excess(z0)
 
 
-def test_the_band_step_gives_up_after_ten_iterations_when_dropping_a_joint_is_hopeless(monkeypatch):
-    """Given the bound beyond which no SLSQP follows (dropping a joint), a band step still beyond
-    1.3 times that bound at its tenth iteration stops there: it returns the point a ten-iteration
-    run reaches, where the full run goes on to a lower excess."""
+def test_the_band_step_turns_on_no_last_bit():
+    """The band step of the chain above from contours nudged by 1e-14 mm (ten seeds): inside the
+    aim every time, at joints within 1e-6 mm of one another. (Its damping had given up after six
+    refusals and its run after 40 iterations, on joints that followed the polyline's kinks: it
+    came inside in 13 of 30 such nudges.)"""
+    found = []
+    for seed in range(10):
+        A, ch, z0, tangent, tangent_jac, order = _band_problem(10, nudge=seed)
+        z, _ = A._into_band(ch, z0, 0.97 * 0.002, tangent, tangent_jac, order)
+        assert z is not None, seed
+        found.append(z[:-1])
+    assert np.ptp(np.array(found), axis=0).max() < 1e-6
+
+
+def test_the_band_step_stops_where_its_progress_stalls(monkeypatch):
+    """Too few arcs for the band: the run ends because its merit has stopped falling (by 1 % over
+    ten steps), or no step lowers it, well before the guard against a run that never ends."""
     A, ch, z0, tangent, tangent_jac, order = _band_problem(8)
-    aim = 0.97 * 0.002
+    steps = []
+    real = A._Damped
+    monkeypatch.setattr(A, "_Damped", lambda *a: steps.append(1) or real(*a))
+    z, _ = A._into_band(ch, z0, 0.97 * 0.002, tangent, tangent_jac, order)
+    assert z is None and A._STALL_WINDOW < len(steps) < A._BAND_GUARD / 10
 
-    def worst(zz):
-        return float(np.abs(ch.values(zz)[0]).max())
 
-    z, early = A._into_band(ch, z0, aim, tangent, tangent_jac, order, hopeless=A._HOPELESS)
-    _, full = A._into_band(ch, z0, aim, tangent, tangent_jac, order)
-    monkeypatch.setattr(A, "_BAND_ITERATIONS", A._GIVE_UP_AFTER)
-    _, ten = A._into_band(ch, z0, aim, tangent, tangent_jac, order)
-    assert z is None and np.array_equal(early, ten)
-    assert worst(early) > A._GIVE_UP * A._HOPELESS * aim
-    assert worst(full) < worst(early)
+def test_joints_to_drop_turn_on_no_last_bit():
+    """The joints dropped first are those between the best-fitting pairs of arcs; deviations in
+    one step of a fiftieth of the tolerance count as equal and the earlier joint goes first, so
+    that a 1e-12 mm change of two deviations that the band step left side by side at the band's
+    edge picks the same joints."""
+    from camtool.fitting.arcspline import _joints_to_drop
+
+    tol = 0.01
+    edge = 0.98 * 0.97 * tol
+    per_arc = np.array([edge, 0.5 * tol, edge, 0.2 * tol, 0.2 * tol, edge, 0.9 * edge, 0.9 * edge])
+    # pairs (larger deviation): 1:edge 2:edge 3:edge 4:0.2 5:edge 6:edge 7:0.9 edge
+    assert list(_joints_to_drop(per_arc, tol, 3)) == [4, 7, 1]
+    for seed in range(5):
+        wobble = per_arc + np.random.default_rng(seed).uniform(-1e-12, 1e-12, per_arc.shape)
+        assert list(_joints_to_drop(wobble, tol, 3)) == [4, 7, 1]
 
 
 @pytest.mark.slow

@@ -15,7 +15,7 @@ from camtool.motion.characteristics import characteristics
 from camtool.motion.laws import get_law
 from camtool.spec.load import load_spec
 from camtool.spec.model import BarrelCam
-from conftest import SPECS, freecad_reads_mesh, librecad_renders, printed
+from conftest import SPECS, freecad_reads_mesh, librecad_renders, printed, needs_matplotlib
 
 SPEC = SPECS / "barrel-6stop.yaml"
 BASE = dict(kind="barrel", stops=6, index_angle_deg=150, center_distance_mm=80, roller_pitch_radius_mm=80,
@@ -207,6 +207,7 @@ def test_impossible_barrel_cams_are_bad_input(runner, cli, tmp_path, change, mes
     assert len(r.output.strip().splitlines()) == 1
 
 
+@needs_matplotlib
 def test_profile_command_writes_what_it_checked(runner, cli, tmp_path):
     import ezdxf
 

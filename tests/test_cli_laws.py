@@ -4,7 +4,7 @@ import json
 
 import pytest
 
-from conftest import printed
+from conftest import printed, needs_matplotlib
 
 KEYS = {"name", "params", "Cv", "Am_pos", "Am_neg", "AVmax", "Jm_pos", "Jm_neg"}
 
@@ -51,6 +51,7 @@ def test_laws_bad_input(runner, cli, args, fragment):
     assert fragment in r.output
 
 
+@needs_matplotlib
 @pytest.mark.slow
 def test_plot_written_and_not_overwritten(runner, cli, tmp_path):
     pytest.importorskip("matplotlib")
@@ -75,6 +76,7 @@ def test_plot_without_matplotlib(runner, cli, tmp_path, no_matplotlib):
     assert not out.exists() and list(tmp_path.iterdir()) == []
 
 
+@needs_matplotlib
 @pytest.mark.parametrize("suffix,magic", [(".jpg", b"\xff\xd8\xff"), (".jpeg", b"\xff\xd8\xff"), (".svg", b"<?xml"),
                                           (".pdf", b"%PDF")])
 def test_plot_format_follows_the_suffix(runner, cli, tmp_path, suffix, magic):
@@ -92,6 +94,7 @@ def test_plot_unknown_suffix_refused(runner, cli, tmp_path):
     assert list(tmp_path.iterdir()) == []
 
 
+@needs_matplotlib
 def test_plot_title_keeps_the_sign_of_infinity(tmp_path, monkeypatch):
     """The constant-velocity law's Am- and Jm- are -inf: the title shows −∞, not ∞."""
     pytest.importorskip("matplotlib")

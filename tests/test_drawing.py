@@ -12,7 +12,7 @@ import numpy as np
 import pytest
 import yaml
 from click.testing import CliRunner
-from conftest import librecad_renders
+from conftest import librecad_renders, needs_matplotlib
 
 from camtool import api
 from camtool.cli.main import cli
@@ -191,6 +191,7 @@ def test_dimensions_hub_phase_and_data_block(result, doc):
         assert piece in text, piece
 
 
+@needs_matplotlib
 def test_audit_librecad_and_the_pdf(result, tmp_path):
     """ezdxf's audit finds nothing; LibreCAD prints the drawing headless and its page is not blank
     (pdftoppm, where installed); --pdf has one page per plate, not blank."""
@@ -217,6 +218,7 @@ def test_audit_librecad_and_the_pdf(result, tmp_path):
             assert dark.mean() > 0.002, page  # lines on the page, not a blank one
 
 
+@needs_matplotlib
 def test_the_command_writes_the_drawing_and_the_pdf(tmp_path):
     dxf, pdf = tmp_path / "c.dxf", tmp_path / "c.pdf"
     r = CliRunner().invoke(cli, ["profile", str(SPEC), "--dxf", str(dxf), "--pdf", str(pdf)])

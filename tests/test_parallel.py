@@ -13,7 +13,7 @@ from camtool.geometry.contact import contacts, dwell_pressure_angle, governing_p
 from camtool.geometry.parallel import ParallelGeometry, contour_points, synthesise
 from camtool.motion import get_law
 from camtool.verify.conjugacy import simulate
-from conftest import SPECS, librecad_renders, printed
+from conftest import SPECS, librecad_renders, printed, needs_matplotlib
 
 SPEC = SPECS / "parallel-4stop.yaml"
 
@@ -190,6 +190,7 @@ JSON_KEYS = {"max_pressure_angle_deg", "dwell_pressure_angle_deg", "min_curvatur
              "min_clearance_mm", "warnings"}
 
 
+@needs_matplotlib
 @pytest.mark.slow
 def test_cli_outputs(runner, cli, tmp_path):
     dxf, csv, png = tmp_path / "c.dxf", tmp_path / "c.csv", tmp_path / "c.png"
@@ -222,6 +223,7 @@ def test_cli_outputs(runner, cli, tmp_path):
     librecad_renders(dxf)
 
 
+@needs_matplotlib
 @pytest.mark.slow
 def test_cli_infeasible_exit_3_and_no_files(runner, cli, tmp_path):
     spec = tmp_path / "s.yaml"

@@ -181,7 +181,7 @@ def test_path_acceleration_and_the_flank_radius():
 
 import json  # noqa: E402
 
-from conftest import SPECS  # noqa: E402
+from conftest import SPECS, needs_matplotlib  # noqa: E402
 
 SPEC = SPECS / "roller-gear-8stop.yaml"
 
@@ -240,6 +240,7 @@ def test_roller_gear_outputs_are_refused_until_built(runner, cli, tmp_path, opti
     assert r.exit_code == 2 and "not built yet" in r.output and not out.exists(), r.output
 
 
+@needs_matplotlib
 def test_plot_shows_the_ribs(runner, cli, tmp_path):
     """--plot: the pressure angle of each rib over T (Eq 3-29, and Eq 3-38 at both ends of the
     roller) and the main rib's largest along the roller: a PNG, written only by a passing run."""

@@ -16,6 +16,7 @@ from camtool.servo import loop as lp
 from camtool.servo.analysis import ContourArc, servo_analysis
 from camtool.servo.drive import feed_drive, flywheel_effect
 from camtool.spec.model import Servo
+from conftest import needs_matplotlib
 
 #: The issue's example section.
 ISSUE = """
@@ -275,6 +276,7 @@ def test_a_convex_corner_is_the_cutters_arc():
     assert api.servo(yaml.safe_load(text)).to_dict()["contour"]["radius_mm"] == pytest.approx(8.0, abs=1e-9)
 
 
+@needs_matplotlib
 def test_command_on_the_bundled_spec(tmp_path):
     """`camtool servo specs/feed-drive.yaml --json --plot`: the issue's keys, a PNG, exit 0."""
     png = tmp_path / "servo.png"
@@ -309,6 +311,7 @@ def test_bad_sections_exit_2_naming_the_field(tmp_path, change, field):
     assert field in r.output and "Traceback" not in r.output and len(r.output.strip().splitlines()) == 1
 
 
+@needs_matplotlib
 def test_missing_section_and_failed_requirement(tmp_path):
     path = tmp_path / "s.yaml"
     path.write_text("name: x\n")

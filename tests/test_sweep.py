@@ -10,7 +10,7 @@ import pytest
 from camtool import api
 from camtool.api.sweep import parse_vary, parse_where, run_sweep, set_key
 from camtool.spec.load import parse_yaml, read_text_file
-from conftest import SPECS
+from conftest import SPECS, needs_matplotlib
 
 SIZE_SPEC = SPECS / "book-5.12-ex1.yaml"
 SIZE_AXES = ["load.bodies[0].mass_kg=20:60:3", "load.friction.mu=0.02:0.06:3"]
@@ -64,6 +64,7 @@ def test_the_same_sweep_on_a_dask_local_cluster_of_two_workers():
         [(p.values, p.feasible, p.reason, p.objective, p.figures) for p in local.points]
 
 
+@needs_matplotlib
 @pytest.mark.slow
 def test_a_parallel_cam_sweep_equals_single_profiles_and_keeps_the_infeasible(runner, cli, tmp_path):
     """roller pitch radius against index angle of the bundled parallel cam, under a pressure-angle
@@ -118,7 +119,7 @@ def test_lists_and_infeasible_points_with_reasons(runner, cli):
     (["--vary", "load.bodies[7].mass_kg=1,2"], "no item 7"),
     (["--vary", "load.friction.mu=0:1:200", "--vary", "load.ratio=1:2:100"], "at most 10000"),
     (["--vary", "load.friction.mu=0.1,0.2", "--where", "power_W is big"], "KEY OP VALUE"),
-    (["--vary", "load.friction.mu=0.1,0.2", "--plot", "x.png"], "two varied keys"),
+    pytest.param(["--vary", "load.friction.mu=0.1,0.2", "--plot", "x.png"], "two varied keys", marks=needs_matplotlib),
     (["--vary", "load.friction.mu=0.1,0.2", "--vary", "load.friction.mu=0.3,0.4"], "given twice"),
     (["--vary", "load.friction.mu=0.1,0.2", "--job", "profile"], "cam: missing section"),
     (["--vary", "load.friction.mu=0.1,0.2", "--scheduler", "local:0"], "local:N"),

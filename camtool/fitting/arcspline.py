@@ -4,9 +4,11 @@ optimisation).
 A chain of single arcs that touch each other and join at points of the curve is fixed by its
 joints and its first tangent. Each arc leaves joint i along the tangent it inherits and reaches
 joint i+1; an arc meets its chord at equal angles at both ends, so it leaves there along the
-inherited tangent reflected in the chord. The chain needs no tangents of the curve. It uses
-the whole tolerance band on both sides of the curve, where a biarc chain through the curve's
-points and tangents uses only part of it, so it needs half to two thirds of the blocks of biarcs.
+inherited tangent reflected in the chord. The chain needs no tangents of the curve at its joints
+(the joints slide on the cubic Hermite curve through the samples, `Stretch.joints`, so that their
+derivative does not turn at every sample). It uses the whole tolerance band on both sides of the
+curve, where a biarc chain through the curve's points and tangents uses only part of it, so it
+needs half to two thirds of the blocks of biarcs.
 
 Where the joints go decides how many arcs are needed, and the problem has many local optima. The
 chain starts from an arc welder's split of the stretch: greedy arcs through three points of the
@@ -26,6 +28,12 @@ arcs is dropped, or the joints are spread anew in the integral of |k'|^(1/3) ds,
 optimised again while it still passes. On a curve whose curvature changes at the rate k', the best
 arc of length L in such a chain deviates by k'L^3/(36 sqrt 12), so arcs as long as |k'|^(-1/3)
 share the deviation evenly.
+
+No decision turns on the last bits of the input or of a sum (docs/performance.md): the band
+step takes a step on a gain ratio with exactly rounded sums and stops where its progress stalls,
+its damping is scaled by every sample's rows, and the joints to drop are compared in steps of a
+fiftieth of the tolerance; a contour nudged by 1e-12 mm, or fitted under another BLAS, gives the
+same count (tests/test_fit_stability.py).
 
 Every chain is verified on the dense samples before it is taken, both ways: the curve's samples
 against the arcs, and the arcs against the sampled polyline, in closed form for each arc from the
@@ -64,8 +72,14 @@ class Stretch:
         self.curve, self.S, self.a, self.b = curve, S, a, b
         self.grid(300)
         self._s = np.ascontiguousarray(S[a : b + 1])
-        self._x = np.ascontiguousarray(curve.p[a : b + 1, 0])
-        self._y = np.ascontiguousarray(curve.p[a : b + 1, 1])
+        self._p = np.ascontiguousarray(curve.p[a : b + 1])
+        # the tangents the joints' curve takes at the samples, from the samples themselves (the
+        # chord over each sample's two neighbours; the end chords at the stretch's ends, where a
+        # corner's sample has no one tangent), so that the curve keeps as near the polyline as
+        # its samples allow whatever tangents a caller gave
+        p = self._p
+        t = np.concatenate([p[1:2] - p[:1], p[2:] - p[:-2], p[-1:] - p[-2:-1]])
+        self._t = t / np.linalg.norm(t, axis=1)[:, None]
 
     def _use(self, idx: np.ndarray) -> None:
         self.idx = idx
@@ -94,11 +108,23 @@ class Stretch:
         return dense.idx[order[np.r_[True, arc[order][1:] != arc[order][:-1]]]]
 
     def joints(self, s: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-        """Points of the (polyline) curve at arc lengths s, and its unit directions there."""
-        J = np.stack([np.interp(s, self._s, self._x), np.interp(s, self._s, self._y)], -1)
+        """Points of the curve at arc lengths s, and their derivatives in s there: the cubic
+        Hermite curve through the samples with the directions of their neighbours' chords, which
+        is smooth where the polyline has a vertex. On the polyline's kinks the joints' derivative
+        would turn at every sample, and a joint would settle in whichever of the kinks' shallow
+        wells its path met (the rounding of a run then moves a fit's joints by up to a sample
+        spacing). Between samples h apart it leaves the chord by h u(1-u)^2 (T0 - c) -
+        h u^2(1-u) (T1 - c) for the chord's direction c, at most 4/27 h (|T0 - c| + |T1 - c|):
+        about k h^2 / 7 on a smooth curve (5e-6 mm for 0.05 mm samples on a 50 mm radius), the
+        polyline's own chord sag."""
         k = np.clip(np.searchsorted(self._s, s, side="right") - 1, 0, len(self._s) - 2)
-        d = np.stack([self._x[k + 1] - self._x[k], self._y[k + 1] - self._y[k]], -1)
-        return J, d / np.linalg.norm(d, axis=1)[:, None]
+        h = (self._s[k + 1] - self._s[k])[:, None]
+        u = (s - self._s[k])[:, None] / h
+        P0, P1, T0, T1 = self._p[k], self._p[k + 1], self._t[k] * h, self._t[k + 1] * h
+        u2, u3 = u * u, u * u * u
+        J = (2 * u3 - 3 * u2 + 1) * P0 + (u3 - 2 * u2 + u) * T0 + (3 * u2 - 2 * u3) * P1 + (u3 - u2) * T1
+        dJ = ((6 * u2 - 6 * u) * (P0 - P1) + (3 * u2 - 4 * u + 1) * T0 + (3 * u2 - 2 * u) * T1) / h
+        return J, dJ
 
     def density(self) -> np.ndarray:
         """|k'|^(1/3) along the grid (the error model's measure of how short arcs must be)."""
@@ -243,22 +269,61 @@ class ArcChain:
         return D, Th
 
 
-def _optimise(st: Stretch, s_init, theta_start, end, th_init=None, aim=None, hopeless=None):
-    """Joints and first tangent angle of n = len(s_init) - 1 arcs of least largest deviation.
+def _equations(ch: ArcChain):
+    """The chain's equations beside its deviations: (tangent, tangent_jac, order), the end
+    tangent's error sin(theta_n - target) and its Jacobian, and the joints' gaps s_(j+1) - s_j
+    less the least gap (a thousandth of the mean arc), which must stay positive."""
+    st, n, end, nv = ch.st, ch.n, ch.end, ch.nv
+    gap = 1e-3 * (st.SQ[-1] - st.SQ[0]) / n
+
+    def tangent(z):
+        v = ch.values(z)
+        if v is None:
+            return np.array([1.0])
+        target = v[1][0] if end == "closure" else end
+        return np.array([math.sin(v[1][-1] - target)])
+
+    def tangent_jac(z):
+        v = ch.evaluate(z)
+        if v is None:
+            return np.zeros((1, nv))
+        th, Th = v[2], v[3]
+        target, Tt = (th[0], Th[0]) if end == "closure" else (end, 0.0)
+        return (math.cos(th[-1] - target) * (Th[-1] - Tt))[None, :]
+
+    def order(z):
+        s, _ = ch.unpack(z)
+        return np.diff(s) - gap
+
+    return tangent, tangent_jac, order
+
+
+def _per_arc(ch: ArcChain, z: np.ndarray) -> np.ndarray:
+    """The largest deviation of each arc of the chain at z over the grid."""
+    s, _ = ch.unpack(z)
+    v = ch.values(z)
+    assert v is not None
+    arc = np.clip(np.searchsorted(s, ch.st.SQ, side="right") - 1, 0, ch.n - 1)
+    per_arc = np.zeros(ch.n)
+    np.maximum.at(per_arc, arc, np.abs(v[0]))
+    return per_arc
+
+
+def _optimise(st: Stretch, s_init, theta_start, end, th_init, aim, hopeless=None):
+    """Joints and first tangent angle of n = len(s_init) - 1 arcs within the aim.
 
     theta_start: the fixed first tangent angle, or None (free); end: None (free), "closure" (the
-    first tangent again) or a fixed angle; th_init: where a free first angle starts; aim: stop
-    once the deviation is below it, by the band step (`_into_band`) first and, where that stalls,
-    SLSQP from where it stopped, unless the band step stalled beyond `hopeless` times the aim.
-    Returns
-    (s, theta_0, e, largest deviation of each arc) or None."""
+    first tangent again) or a fixed angle; th_init: where a free first angle starts. The band
+    step (`_into_band`) first and, where it stalls, SLSQP's minimax from where it stopped, unless
+    the band step stalled beyond `hopeless` times the aim. Returns (s, theta_0, e, largest
+    deviation of each arc) or None."""
     progress.tick()
     n = len(s_init) - 1
     if end is not None and n - 1 + (theta_start is None) < 1:
         return None  # nothing left to move to meet the end tangent
     ch = ArcChain(st, n, theta_start, end)
     nv, e_col = ch.nv, ch.nv - 1
-    gap = 1e-3 * (st.SQ[-1] - st.SQ[0]) / n
+    tangent, tangent_jac, order = _equations(ch)
     th0 = theta_start if theta_start is not None else th_init if th_init is not None else _angle(st.curve.t[st.a])
     z0 = np.array([*s_init[1:-1], *([th0] if theta_start is None else []), 0.0])
     first = ch.values(z0)
@@ -279,31 +344,12 @@ def _optimise(st: Stretch, s_init, theta_start, end, th_init=None, aim=None, hop
         G[:, e_col] = 1.0
         return G
 
-    def tangent(z):
-        v = ch.values(z)
-        if v is None:
-            return np.array([1.0])
-        target = v[1][0] if end == "closure" else end
-        return np.array([math.sin(v[1][-1] - target)])
-
-    def tangent_jac(z):
-        v = ch.evaluate(z)
-        if v is None:
-            return np.zeros((1, nv))
-        th, Th = v[2], v[3]
-        target, Tt = (th[0], Th[0]) if end == "closure" else (end, 0.0)
-        return (math.cos(th[-1] - target) * (Th[-1] - Tt))[None, :]
-
     order_jac = np.zeros((n, nv))
     for j in range(n):  # s_(j+1) - s_j >= gap
         if j <= n - 2:
             order_jac[j, j] = 1.0
         if j >= 1:
             order_jac[j, j - 1] = -1.0
-
-    def order(z):
-        s, _ = ch.unpack(z)
-        return np.diff(s) - gap
 
     cons = [{"type": "ineq", "fun": dev, "jac": dev_jac}]
     if n > 1:
@@ -328,8 +374,7 @@ def _optimise(st: Stretch, s_init, theta_start, end, th_init=None, aim=None, hop
         if len(history) > 40 and min(history[-40:]) > 0.99 * min(history[:-40]):
             raise StopIteration
 
-    quick, last = (_into_band(ch, z0, aim, tangent, tangent_jac, order, hopeless) if aim is not None
-                   else (None, z0))
+    quick, last = _into_band(ch, z0, aim, tangent, tangent_jac, order)
     if quick is not None:
         x = quick
     else:
@@ -343,7 +388,7 @@ def _optimise(st: Stretch, s_init, theta_start, end, th_init=None, aim=None, hop
             return None
         minimize = _minimize()
         r = minimize(lambda z: z[-1], z0, jac=lambda z: objective_grad, method="SLSQP", constraints=cons,
-                     callback=enough if aim is not None else None, options={"maxiter": 200, "ftol": 1e-12})
+                     callback=enough, options={"maxiter": 200, "ftol": 1e-12})
         x = good[0] if good else r.x
     v = ch.values(x)
     s, th0 = ch.unpack(x)
@@ -351,96 +396,150 @@ def _optimise(st: Stretch, s_init, theta_start, end, th_init=None, aim=None, hop
         return None
     if end is not None and abs(tangent(x)[0]) > 1e-6:
         return None
-    arc = np.clip(np.searchsorted(s, st.SQ, side="right") - 1, 0, n - 1)
-    per_arc = np.zeros(n)
-    np.maximum.at(per_arc, arc, np.abs(v[0]))
+    per_arc = _per_arc(ch, x)
     return s, th0, float(per_arc.max()), per_arc
 
 
-#: Iterations of the band step (`_into_band`).
-_BAND_ITERATIONS = 40
-#: Where the band step stalls beyond this many aims on the way down, SLSQP is not tried: over
-#: the 20 benchmark fits it found a chain there only from stalls within 1.4 aims, and failed,
-#: slowly, from the rest; from 1.15 up every fit keeps its count, at 1.12 the ellipse at 0.02 mm
-#: takes an arc more (docs/performance.md).
-_HOPELESS = 1.15
-#: The band step aims at this share of the optimiser's aim, so that a chain it finds is inside.
+#: The band step (`_into_band`) aims at this share of the optimiser's aim, so that a chain it finds
+#: is inside.
 _BAND_SHARE = 0.98
-#: Dropping a joint, the band step gives up after this many iterations while it is still beyond
-#: _GIVE_UP times the hopeless bound: over the 20 benchmark fits, of the 78 band steps that
-#: stalled while dropping a joint, none still beyond 1.5 aims at the tenth iteration got below
-#: the hopeless bound and on to a chain (docs/performance.md).
-_GIVE_UP_AFTER, _GIVE_UP = 10, 1.3
+#: Samples this far inside the band's edge have rows too, pushed in to this share of it: a step
+#: that only pulls the samples outside in pushes those just inside out again.
+_INSIDE = 0.95
+#: Levenberg-Marquardt's damping grows tenfold a refused step, up to this before the band step
+#: counts as stalled (a step so damped is lost in rounding anyway).
+_DAMPING_MAX = 1e12
+#: A step is taken where the merit falls by at least this share of what the linear model promises
+#: (a margin: no decision between two sums equal to their last bits).
+_GAIN_MIN = 1e-4
+#: The band step has stalled where its merit has not fallen by _STALL_SHARE over the last
+#: _STALL_WINDOW steps: the decision rests on the progress, not on a count of iterations.
+_STALL_WINDOW, _STALL_SHARE = 10, 0.01
+#: A guard against a run that never ends, far beyond the longest run of the calibration set
+#: (docs/performance.md).
+_BAND_GUARD = 2000
+#: Where the band step stalls beyond this many aims on the way down, SLSQP is not tried
+#: (calibrated on bench/fit_stability.py's contours, docs/performance.md).
+_HOPELESS = 1.15
 
 
-def _into_band(ch: ArcChain, z0: np.ndarray, aim: float, tangent, tangent_jac, order,
-               hopeless: float | None = None) -> tuple[np.ndarray | None, np.ndarray]:
-    """A chain inside the aim by Levenberg-Marquardt on each grid sample's signed excess over the
-    band, d_j - a sign(d_j) where |d_j| > a (a = _BAND_SHARE of the aim), with the end tangent's
-    equation as one more weighted row: a feasibility step whose iterations cost a small normal
-    system each, where SLSQP's minimax carries every sample's two rows. Returns (z, z) once every
-    sample is within the aim, the end tangent met and the joints in order (z's e the largest
-    deviation), else (None, where it stopped): it stalls (no step lowers the sum of squares) in
-    local minima of the excess, where SLSQP's minimax goes on from there. With `hopeless` (the
-    bound beyond which the caller tries no SLSQP), it gives up after _GIVE_UP_AFTER iterations
-    while still beyond _GIVE_UP times that bound."""
-    a = _BAND_SHARE * aim
-    weight = aim / 1e-3  # a thousandth of a radian of end tangent weighs one tolerance
-    z = np.array(z0, dtype=float)
-    nv = len(z) - 1
+def _column_scale(D: np.ndarray) -> np.ndarray:
+    """Each variable's damping scale: its column's norm over every grid sample (floored), so that
+    a joint whose arcs have no rows (their samples well inside the band) is damped as the others,
+    not left free in a nearly singular system whose step the rounding would choose."""
+    scale2 = np.einsum("ij,ij->j", D, D)
+    return np.sqrt(scale2 + 1e-12 * max(float(scale2.max()), 1e-300))
+
+
+class _Damped:
+    """The Levenberg-Marquardt steps of the least squares |J step + r|^2 + lam |diag(scale) step|^2
+    for one J and r and any damping lam: J's QR factors once (not J'J, which would square its
+    condition), then for each lam the QR factors of the small [R; sqrt(lam) diag(scale)]."""
+
+    def __init__(self, J: np.ndarray, r: np.ndarray, scale: np.ndarray):
+        if len(J):
+            Q, self.R = np.linalg.qr(J)
+            self.r = Q.T @ r  # r's part in J's range: no step changes the rest
+        else:
+            self.R, self.r = np.zeros((0, len(scale))), np.zeros(0)
+        self.scale = scale
+        self.f = math.fsum(self.r * self.r)
+
+    def step(self, lam: float, c: np.ndarray | None, t: float) -> tuple[np.ndarray, float]:
+        """(the step, the fall of |J step + r|^2 it promises); with c, the step moved onto the
+        linearised equation c.step = -t (the least squares under it): step - (M'M)^-1 c
+        (c.step + t) / c'(M'M)^-1 c for the stacked matrix M."""
+        k = len(self.r)
+        Q, R = np.linalg.qr(np.vstack([self.R, math.sqrt(lam) * np.diag(self.scale)]))
+        step = np.linalg.solve(R, Q[:k].T @ -self.r)
+        if c is not None:
+            u = np.linalg.solve(R, np.linalg.solve(R.T, c))
+            if float(c @ u) > 0.0:  # the equation moves with the variables
+                step = step - u * ((c @ step + t) / float(c @ u))
+        model = self.r + self.R @ step
+        return step, self.f - math.fsum(model * model)
+
+
+def _into_band(ch: ArcChain, z0: np.ndarray, aim: float, tangent, tangent_jac,
+               order) -> tuple[np.ndarray | None, np.ndarray]:
+    """A chain inside the aim by Levenberg-Marquardt on each grid sample's signed excess over an
+    inner band, d_j - b sign(d_j) where |d_j| > b (b = _INSIDE x _BAND_SHARE of the aim: every
+    sample outside the band and those within 5 % inside its edge, so that a step does not push
+    those out again): a feasibility step whose iterations cost a small least-squares system
+    each, where SLSQP's minimax carries every sample's two rows. Where the end tangent is held,
+    every step meets its equation to first order (`_Damped.step`), and the merit that takes or
+    refuses a step is |r|^2 + mu t^2, mu raised where needed so that the model's step lowers it by
+    at least half of mu t^2 (the penalty of SQP's merit functions). Returns (z, z) once every
+    sample is within the aim, the end tangent met to 1e-7 and the joints in order (z's e the
+    largest deviation), else (None, where it stopped): where it stalls in a local minimum of the
+    excess (no step lowers the merit with damping up to _DAMPING_MAX, or the merit has not fallen
+    by _STALL_SHARE over _STALL_WINDOW steps), SLSQP's minimax goes on from there, unless the
+    caller judges the stall hopeless.
+
+    Each decision has a margin, so that neither the summation order of another BLAS nor a 1e-12
+    change of the input turns it: a step is taken on a gain ratio, the sums that decide are
+    exactly rounded (math.fsum), and the damping is scaled by every sample's rows
+    (`_column_scale`)."""
+    b = _INSIDE * _BAND_SHARE * aim
+    nv = len(z0) - 1
+    held = ch.end is not None
 
     def excess(zz):
-        """(residuals, which samples are beyond the band, largest deviation) at zz, or None."""
+        """(residuals, the samples with rows, largest deviation, end tangent's error) at zz, or
+        None where the chain cannot be evaluated or its joints are out of order."""
         v = ch.values(zz)
         if v is None or np.any(order(zz) <= 0.0):
             return None
         d = v[0]
-        on = np.abs(d) > a
-        r = d[on] - a * np.sign(d[on])
-        if ch.end is not None:
-            r = np.append(r, weight * tangent(zz)[0])
-        return r, on, float(np.abs(d).max())
+        on = np.abs(d) > b
+        return d[on] - b * np.sign(d[on]), on, float(np.abs(d).max()), float(tangent(zz)[0]) if held else 0.0
 
-    def jacobian(zz, on):
-        """The residuals' Jacobian, asked only where a step was taken."""
-        J = ch.evaluate(zz)[1][on, :nv]
-        if ch.end is not None:
-            J = np.vstack([J, weight * tangent_jac(zz)[:, :nv]])
-        return J
-
+    z = np.array(z0, dtype=float)
     cur = excess(z)
     if cur is None:
         return None, z
-    lam = 1e-3
-    for iteration in range(_BAND_ITERATIONS):
-        r, on, worst = cur
-        if worst <= aim and (ch.end is None or abs(tangent(z)[0]) <= 1e-7):
+    lam, mu = 1e-3, 0.0
+    history = [math.fsum(cur[0] * cur[0])]
+    for _ in range(_BAND_GUARD):
+        r, on, worst, t = cur
+        if worst <= aim and abs(t) <= 1e-7:
             z[-1] = worst
             return z, z
-        if hopeless is not None and iteration >= _GIVE_UP_AFTER and worst > _GIVE_UP * hopeless * aim:
+        if len(history) > _STALL_WINDOW and history[-1] > (1.0 - _STALL_SHARE) * history[-1 - _STALL_WINDOW]:
             return None, z
-        J = jacobian(z, on)
-        A, g = J.T @ J, J.T @ r
-        for _ in range(6):
-            try:
-                step = np.linalg.solve(A + lam * (np.diag(np.diag(A)) + 1e-12 * np.eye(nv)), -g)
-            except np.linalg.LinAlgError:
-                return None, z
+        v = ch.evaluate(z)
+        assert v is not None  # z is a point excess could evaluate
+        D = v[1][:, :nv]
+        system = _Damped(D[on], r, _column_scale(D))
+        c = tangent_jac(z)[0, :nv] if held else np.zeros(nv)
+        # the tangent's equation is met in each step while it is off by more than a hundredth of
+        # what counts as met; nearer, the merit alone holds it
+        meet = held and abs(t) > 1e-9
+        merit = math.fsum(r * r) + mu * t * t
+        while True:
+            step, change = system.step(lam, c if meet else None, t)  # the model's fall of |r|^2
+            if meet and change < -0.5 * mu * t * t:
+                mu = -2.0 * change / (t * t)  # the merit's model then falls by -change = mu t^2 / 2
+                merit = math.fsum(r * r) + mu * t * t
+            predicted = change + mu * (t * t - (t + float(c @ step)) ** 2)
             trial = z.copy()
             trial[:nv] += step
-            nxt = excess(trial)
-            if nxt is not None and float(nxt[0] @ nxt[0]) < float(r @ r):
-                z, cur, lam = trial, nxt, max(lam * 0.3, 1e-9)
+            nxt = excess(trial) if predicted > 0.0 else None
+            if nxt is not None and merit - (math.fsum(nxt[0] * nxt[0]) + mu * nxt[3] ** 2) >= _GAIN_MIN * predicted:
                 break
             lam *= 10.0
-        else:
-            return None, z
+            if lam > _DAMPING_MAX:
+                return None, z
+        z, cur, lam = trial, nxt, max(lam * 0.3, 1e-9)
+        history.append(math.fsum(cur[0] * cur[0]) + mu * cur[3] ** 2)
     return None, z
 
 
 def _elements(st: Stretch, s, theta0, tol, max_radius):
     """The chain's lines and arcs, verified two-sided against the dense samples; None if any
-    leaves the tolerance. The joints lie on the sampled curve, between samples."""
+    leaves the tolerance. The joints lie on the Hermite curve through the samples
+    (`Stretch.joints`), between samples. (The program made of them is measured again against the
+    true tool-centre curve, verify.job.)"""
     curve, S = st.curve, st.S
     J, _ = st.joints(s)
     t = np.array([math.cos(theta0), math.sin(theta0)])
@@ -458,6 +557,17 @@ def _elements(st: Stretch, s, theta0, tol, max_radius):
         u = c / np.hypot(*c)
         t = 2.0 * float(t @ u) * u - t
     return out
+
+
+def _joints_to_drop(per_arc: np.ndarray, tol: float, tries: int = 2) -> np.ndarray:
+    """The inner joints between the best-fitting pairs of arcs (the larger of the two arcs'
+    deviations smallest), the best first: deviations are compared in steps of a fiftieth of the
+    tolerance centred on the band's edge, where the band step leaves many arcs, and ties go to
+    the earlier joint, so that no choice turns on the last bits of two nearly equal deviations."""
+    worst = np.maximum(per_arc[:-1], per_arc[1:])
+    edge = _BAND_SHARE * _AIM * tol
+    key = np.floor((worst - edge) / (0.02 * tol) + 0.5)
+    return np.lexsort((np.arange(len(worst)), key))[:tries] + 1
 
 
 def _fit_stretch(st: Stretch, tol, theta_start, end, max_radius):
@@ -496,9 +606,8 @@ def _fit_stretch(st: Stretch, tol, theta_start, end, max_radius):
     # downwards: drop the joint between the two best-fitting arcs (two tries), or spread the
     # joints anew by the error model, and start from there
     while n > n_min:
-        els, s, th0, per_arc = found
-        worst = np.maximum(per_arc[:-1], per_arc[1:])
-        starts = [(np.delete(s, j), th0) for j in np.argsort(worst)[:2] + 1]
+        _, s, th0, per_arc = found
+        starts = [(np.delete(s, j), th0) for j in _joints_to_drop(per_arc, tol)]
         starts.append((equidistributed(st, n - 1), None))
         for init, th in starts:
             fewer, _ = solve(init, th, hopeless=_HOPELESS)

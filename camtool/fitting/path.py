@@ -160,41 +160,31 @@ def largest_distance_to_polyline(elements: Sequence[Element], points: np.ndarray
                                  closed: bool = True) -> float:
     """The largest distance from a path to a densely sampled polyline, as sampling the path every
     `step` finds it, in two passes: every COARSE_STRIDE-th of those samples first, then all of
-    them about each coarse local maximum that could hold the largest value (the interval either
-    side of it) and at every element's ends (where a corner may put a peak). The distance from a
-    smooth element to a smooth curve has its peaks where the coarse samples rise to them, and
-    rises between two of them by at most `_rise_between` (its curvature bound, with the polyline's
-    ripple): a coarse peak lower than the largest coarse value by more cannot hold the largest.
-    So the second pass finds the largest value the samples at `step` everywhere find, at a small
-    share of the queries, to within the ripple of the distance to a polyline between its
-    vertices (its chord sag: below 1e-6 mm on a contour sampled at 0.05 mm with radii over 1 mm)."""
-    fine, coarse, owner = [], [], []
-    for k, e in enumerate(elements):
+    them in each interval between two coarse samples that could hold the largest value. Between
+    two coarse samples the distance from a smooth element to the polyline rises above the higher
+    of them by at most `_rise_between` (its curvature bound, with the polyline's ripple between
+    its vertices): an interval whose higher end lies lower than the largest coarse value by more
+    cannot hold the largest. So the second pass finds the very largest value the samples at
+    `step` everywhere find, at a small share of the queries. (Searching only about the coarse
+    local maxima is not enough: on a polyline whose chord sag is larger than the distance's fall
+    over a coarse step, its ripple can move the largest value intervals away from the highest
+    coarse sample.)"""
+    fine, coarse = [], []
+    for e in elements:
         n = max(2, int(math.ceil(e.length / step)) + 1)
         fine.append(e.sample(n))
         idx = np.arange(0, n, COARSE_STRIDE)
         coarse.append(idx if idx[-1] == n - 1 else np.append(idx, n - 1))
-        owner.append(np.full(len(coarse[-1]), k))
-    P = np.concatenate([f[c] for f, c in zip(fine, coarse)])
-    d = distance_to_polyline(P, points, closed)
-    # local maxima of the coarse distances along the whole path that may hold the largest, and
-    # every element's ends
-    rise = np.r_[True, d[1:] >= d[:-1]]
-    fall = np.r_[d[:-1] >= d[1:], True]
-    ends = np.concatenate([np.r_[True, np.zeros(len(c) - 2, bool), True] if len(c) > 1 else [True] for c in coarse])
-    high = d >= d.max() - _rise_between(elements, points, closed, COARSE_STRIDE * step)
-    peaks = np.flatnonzero((rise & fall & high) | ends)
-    own = np.concatenate(owner)
-    starts = np.cumsum([0] + [len(c) for c in coarse[:-1]])
-    picked = []
-    for j in peaks:
-        k = own[j]
-        local = j - starts[k]
-        c = coarse[k]
-        lo, hi = c[max(local - 1, 0)], c[min(local + 1, len(c) - 1)]
-        picked.append(fine[k][lo : hi + 1])
-    near = distance_to_polyline(np.concatenate(picked), points, closed)
-    return float(max(d.max(), near.max()))
+    d = distance_to_polyline(np.concatenate([f[c] for f, c in zip(fine, coarse)]), points, closed)
+    floor = d.max() - _rise_between(elements, points, closed, COARSE_STRIDE * step)
+    picked, at = [], 0
+    for f, c in zip(fine, coarse):
+        here = d[at : at + len(c)]
+        at += len(c)
+        for j in np.flatnonzero(np.maximum(here[:-1], here[1:]) >= floor):
+            picked.append(f[c[j] + 1 : c[j + 1]])
+    near = distance_to_polyline(np.concatenate(picked), points, closed) if picked else d[:0]
+    return float(max(d.max(), near.max(initial=0.0)))
 
 
 def _rise_between(elements: Sequence[Element], points: np.ndarray, closed: bool, h: float) -> float:

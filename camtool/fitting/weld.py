@@ -33,7 +33,10 @@ def _fits(P, i: int, j: int, tol: float) -> bool:
     run = P[i : j + 1]
     centre = _circle(a, b, c)
     if centre is None:
-        u = (c - a) / np.hypot(*(c - a))
+        chord = float(np.hypot(*(c - a)))
+        if chord == 0.0:  # the run comes back to its first point (a closed curve's seam): no chord to measure from
+            return bool(np.hypot(*(run - a).T).max() <= tol)
+        u = (c - a) / chord
         return bool(np.abs((run - a) @ np.array([-u[1], u[0]])).max() <= tol)
     r = np.linalg.norm(run - centre, axis=1)
     return bool(np.abs(r - np.hypot(*(a - centre))).max() <= tol)
