@@ -1,6 +1,8 @@
 """The package order of docs/architecture.md, held by import-linter's contracts in
-pyproject.toml: a lower layer never imports a higher one."""
+pyproject.toml: a lower layer never imports a higher one; and no two modules import each other,
+directly or through others."""
 
+import ast
 import shutil
 import subprocess
 import sys
@@ -36,6 +38,90 @@ def test_a_layer_violation_is_caught(tmp_path):
     r = subprocess.run([exe, "--no-cache"], cwd=copy, capture_output=True, text=True, timeout=120,
                        env={"PYTHONPATH": str(copy), "PATH": "/usr/bin:/bin"})
     assert r.returncode != 0 and "camtool.geometry.bad -> camtool.nc.plate" in r.stdout, r.stdout[-2000:] + r.stderr
+
+
+def import_graph(package: Path) -> dict[str, set[str]]:
+    """Module -> the package's modules it imports: every import statement, at the top, inside a
+    function or under TYPE_CHECKING (a cycle of types is a cycle of concepts all the same), a
+    name imported from a package counted as its module where it is one."""
+    modules = {}
+    for f in package.rglob("*.py"):
+        parts = f.relative_to(package.parent).with_suffix("").parts
+        modules[".".join(parts[:-1] if parts[-1] == "__init__" else parts)] = f
+    graph: dict[str, set[str]] = {m: set() for m in modules}
+    for m, f in modules.items():
+        base = m.split(".") if f.name == "__init__.py" else m.split(".")[:-1]
+        for node in ast.walk(ast.parse(f.read_text(encoding="utf-8"))):
+            if isinstance(node, ast.ImportFrom):
+                up = base[: len(base) - node.level + 1] if node.level else []
+                target = ".".join(up + ([node.module] if node.module else [])) if node.level else node.module or ""
+                for alias in node.names:
+                    name = f"{target}.{alias.name}"
+                    graph[m].add(name if name in modules else target)
+            elif isinstance(node, ast.Import):
+                graph[m].update(a.name for a in node.names)
+        graph[m] = {t for t in graph[m] if t in modules and t != m}
+    return graph
+
+
+def cycles(graph: dict[str, set[str]]) -> list[list[str]]:
+    """The strongly connected groups of more than one module (Tarjan's algorithm, iterative)."""
+    index: dict[str, int] = {}
+    low: dict[str, int] = {}
+    stack: list[str] = []
+    on: set[str] = set()
+    found = []
+    for root in sorted(graph):
+        if root in index:
+            continue
+        work = [(root, iter(sorted(graph[root])))]
+        index[root] = low[root] = len(index)
+        stack.append(root)
+        on.add(root)
+        while work:
+            v, edges = work[-1]
+            w = next(edges, None)
+            if w is not None:
+                if w not in index:
+                    index[w] = low[w] = len(index)
+                    stack.append(w)
+                    on.add(w)
+                    work.append((w, iter(sorted(graph[w]))))
+                elif w in on:
+                    low[v] = min(low[v], index[w])
+                continue
+            work.pop()
+            if work:
+                low[work[-1][0]] = min(low[work[-1][0]], low[v])
+            if low[v] == index[v]:
+                group = []
+                while True:
+                    w = stack.pop()
+                    on.discard(w)
+                    group.append(w)
+                    if w == v:
+                        break
+                if len(group) > 1:
+                    found.append(sorted(group))
+    return found
+
+
+def test_no_two_modules_import_each_other():
+    assert cycles(import_graph(ROOT / "camtool")) == []
+
+
+def test_a_cycle_is_caught(tmp_path):
+    """The test is live: two modules that import each other through a third, one of them only
+    for its types, are one group."""
+    pkg = tmp_path / "pkg"
+    (pkg / "sub").mkdir(parents=True)
+    (pkg / "__init__.py").write_text("")
+    (pkg / "sub" / "__init__.py").write_text("")
+    (pkg / "a.py").write_text("from .sub import b\n")
+    (pkg / "sub" / "b.py").write_text("def f():\n    from ..c import g\n")
+    (pkg / "c.py").write_text("from typing import TYPE_CHECKING\nif TYPE_CHECKING:\n    from .a import x\n")
+    (pkg / "d.py").write_text("from . import a\n")
+    assert cycles(import_graph(pkg)) == [["pkg.a", "pkg.c", "pkg.sub.b"]]
 
 
 def test_docs_and_code_cite_nothing_outside_the_repository():

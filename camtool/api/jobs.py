@@ -210,8 +210,6 @@ def profile(spec: SpecLike, base_dir: str | os.PathLike[str] | None = None,
     the ribs of a roller-gear cam (3.3.5-3.3.6), or check the groove of a barrel cam (3.3.2-3.3.4) and, with `solid`, make its solid and verify
     it by carrying the rollers through a cam turn against it; with `step`, also its B-rep for a
     STEP file (needs camtool[cad]), checked against the mesh."""
-    import dataclasses
-
     from .. import progress
     from ..geometry.design import check_hub, design_parallel
     from ..verify.conjugacy import simulate_design
@@ -237,7 +235,7 @@ def profile(spec: SpecLike, base_dir: str | os.PathLike[str] | None = None,
         design = design_parallel(src.spec, src.base_dir)
         check_hub(design, cam)
     with progress.task("simulating the mechanism"):
-        design = dataclasses.replace(design, conjugacy=simulate_design(design))
-    d = design.as_dict()
-    return ProfileResult(failures=tuple(design.failures), warnings=tuple(d["warnings"]), document=jsonable(d),
-                         design=design, cam=cam, name=src.spec.name)
+        conjugacy = simulate_design(design)
+    d = design.as_dict(conjugacy)
+    return ProfileResult(failures=tuple(d["failures"]), warnings=tuple(d["warnings"]), document=jsonable(d),
+                         design=design, conjugacy=conjugacy, cam=cam, name=src.spec.name)

@@ -76,6 +76,7 @@ class ProfileResult(JobResult):
     drawing and the point table are made when first asked for."""
 
     design: Any  # geometry.design.ParallelDesign
+    conjugacy: Any = None  # verify.conjugacy.ConjugacyReport: the simulated mechanism
     cam: Any = None  # spec.model.ParallelCam: the tolerance and hub of the drawing
     name: str = "cam"  # the spec's name, in the drawing's data block
 

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass, field
-from typing import TYPE_CHECKING
+from typing import TYPE_CHECKING, Protocol
 
 import numpy as np
 from numpy.typing import ArrayLike
@@ -16,11 +16,21 @@ from ..motion.laws import law_of
 from . import checks
 from .parallel import ParallelGeometry, contour_points, path_points, roller_centre, synthesise
 
-if TYPE_CHECKING:  # the simulation is a higher layer; only its report's type is named here
+if TYPE_CHECKING:
     from pathlib import Path
 
     from ..spec.model import Cam, ParallelCam, Spec
-    from ..verify.conjugacy import ConjugacyReport
+
+
+class Simulated(Protocol):
+    """What the simulation of the mechanism (verify.conjugacy, a higher layer, after the design)
+    says of a design: its document adds it, its verdict its problems."""
+
+    conjugacy_error_deg: float
+    min_clearance: float | None
+
+    @property
+    def problems(self) -> list[str]: ...
 
 
 #: Points of each drawn pitch-curve (roller-centre) piece.
@@ -34,19 +44,14 @@ class ParallelDesign:
     contours: dict  # plate -> (N, 2) points [m], internal frame
     pitch: dict  # plate -> list of (M, 2) roller-centre polylines [m]
     report: checks.Report
-    conjugacy: ConjugacyReport | None  # set by the simulation (verify.conjugacy), after the design
     plates: tuple = ()  # the synthesised plates (parallel.Plate), for callers that need the pieces
     warnings: list[str] = field(default_factory=list)
 
     @property
     def failures(self) -> list[str]:
-        """Why the design fails: the geometric checks (`checks.problems`), and the simulated
-        mechanism losing the output during a dwell (the conjugacy check)."""
-        out = list(self.report.problems)
-        if self.conjugacy is not None and not self.conjugacy.locked:
-            out.append("the simulated mechanism does not hold the output from both sides at every cam angle "
-                       "(a roller leaves its flank): the plates are not conjugate")
-        return out
+        """Why the design fails its geometric checks (`checks.problems`); the simulation of the
+        mechanism adds its own (`as_dict`)."""
+        return list(self.report.problems)
 
     @property
     def feasible(self) -> bool:
@@ -65,9 +70,11 @@ class ParallelDesign:
         B = roller_centre(tau, g.center_distance_m, g.pitch_radius_m)
         return {1: B[0::2], 2: B[1::2]}
 
-    def as_dict(self) -> dict:
+    def as_dict(self, conj: Simulated | None = None) -> dict:
+        """The design's document, with what the simulation `conj` found where it has run: its
+        conjugacy error and clearance, and its problems among the failures."""
         rep, deg, mm = self.report, math.degrees, 1000.0
-        conj = self.conjugacy
+        failures = self.failures + (conj.problems if conj else [])
         return {
             "kind": "parallel",
             "l_over_c": rep.l_over_c,
@@ -90,9 +97,9 @@ class ParallelDesign:
             "conjugacy_error_deg": conj.conjugacy_error_deg if conj else None,
             "min_clearance_mm": conj.min_clearance if conj else None,
             "points": {str(k): len(v) for k, v in self.contours.items()},
-            "feasible": self.feasible,
+            "feasible": not failures,
             "problems": rep.problems,
-            "failures": self.failures,
+            "failures": failures,
             "nearest_feasible": rep.nearest_feasible,
             "warnings": self.warnings + rep.warnings,
         }
@@ -129,7 +136,7 @@ def design_parallel(spec: Spec, base_dir: Path | None = None) -> ParallelDesign:
         report = checks.check(g, plates, list(contours.values()))
         bar.advance()
     return ParallelDesign(geometry=g, mirror=cam.cam_rotation == "ccw", contours=contours, pitch=pitch, report=report,
-                          conjugacy=None, plates=plates)
+                          plates=plates)
 
 
 def check_hub(design: ParallelDesign, cam: ParallelCam) -> None:

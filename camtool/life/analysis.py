@@ -17,7 +17,7 @@ from . import hertz, indexer, rating
 from .load import LoadHistory, PressureAngle, book_two_level, cycle_history, equivalent_load
 
 if TYPE_CHECKING:
-    from ..sizing.selection import Sizing
+    from ..sizing.results import Sizing
     from ..spec.model import Spec
 
 

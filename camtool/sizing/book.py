@@ -8,13 +8,9 @@ difference from camtool (docs/errata.md, docs/sizing.md).
 
 from __future__ import annotations
 
-from typing import TYPE_CHECKING
-
 from ..spec import model as m
 from .inertia import body_inertia
-
-if TYPE_CHECKING:
-    from .selection import Sizing
+from .results import Sizing
 
 _REASONS = {
     "M_J": "the book's constant 0.628 = 2*pi/10 gives daN*m, printed as N*m (Eq 5-8)",

@@ -32,6 +32,15 @@ class ConjugacyReport:
     locked: bool  # at every cam angle the follower was held from both sides
     worst_cam_angle_deg: float
 
+    @property
+    def problems(self) -> list[str]:
+        """Why the simulated mechanism fails: it loses the output during a dwell (the conjugacy
+        check)."""
+        if self.locked:
+            return []
+        return ["the simulated mechanism does not hold the output from both sides at every cam angle "
+                "(a roller leaves its flank): the plates are not conjugate"]
+
 
 class _Contour:
     """Signed distance from points to a closed, counter-clockwise contour (outside > 0)."""
