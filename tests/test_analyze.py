@@ -241,6 +241,7 @@ def test_injected_errors_are_found():
     assert d["indexing_accuracy_arcsec"] == pytest.approx(float(np.max(np.abs(positions - positions.mean()))))
 
 
+@pytest.mark.slow
 def test_phase_given_and_zero_on_another_station():
     rig, theory = synthetic(phase_deg=200.0, zero_station=2)
     fitted = analyse(rig, theory).as_dict()
@@ -250,6 +251,7 @@ def test_phase_given_and_zero_on_another_station():
     assert given["sigma_arcsec"] == pytest.approx(fitted["sigma_arcsec"], rel=1e-3)
 
 
+@pytest.mark.slow
 def test_derivatives_by_savitzky_golay_match_the_law():
     """Noise-free rows: the smoothed velocity and acceleration by the input angle peak where
     the law's do, tau_h Cv / theta_h and tau_h Am / theta_h^2."""
@@ -275,6 +277,7 @@ def test_uneven_input_steps_are_resampled():
 # the bundled file and the command ------------------------------------------------------------
 
 
+@pytest.mark.slow
 def test_bundled_rig_file_is_the_scripts_and_its_errors_are_found(tmp_path):
     out = tmp_path / "rig.csv"
     subprocess.run([sys.executable, str(ROOT / "tools" / "rig_data.py"), str(out)], check=True, cwd=ROOT)
@@ -288,6 +291,7 @@ def test_bundled_rig_file_is_the_scripts_and_its_errors_are_found(tmp_path):
         assert d["stations"][k]["mean_arcsec"] == pytest.approx(e + 0.5 * indexes_before(d, k), abs=0.15), k
 
 
+@pytest.mark.slow
 @needs_matplotlib
 def test_command_json_and_plot(tmp_path):
     png = tmp_path / "rig.png"
@@ -325,6 +329,7 @@ def test_command_failures_and_bad_input(tmp_path):
     assert r.exit_code == 2 and "no such file" in r.output
 
 
+@pytest.mark.slow
 def test_theory_from_the_indexer_section():
     """Without a cam section the indexer section gives the stops, its input angle the index angle
     and its motion (or the catalogue's law for the configuration) the law."""

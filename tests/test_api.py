@@ -75,6 +75,7 @@ def test_bad_input_raises_with_the_field():
         api.gcode(SPECS / "book-11.2-example1.yaml", dialect="heidenhain")
 
 
+@pytest.mark.slow
 def test_artefacts_are_attributes_written_by_nothing(tmp_path, monkeypatch):
     monkeypatch.chdir(tmp_path)
     p = api.profile(SPECS / "parallel-4stop.yaml")

@@ -227,6 +227,7 @@ def test_the_fit_is_the_same_whatever_blas_threads_the_machine_runs():
         assert out.stdout.strip() == here
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("tol", [0.01, 0.002])
 def test_the_two_pass_deviation_finds_what_sampling_everywhere_finds(tol):
     """fitting.path.largest_distance_to_polyline (a sixteenth of the samples, then all of them
@@ -244,6 +245,7 @@ def test_the_two_pass_deviation_finds_what_sampling_everywhere_finds(tol):
         assert largest_distance_to_polyline(path, Q, step, True) == pytest.approx(everywhere, abs=1e-6)
 
 
+@pytest.mark.slow
 def test_the_second_pass_searches_only_the_peaks_that_may_hold_the_largest(monkeypatch):
     """Coarse peaks lower than the largest by more than the distance can rise between coarse
     samples are not searched again (fitting.path._rise_between): on the wavy tool path at

@@ -167,6 +167,7 @@ def test_machining_coordinates_eq_3_13_3_14():
     assert rows[0]["x_mm"] == pytest.approx(-40.0) and rows[75]["x_mm"] == pytest.approx(0.0, abs=1e-9)
 
 
+@pytest.mark.slow
 def test_design_checks_and_undercut():
     d = design_barrel(BarrelCam(**BASE))
     assert d.feasible and not d.undercut
@@ -207,6 +208,7 @@ def test_impossible_barrel_cams_are_bad_input(runner, cli, tmp_path, change, mes
     assert len(r.output.strip().splitlines()) == 1
 
 
+@pytest.mark.slow
 @needs_matplotlib
 def test_profile_command_writes_what_it_checked(runner, cli, tmp_path):
     import ezdxf
@@ -233,6 +235,7 @@ def test_profile_command_writes_what_it_checked(runner, cli, tmp_path):
     librecad_renders(out["dxf"])
 
 
+@pytest.mark.slow
 def test_infeasible_barrel_cam_exits_3_and_writes_nothing(runner, cli, tmp_path):
     spec = tmp_path / "s.yaml"
     spec.write_text(SPEC.read_text().replace("effective_radius_mm: 64", "effective_radius_mm: 58"))

@@ -59,6 +59,7 @@ def test_interpolation_needs_a_grid():
         interpolate_surface(np.zeros((3, 5, 3)), np.arange(3.0), np.arange(5.0))
 
 
+@pytest.mark.slow
 @needs_kernel
 def test_step_flanks_lie_within_the_fit_tolerance_of_the_exact_flanks():
     """The flank surfaces as the kernel holds them (Geom_BSplineSurface, mm), at 2000 random
@@ -151,6 +152,7 @@ def test_step_is_for_barrel_cams_and_needs_the_kernel(runner, cli, tmp_path, mon
     (dict(solids=1, valid=False, volume_scale=1.0), "with faults"),
     (dict(solids=1, valid=True, volume_scale=1.01), "differs from the mesh's by 1.0"),
 ])
+@pytest.mark.slow
 def test_a_step_solid_that_fails_its_checks_is_not_written(runner, cli, tmp_path, monkeypatch, made, message):
     """The kernel's solid is held to one valid solid of the mesh's volume (within 0.5 %): a solid
     that is not (here the kernel's answer replaced) exits 3 and writes no file, even with

@@ -79,6 +79,7 @@ def polyline_distance(q, P):
     return shapely.distance(shapely.points(q), ring)
 
 
+@pytest.mark.slow
 def test_contours_are_arcs_within_the_tolerance_both_ways(result, doc):
     """Each CAM layer holds one closed LWPOLYLINE of arcs (bulges), within cam.chord_tolerance_mm
     (0.001 mm) of the true profile: the arcs sampled against the true polyline, and the true
@@ -191,6 +192,7 @@ def test_dimensions_hub_phase_and_data_block(result, doc):
         assert piece in text, piece
 
 
+@pytest.mark.slow
 @needs_matplotlib
 def test_audit_librecad_and_the_pdf(result, tmp_path):
     """ezdxf's audit finds nothing; LibreCAD prints the drawing headless and its page is not blank
@@ -218,6 +220,7 @@ def test_audit_librecad_and_the_pdf(result, tmp_path):
             assert dark.mean() > 0.002, page  # lines on the page, not a blank one
 
 
+@pytest.mark.slow
 @needs_matplotlib
 def test_the_command_writes_the_drawing_and_the_pdf(tmp_path):
     dxf, pdf = tmp_path / "c.dxf", tmp_path / "c.pdf"

@@ -431,6 +431,7 @@ def test_where_offsets_continue_each_other_the_contour_closes_whatever_the_sampl
     st.floats(0.05, 0.95),
     st.sampled_from(["cycloid", "modified_sine", "modified_constant_velocity", "poly4567", "simple_harmonic"]),
 )
+@pytest.mark.slow
 def test_whether_a_design_is_feasible_does_not_depend_on_the_sampling_of_its_paths(stops_gm, theta_deg, lc, r_share,
                                                                                      law):
     """Random valid designs (a half-turn cam below 180 deg, rollers clear of each other): the

@@ -186,6 +186,7 @@ from conftest import SPECS, needs_matplotlib  # noqa: E402
 SPEC = SPECS / "roller-gear-8stop.yaml"
 
 
+@pytest.mark.slow
 def test_profile_checks_the_ribs_with_the_numbers_by_hand(runner, cli):
     """specs/roller-gear-8stop.yaml: l/c1 = 0.5, Eq 3-29 and 3-30 at the pitch point 33.42 deg;
     exactly (Eq 3-38) the largest is at the roller's outer end (r2 = 72 mm, r = 130 - 72 = 58 mm
@@ -207,6 +208,7 @@ def test_profile_checks_the_ribs_with_the_numbers_by_hand(runner, cli):
     assert table.exit_code == 0 and "39.32°" in table.output and "33.42° / 33.42°" in table.output
 
 
+@pytest.mark.slow
 def test_a_rib_beyond_the_limit_is_infeasible_with_eq_3_30s_way_out(runner, cli, tmp_path):
     spec = tmp_path / "steep.yaml"
     spec.write_text(SPEC.read_text().replace("roller_pitch_radius_mm: 65", "roller_pitch_radius_mm: 95"))
@@ -233,6 +235,7 @@ def test_impossible_roller_gear_cams_are_bad_input(runner, cli, tmp_path, old, n
     assert r.exit_code == 2 and name in r.output and len(r.output.strip().splitlines()) == 1, r.output
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("option", ["--dxf", "--csv"])
 def test_roller_gear_outputs_are_refused_until_built(runner, cli, tmp_path, option):
     out = tmp_path / "out"
@@ -240,6 +243,7 @@ def test_roller_gear_outputs_are_refused_until_built(runner, cli, tmp_path, opti
     assert r.exit_code == 2 and "not built yet" in r.output and not out.exists(), r.output
 
 
+@pytest.mark.slow
 @needs_matplotlib
 def test_plot_shows_the_ribs(runner, cli, tmp_path):
     """--plot: the pressure angle of each rib over T (Eq 3-29, and Eq 3-38 at both ends of the

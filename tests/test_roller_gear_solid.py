@@ -56,6 +56,7 @@ def test_the_blank_is_the_globoid():
     assert blank.volume() == pytest.approx(exact, abs=area * TOL / 2)
 
 
+@pytest.mark.slow
 def test_solid_is_closed_and_holds_the_ribs(body):
     """One closed, consistently wound solid, smaller than the blank by the grooves; at theta = 0
     the rollers' axes lie in the grooves and the dwell rib between the two rollers that straddle
@@ -104,6 +105,7 @@ def test_the_flanks_are_on_the_solid(body):
     assert n > 300 and worst <= body.tolerance_m
 
 
+@pytest.mark.slow
 def test_the_rollers_fit_the_solid(body):
     """Carried through a turn, the rollers touch a flank on each side and enter none, within the
     mesh tolerance; two rollers are in the grooves at most cam angles."""

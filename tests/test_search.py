@@ -3,6 +3,7 @@
 import math
 
 import numpy as np
+import pytest
 
 from hypothesis import given, settings
 from hypothesis import strategies as st
@@ -26,6 +27,7 @@ def test_finds_the_last_pass(lo, length, cut, first):
     assert len(calls) <= 2 * math.log2(length + 2) + math.log2(first + 1) + 2
 
 
+@pytest.mark.slow
 @settings(max_examples=50, deadline=None)
 @given(seed=st.integers(0, 10_000), within=st.floats(0.05, 5.0))
 def test_distance_to_polylines(seed, within):

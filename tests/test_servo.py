@@ -276,6 +276,7 @@ def test_a_convex_corner_is_the_cutters_arc():
     assert api.servo(yaml.safe_load(text)).to_dict()["contour"]["radius_mm"] == pytest.approx(8.0, abs=1e-9)
 
 
+@pytest.mark.slow
 @needs_matplotlib
 def test_command_on_the_bundled_spec(tmp_path):
     """`camtool servo specs/feed-drive.yaml --json --plot`: the issue's keys, a PNG, exit 0."""

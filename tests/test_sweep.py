@@ -54,6 +54,7 @@ def test_a_3x3_size_sweep_equals_nine_single_runs_locally():
         {"load.bodies[0].mass_kg": 60, "load.friction.mu": 0.06}
 
 
+@pytest.mark.slow
 def test_the_same_sweep_on_a_dask_local_cluster_of_two_workers():
     pytest.importorskip("distributed")
     axes = [parse_vary(v) for v in SIZE_AXES]
