@@ -83,7 +83,11 @@ def test_artefacts_are_attributes_written_by_nothing(tmp_path, monkeypatch):
     import ezdxf
 
     doc = ezdxf.read(__import__("io").StringIO(p.dxf.decode()))
-    assert len(doc.modelspace()) > 0
+    auditor = doc.audit()
+    assert not auditor.has_errors and not auditor.has_fixes
+    # the assembly's two plates and one sheet per plate (block references beside it), in mm
+    assert doc.header["$INSUNITS"] == 4 and len(doc.modelspace().query("INSERT")) == 2
+    assert len(doc.modelspace().query("LWPOLYLINE")) >= 2
     rows = p.csv.splitlines()
     assert rows[0] == "plate,x_mm,y_mm" and len(rows) - 1 == sum(p.to_dict()["points"].values())
     g = api.gcode(SPECS / "book-11.1-barrel-cam.yaml", node_table=True)
@@ -107,3 +111,69 @@ def test_profile_verdict_includes_conjugacy(monkeypatch):
     monkeypatch.setattr(conjugacy, "simulate_design", unlocked)
     p = api.profile(SPECS / "parallel-4stop.yaml")
     assert not p.passed and "not conjugate" in p.failures[-1] and not p.to_dict()["feasible"]
+
+
+def _public_functions():
+    import inspect
+
+    return [(name, obj) for name, obj in vars(api).items() if name in api.__all__ and inspect.isfunction(obj)]
+
+
+def test_every_type_the_api_returns_is_exported_and_no_function_returns_any():
+    """Each public function of camtool.api names a concrete return type (no Any), and every class
+    of camtool.api among its return types is in camtool.api.__all__."""
+    import types
+    import typing
+
+    def classes(t):
+        if t is typing.Any:
+            raise AssertionError("returns Any")
+        args = typing.get_args(t)
+        if isinstance(t, types.UnionType) or typing.get_origin(t) in (typing.Union, list, tuple, dict):
+            return [c for a in args for c in classes(a)]
+        return [t] if isinstance(t, type) else []
+
+    names = []
+    for name, fn in _public_functions():
+        hints = typing.get_type_hints(fn)
+        assert "return" in hints, name
+        for c in classes(hints["return"]):
+            if c.__module__.startswith("camtool.api"):
+                names.append((name, c.__name__))
+                assert c.__name__ in api.__all__ and getattr(api, c.__name__) is c, (name, c)
+    assert ("profile", "BarrelProfileResult") in names and ("batch", "BatchResult") in names
+
+
+def test_base_dir_is_keyword_only_everywhere():
+    import inspect
+
+    taking = [name for name, fn in _public_functions() if "base_dir" in inspect.signature(fn).parameters]
+    assert {"size", "life", "profile", "gcode", "servo", "analyze", "open_spec"} - {"open_spec"} <= set(taking)
+    for name in taking:
+        kind = inspect.signature(getattr(api, name)).parameters["base_dir"].kind
+        assert kind is inspect.Parameter.KEYWORD_ONLY or name == "open_spec", name
+
+
+def test_the_package_says_it_is_typed():
+    from importlib.resources import files
+
+    assert (files("camtool") / "py.typed").is_file()
+
+
+def test_batch_and_sweep_through_the_api(tmp_path):
+    """api.batch runs the specs found under a folder as `camtool batch` does; api.sweep takes the
+    command's KEY=... texts."""
+    folder = tmp_path / "specs"
+    folder.mkdir()
+    for name in ("book-5.12-ex1.yaml", "book-5.12-ex2.yaml"):
+        (folder / name).write_text((SPECS / name).read_text())
+    b = api.batch([folder], tmp_path / "out", workers=1)
+    assert isinstance(b, api.BatchResult) and b.exit_code == 0
+    assert [(r.folder, r.job, r.status) for r in b.records] == [("book-5.12-ex1", "size", "passed"),
+                                                                 ("book-5.12-ex2", "size", "passed")]
+    assert (tmp_path / "out" / "book-5.12-ex1" / "size.json").is_file()
+    s = api.sweep(folder / "book-5.12-ex1.yaml", ["load.friction.mu=0.02,0.04"], where=["power_W<=1e9"],
+                  objective="power_W", workers=1)
+    assert isinstance(s, api.SweepResult) and [p.feasible for p in s.points] == [True, True]
+    low, high = (p.objective for p in s.points)
+    assert low is not None and high is not None and low < high  # more friction, more power

@@ -56,7 +56,7 @@ def _junit(path: Path):
 
 def _hanging(monkeypatch, stem):
     """Make the worker of the spec `stem` hang (it is forked, so it runs the patched function)."""
-    from camtool.api import batch
+    batch = __import__("importlib").import_module("camtool.api.batch")  # the module: api.batch is the function
 
     if "fork" not in __import__("multiprocessing").get_all_start_methods():
         pytest.skip("the test replaces the worker's job in a forked process")
@@ -154,7 +154,7 @@ def test_run_list_chooses_the_jobs_and_names_its_sections(runner, cli, tmp_path)
 def test_a_worker_that_dies_is_that_specs_error(tmp_path, monkeypatch):
     """A worker process that dies without a word (here it exits at once) is its spec's error;
     the other specs run on."""
-    from camtool.api import batch
+    batch = __import__("importlib").import_module("camtool.api.batch")  # the module: api.batch is the function
 
     if "fork" not in __import__("multiprocessing").get_all_start_methods():
         pytest.skip("the test replaces the worker's job in a forked process")

@@ -41,7 +41,14 @@ def test_good_spec():
 
 @pytest.mark.parametrize("path", sorted(SPECS.glob("*.yaml")), ids=lambda p: p.name)
 def test_bundled_specs_valid(path):
-    load_spec(path)
+    """Every bundled spec loads with its name and every section it writes, and has a job to run."""
+    import yaml
+
+    data = yaml.safe_load(path.read_text(encoding="utf-8"))
+    spec = load_spec(path)
+    assert spec.name == data["name"]
+    assert [k for k in data if getattr(spec, k, None) is None] == []
+    assert spec.jobs() and set(spec.jobs()) <= set(spec.JOB_SECTIONS)
 
 
 def test_misspelt_key_names_path_and_suggestion():

@@ -27,7 +27,7 @@ def _single_runs(path, job, axes, **kw):
         d = copy.deepcopy(data)
         for a, v in zip(axes, combo):
             set_key(d, a.key, v)
-        out.append(getattr(api, job)(d, path.parent, **kw).to_dict())
+        out.append(getattr(api, job)(d, base_dir=path.parent, **kw).to_dict())
     return out
 
 

@@ -13,11 +13,16 @@ not empty fails a required check (exit 3). See docs/api.md.
 """
 
 from .analyze import analyze
+from .batch import BatchResult, JobRecord, batch
 from .gcode import gcode
 from .jobs import life, profile, size
-from .results import AnalyzeResult, GcodeResult, JobResult, LifeResult, ProfileResult, ServoResult, SizeResult
+from .results import (AnalyzeResult, BarrelProfileResult, GcodeResult, JobResult, LifeResult, ProfileResult,
+                      RollerGearProfileResult, ServoResult, SizeResult, SolidCamResult)
 from .servo import servo
-from .source import SpecLike, open_spec
+from .source import Source, SpecLike, open_spec
+from .sweep import Axis, Condition, Point, SweepResult, sweep
 
-__all__ = ["AnalyzeResult", "GcodeResult", "JobResult", "LifeResult", "ProfileResult", "ServoResult", "SizeResult",
-           "SpecLike", "analyze", "gcode", "life", "open_spec", "profile", "servo", "size"]
+__all__ = ["AnalyzeResult", "Axis", "BarrelProfileResult", "BatchResult", "Condition", "GcodeResult", "JobRecord",
+           "JobResult", "LifeResult", "Point", "ProfileResult", "RollerGearProfileResult", "ServoResult", "SizeResult",
+           "SolidCamResult", "Source", "SpecLike", "SweepResult", "analyze", "batch", "gcode", "life", "open_spec",
+           "profile", "servo", "size", "sweep"]

@@ -98,14 +98,14 @@ def _artefacts(job: str, src: Source, step: bool) -> tuple[Any, dict[str, bytes 
 
     spec = src.spec
     if job == "size":
-        r: Any = size(spec, src.base_dir)
+        r: Any = size(spec, base_dir=src.base_dir)
     elif job == "life":
-        r = life(spec, src.base_dir)
+        r = life(spec, base_dir=src.base_dir)
     elif job == "profile":
         kind = spec.cam.kind if spec.cam is not None else None
-        r = profile(spec, src.base_dir, solid=True, step=step and kind in ("barrel", "roller_gear"))
+        r = profile(spec, base_dir=src.base_dir, solid=True, step=step and kind in ("barrel", "roller_gear"))
     elif job == "servo":
-        r = servo(spec, src.base_dir)
+        r = servo(spec, base_dir=src.base_dir)
     else:
         from ..spec.model import BarrelMachining
 
@@ -286,6 +286,15 @@ def run_batch(specs: Sequence[Path], out: str | os.PathLike[str], *, workers: in
     return BatchResult(_in_order(done, specs))
 
 
+def batch(paths: Sequence[str | os.PathLike[str]], out: str | os.PathLike[str], *, workers: int | None = None,
+          timeout: float | None = None, force: bool = False, step: bool = False,
+          on_spec: Callable[[list[JobRecord]], None] | None = None) -> BatchResult:
+    """`camtool batch`: every spec found in `paths` (files, and folders searched at any depth) run
+    through its jobs (`run_batch`), the outputs under `out`/<spec>/."""
+    return run_batch(find_specs(paths), out, workers=workers, timeout=timeout, force=force, step=step,
+                     on_spec=on_spec)
+
+
 def _in_order(records: list[JobRecord], specs: Sequence[Path]) -> list[JobRecord]:
     """The records in the order of the specs (the workers finish in any order), each spec's jobs
     in their order."""
@@ -316,8 +325,9 @@ def junit_xml(result: BatchResult) -> bytes:
             case.result = [Error(r.message or "error", f"exit {r.exit_code}")]
         case.system_out = f"spec: {r.spec}" + "".join(f"\nwrote {o}" for o in r.outputs)
         suite.add_testcase(case)
-    suite.update_statistics()
+    suite.update_statistics()  # type: ignore[no-untyped-call]  # junitparser has no annotations
     xml = JUnitXml("camtool")
     xml.add_testsuite(suite)
-    xml.update_statistics()
-    return b'<?xml version="1.0" encoding="UTF-8"?>\n' + xml.tostring() + b"\n"
+    xml.update_statistics()  # type: ignore[no-untyped-call]
+    text: bytes = xml.tostring()  # type: ignore[no-untyped-call]
+    return b'<?xml version="1.0" encoding="UTF-8"?>\n' + text + b"\n"

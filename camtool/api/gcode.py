@@ -11,15 +11,16 @@ import os
 from typing import TYPE_CHECKING
 
 from ..errors import BadInput
-from ..spec.model import BarrelMachining, RollerGearMachining
+from ..spec.model import BarrelCam, BarrelMachining, RollerGearCam, RollerGearMachining
 from .results import GcodeResult
 from ..jsondoc import jsonable
 from .source import Source, SpecLike, about, open_spec
 
 if TYPE_CHECKING:
     from ..dialects.base import Dialect
+    from ..nc.blocks import Program
     from ..nc.plate import PlateJob
-    from ..spec.model import PlateMachining
+    from ..spec.model import PlateMachining, Spec
 
 #: The least increments `integer_units` accepts [mm]: IS-C (0.0001) to a whole millimetre.
 INTEGER_UNIT_RANGE_MM = (1e-4, 1.0)
@@ -75,7 +76,7 @@ def gcode(spec: SpecLike, *, dialect: str | None = None, arc_format: str = "ij",
         return _plate(src, m, name, arc_format, integer_units)
 
 
-def _render(writer, program) -> str:
+def _render(writer: Dialect, program: Program) -> str:
     try:
         return writer.render(program)
     except ValueError as exc:
@@ -94,7 +95,7 @@ def plate_job(src: Source, m: PlateMachining, name: str, arc_format: str = "ij",
     return build_plate_job(src.spec.name, contour, m, arcs=name != "bk211", resolution=writer.unit), writer
 
 
-def _plate(src, m, name: str, arc_format: str, integer_units: float | None) -> GcodeResult:
+def _plate(src: Source, m: PlateMachining, name: str, arc_format: str, integer_units: float | None) -> GcodeResult:
     from ..dialects.base import count_blocks
     from ..verify.job import plate_failures, verify_plate
 
@@ -107,14 +108,16 @@ def _plate(src, m, name: str, arc_format: str, integer_units: float | None) -> G
     return GcodeResult(failures=tuple(failures), document=jsonable(document), program=text, job=job)
 
 
-def _barrel(spec, m, name: str, integer_units: float | None, node_table: bool) -> GcodeResult:
+def _barrel(spec: Spec, m: BarrelMachining, name: str, integer_units: float | None,
+            node_table: bool) -> GcodeResult:
     from ..dialects.base import count_blocks, get_dialect
     from ..motion.laws import law_of
     from ..nc.barrel import build_barrel_job
     from ..nc.barrel_nodes import groove_of, node_table_csv
     from ..verify.job import barrel_failures, verify_barrel
 
-    cam = spec.cam  # the spec model holds a barrel cam beside a barrel machining section
+    cam = spec.cam
+    assert isinstance(cam, BarrelCam)  # the spec model holds a barrel cam beside a barrel machining section
     cyl = groove_of(cam, m.barrel)
     job = build_barrel_job(spec.name, m, cyl, law_of(cam.motion))
     if name == "bk211":
@@ -148,13 +151,14 @@ def _barrel(spec, m, name: str, integer_units: float | None, node_table: bool) -
                        node_table_csv=node_table_csv(job.table.rows) if node_table else None)
 
 
-def _roller_gear(spec, m: RollerGearMachining) -> GcodeResult:
+def _roller_gear(spec: Spec, m: RollerGearMachining) -> GcodeResult:
     from ..dialects.base import count_blocks, get_dialect
     from ..geometry.roller_gear_design import roller_gear_geometry
     from ..nc.roller_gear import build_roller_gear_job
     from ..verify.roller_gear_cut import roller_gear_failures, verify_roller_gear
 
-    g = roller_gear_geometry(spec.cam)  # the spec model holds a roller-gear cam beside this section
+    assert isinstance(spec.cam, RollerGearCam)  # the spec model holds a roller-gear cam beside this section
+    g = roller_gear_geometry(spec.cam)
     job = build_roller_gear_job(spec.name, m, g)
     # words fine enough that every pulse reads back as written: 10^decimals >= the pulses per degree
     # (equal: the pulses are the words' own step; more: a word is within half a pulse)

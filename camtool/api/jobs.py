@@ -7,7 +7,7 @@ from __future__ import annotations
 import os
 from collections.abc import Callable
 from pathlib import Path
-from typing import TYPE_CHECKING
+from typing import TYPE_CHECKING, Any, TypeVar
 
 from .results import BarrelProfileResult, LifeResult, ProfileResult, RollerGearProfileResult, SizeResult
 from ..jsondoc import jsonable
@@ -25,14 +25,18 @@ if TYPE_CHECKING:
     from ..verify.roller_sim import SimulationReport, Turret
 
 
-def _computed(spec: SpecLike, base_dir, compute):
+_T = TypeVar("_T")
+
+
+def _computed(spec: SpecLike, base_dir: str | os.PathLike[str] | None,
+              compute: Callable[[Spec, Path | None], _T]) -> _T:
     """`compute(spec, base_dir)` over the validated spec, its messages naming the spec's file."""
     src = open_spec(spec, base_dir)
     with about(src.label):
         return compute(src.spec, src.base_dir)
 
 
-def size(spec: SpecLike, base_dir: str | os.PathLike[str] | None = None) -> SizeResult:
+def size(spec: SpecLike, *, base_dir: str | os.PathLike[str] | None = None) -> SizeResult:
     """Size the indexer (sections indexer, timing, load, life_h, catalogue; chapter 5)."""
     from ..sizing.selection import size_indexer
 
@@ -41,7 +45,7 @@ def size(spec: SpecLike, base_dir: str | os.PathLike[str] | None = None) -> Size
                       document=jsonable(sizing.as_dict()), sizing=sizing)
 
 
-def life(spec: SpecLike, base_dir: str | os.PathLike[str] | None = None) -> LifeResult:
+def life(spec: SpecLike, *, base_dir: str | os.PathLike[str] | None = None) -> LifeResult:
     """Follower, bearing, system and indexer life (section life, and the sizing sections for a
     follower's load history; chapter 4)."""
     analysis = _computed(spec, base_dir, life_of_spec)
@@ -61,7 +65,7 @@ def _barrel_result(barrel: BarrelDesign, solid: bool, step: bool) -> BarrelProfi
 
     g = barrel.geometry
 
-    def brep(body: BodyMesh) -> tuple[StepSolid | None, dict, list[str]]:
+    def brep(body: BodyMesh) -> tuple[StepSolid | None, dict[str, Any], list[str]]:
         from ..drawing.step import cylinder_blank
 
         return _brep(groove_model(g), cylinder_blank(g.outer_radius_m, body.x_range_m), "barrel cam", body)
@@ -78,7 +82,7 @@ def _roller_gear_result(ribs: RollerGearDesign, solid: bool, step: bool) -> Roll
 
     g = ribs.geometry
 
-    def brep(body: BodyMesh) -> tuple[StepSolid | None, dict, list[str]]:
+    def brep(body: BodyMesh) -> tuple[StepSolid | None, dict[str, Any], list[str]]:
         from ..drawing.step import globoid_blank
 
         return _brep(groove_model(g), globoid_blank(g.center_distance_m, g.waist_radius_m, g.length_m),
@@ -89,8 +93,10 @@ def _roller_gear_result(ribs: RollerGearDesign, solid: bool, step: bool) -> Roll
     return RollerGearProfileResult(design=ribs, **parts)
 
 
-def _solid(design, wanted: bool, make_body: Callable[[], BodyMesh], turret: Callable[[], Turret],
-           make_brep: Callable[[BodyMesh], tuple[StepSolid | None, dict, list[str]]] | None, doc: str) -> dict:
+def _solid(design: BarrelDesign | RollerGearDesign, wanted: bool, make_body: Callable[[], BodyMesh],
+           turret: Callable[[], Turret],
+           make_brep: Callable[[BodyMesh], tuple[StepSolid | None, dict[str, Any], list[str]]] | None,
+           doc: str) -> dict[str, Any]:
     """The fields of a right-angle cam's result (api.results.SolidCamResult): the design's
     document and failures, with, when `wanted` and the design lets it close (an undercut flank
     folds over), its solid made, the rollers simulated against it (verify.roller_sim), and its
@@ -151,7 +157,8 @@ def _simulation_failures(report: SimulationReport, tolerance_m: float, doc: str)
             for what, value, why in found if not value <= tolerance_m]
 
 
-def _brep(model: GrooveModel, blank: Blank, name: str, body: BodyMesh) -> tuple[StepSolid | None, dict, list[str]]:
+def _brep(model: GrooveModel, blank: Blank, name: str,
+          body: BodyMesh) -> tuple[StepSolid | None, dict[str, Any], list[str]]:
     """The cam as a B-rep (drawing.step) with the flanks fitted within the solid's tolerance over
     FLANK_FIT_SHARE, checked: one valid solid whose volume agrees with the mesh's."""
     from ..drawing.step import cam_step
@@ -204,7 +211,7 @@ def life_of_spec(spec: Spec, base_dir: Path | None) -> LifeAnalysis:
     return life_analysis(spec, base_dir, history)
 
 
-def profile(spec: SpecLike, base_dir: str | os.PathLike[str] | None = None,
+def profile(spec: SpecLike, *, base_dir: str | os.PathLike[str] | None = None,
             solid: bool = True, step: bool = False) -> ProfileResult | BarrelProfileResult | RollerGearProfileResult:
     """Synthesise, check and verify by simulation the plates of the cam section (3.3.1), check
     the ribs of a roller-gear cam (3.3.5-3.3.6), or check the groove of a barrel cam (3.3.2-3.3.4) and, with `solid`, make its solid and verify

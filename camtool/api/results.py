@@ -8,7 +8,26 @@ from __future__ import annotations
 import copy
 from dataclasses import dataclass, field
 from functools import cached_property
-from typing import Any
+from typing import TYPE_CHECKING, Any
+
+if TYPE_CHECKING:
+    from ..accuracy.analysis import AccuracyAnalysis
+    from ..drawing.dxf import PlatesDrawing
+    from ..drawing.plates import FittedPlate
+    from ..drawing.step import StepSolid
+    from ..geometry.barrel_design import BarrelDesign
+    from ..geometry.design import ParallelDesign
+    from ..geometry.roller_gear_design import RollerGearDesign
+    from ..geometry.solid_mesh import BodyMesh, FlankMesh
+    from ..life.analysis import LifeAnalysis
+    from ..nc.barrel import BarrelJob
+    from ..nc.plate import PlateJob
+    from ..nc.roller_gear import RollerGearJob
+    from ..servo.analysis import ServoAnalysis
+    from ..sizing.results import Sizing
+    from ..spec.model import ParallelCam
+    from ..verify.conjugacy import ConjugacyReport
+    from ..verify.roller_sim import SimulationReport
 
 
 @dataclass(frozen=True, kw_only=True)
@@ -31,21 +50,21 @@ class JobResult:
 class SizeResult(JobResult):
     """`size`: torques, power and catalogue size (chapter 5)."""
 
-    sizing: Any  # sizing.selection.Sizing
+    sizing: Sizing
 
 
 @dataclass(frozen=True, kw_only=True)
 class LifeResult(JobResult):
     """`life`: component, system and indexer life (chapter 4)."""
 
-    analysis: Any  # life.analysis.LifeAnalysis
+    analysis: LifeAnalysis
 
 
 @dataclass(frozen=True, kw_only=True)
 class ServoResult(JobResult):
     """`servo`: the feed drive's models, errors and matching checks (chapter 6)."""
 
-    analysis: Any  # servo.analysis.ServoAnalysis
+    analysis: ServoAnalysis
 
     def figure(self, fmt: str = "png") -> bytes:
         """Step response, following error of a ramp and the Bode plot of the full model (png, jpg,
@@ -60,7 +79,7 @@ class AnalyzeResult(JobResult):
     """`analyze`: a test rig's measurements against the theory, and their error analysis
     (chapters 9-10)."""
 
-    analysis: Any  # accuracy.analysis.AccuracyAnalysis
+    analysis: AccuracyAnalysis
 
     def figure(self, fmt: str = "png") -> bytes:
         """Measured against theoretical output, the error curve and the histogram of the dwell
@@ -75,13 +94,13 @@ class ProfileResult(JobResult):
     """`profile`: the checked and verified plates of a parallel indexer (3.3.1, chapter 8). The
     drawing and the point table are made when first asked for."""
 
-    design: Any  # geometry.design.ParallelDesign
-    conjugacy: Any = None  # verify.conjugacy.ConjugacyReport: the simulated mechanism
-    cam: Any = None  # spec.model.ParallelCam: the tolerance and hub of the drawing
+    design: ParallelDesign
+    conjugacy: ConjugacyReport | None = None  # the simulated mechanism (None: it could not run)
+    cam: ParallelCam  # the tolerance and hub of the drawing
     name: str = "cam"  # the spec's name, in the drawing's data block
 
     @cached_property
-    def fitted(self) -> list:
+    def fitted(self) -> list[FittedPlate]:
         """Each plate's contour fitted as the drawing has it (drawing.plates.FittedPlate): the G1
         arc spline within cam.chord_tolerance_mm, measured both ways against the true profile."""
         from ..drawing.plates import fitted_plates
@@ -116,7 +135,7 @@ class ProfileResult(JobResult):
 
         return sheets_pdf(self.dxf)
 
-    def _drawing(self, fitted: list) -> Any:
+    def _drawing(self, fitted: list[FittedPlate]) -> PlatesDrawing:
         from .. import __version__
         from ..drawing.plates import plates_drawing
 
@@ -143,10 +162,10 @@ class SolidCamResult(JobResult):
     asked for, its solid, the rollers simulated against it and its B-rep, with why any of them
     is not to be written."""
 
-    design: Any  # geometry.barrel_design.BarrelDesign or geometry.roller_gear_design.RollerGearDesign
-    body: Any = None  # geometry.solid_mesh.BodyMesh, when the solid was made
-    simulation: Any = None  # verify.roller_sim.SimulationReport of the rollers against the body
-    brep: Any = None  # drawing.step.StepSolid, when the B-rep was asked for and passed its checks
+    design: BarrelDesign | RollerGearDesign
+    body: BodyMesh | None = None  # when the solid was made
+    simulation: SimulationReport | None = None  # the rollers carried against the body
+    brep: StepSolid | None = None  # when the B-rep was asked for and passed its checks
     solid_problem: str | None = None  # why the solid is not written (None: it may be)
     step_problem: str | None = None  # why the B-rep is not written
 
@@ -166,10 +185,11 @@ class SolidCamResult(JobResult):
         """Whether the simulated rollers found the solid right where they run: no roller in its
         material beyond the tolerance (a solid with a roller in it is not written, even with
         --allow-infeasible; docs/barrel.md)."""
-        return self.body is not None and self.simulation.max_penetration_m <= self.body.tolerance_m
+        return (self.body is not None and self.simulation is not None
+                and self.simulation.max_penetration_m <= self.body.tolerance_m)
 
-    def flank_mesh(self) -> Any:
-        """geometry.solid_mesh.FlankMesh of the cam's flanks."""
+    def flank_mesh(self) -> FlankMesh:
+        """The mesh of the cam's flanks."""
         raise NotImplementedError
 
     @cached_property
@@ -193,9 +213,10 @@ class SolidCamResult(JobResult):
 class BarrelProfileResult(SolidCamResult):
     """`profile` of a barrel cam: its groove checked (3.3.2-3.3.4), and its solid."""
 
+    design: BarrelDesign
     LABEL = "barrel cam"
 
-    def flank_mesh(self) -> Any:
+    def flank_mesh(self) -> FlankMesh:
         from ..geometry.barrel_body import flank_mesh
 
         return flank_mesh(self.design.geometry, self.design.mesh_tolerance_m)
@@ -233,7 +254,7 @@ class GcodeResult(JobResult):
     and measured; a program with failures must not go to a machine."""
 
     program: str
-    job: Any  # nc.plate.PlateJob or nc.barrel.BarrelJob
+    job: PlateJob | BarrelJob | RollerGearJob
     node_table_csv: str | None = None  # a barrel cam's node table (Table 11-1)
 
 
@@ -241,9 +262,10 @@ class GcodeResult(JobResult):
 class RollerGearProfileResult(SolidCamResult):
     """`profile` of a roller-gear cam: its ribs checked (3.3.5-3.3.6), and its solid."""
 
+    design: RollerGearDesign
     LABEL = "roller-gear cam"
 
-    def flank_mesh(self) -> Any:
+    def flank_mesh(self) -> FlankMesh:
         from ..geometry.roller_gear_body import flank_mesh
 
         return flank_mesh(self.design.geometry, self.design.mesh_tolerance_m)

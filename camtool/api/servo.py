@@ -16,7 +16,7 @@ if TYPE_CHECKING:
     from ..servo.analysis import ContourArc
 
 
-def servo(spec: SpecLike, base_dir: str | os.PathLike[str] | None = None) -> ServoResult:
+def servo(spec: SpecLike, *, base_dir: str | os.PathLike[str] | None = None) -> ServoResult:
     """Models, errors and matching checks of the servo section at servo.feed_mm_min (default
     machining.feed_mm_min). With a plate cam's machining section, its program is made (as
     `gcode` makes it, not read back: only its paths are needed) and the tool centre's tightest

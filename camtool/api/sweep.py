@@ -162,13 +162,13 @@ def evaluate(data: dict[str, Any], base_dir: str, job: str, point: dict[str, Any
         for key, value in point.items():
             set_key(spec, key, value)
         if job == "profile":  # the design's checks and simulation; no solid for a barrel or roller-gear cam
-            result: Any = profile(spec, base_dir, solid=False)
+            result: Any = profile(spec, base_dir=base_dir, solid=False)
         elif job == "gcode":
             result = gcode(spec, base_dir=base_dir)
         elif job == "servo":
-            result = servo(spec, base_dir)
+            result = servo(spec, base_dir=base_dir)
         else:
-            result = (size if job == "size" else life)(spec, base_dir)
+            result = (size if job == "size" else life)(spec, base_dir=base_dir)
     except (BadInput, CheckFailed) as exc:
         return {"figures": {}, "failures": [], "error": str(exc)}
     except Exception as exc:  # a bug at this point: its reason, and the sweep goes on
@@ -239,7 +239,11 @@ def _verdict(raw: dict[str, Any], objective: str | None, where: Sequence[Conditi
     return not reasons, "; ".join(reasons), value
 
 
-def _run_local(tasks: list[tuple], workers: int) -> list[dict[str, Any]]:
+#: A sweep point's task: (the spec's data, its folder, the job, the point's values), `evaluate`'s arguments.
+_Task = tuple[dict[str, Any], str, str, dict[str, Any]]
+
+
+def _run_local(tasks: list[_Task], workers: int) -> list[dict[str, Any]]:
     from concurrent.futures import ProcessPoolExecutor
 
     from .batch import worker_context
@@ -250,7 +254,7 @@ def _run_local(tasks: list[tuple], workers: int) -> list[dict[str, Any]]:
         return list(pool.map(evaluate, *zip(*tasks)))
 
 
-def _run_dask(tasks: list[tuple], scheduler: str) -> tuple[list[dict[str, Any]], str]:
+def _run_dask(tasks: list[_Task], scheduler: str) -> tuple[list[dict[str, Any]], str]:
     try:
         from distributed import Client, LocalCluster
     except ImportError:
@@ -259,15 +263,19 @@ def _run_dask(tasks: list[tuple], scheduler: str) -> tuple[list[dict[str, Any]],
         n = scheduler.split(":", 1)[1]
         if not n.isdigit() or not 1 <= int(n) <= 256:
             raise BadInput(f"--scheduler {scheduler}: local:N takes a worker count from 1 to 256")
-        with LocalCluster(n_workers=int(n), threads_per_worker=1, processes=True, dashboard_address=None) as cluster, \
-                Client(cluster) as client:
-            return client.gather(client.map(evaluate, *zip(*tasks), pure=False)), f"Dask LocalCluster ({n} workers)"
+        # distributed's calls carry no annotations
+        cluster = LocalCluster(n_workers=int(n), threads_per_worker=1, processes=True,  # type: ignore[no-untyped-call]
+                               dashboard_address=None)
+        with cluster, Client(cluster) as client:  # type: ignore[no-untyped-call]
+            found = client.gather(client.map(evaluate, *zip(*tasks), pure=False))
+            return found, f"Dask LocalCluster ({n} workers)"
     try:
-        client = Client(scheduler, timeout="10s")
+        client = Client(scheduler, timeout="10s")  # type: ignore[no-untyped-call]
     except (OSError, TimeoutError, ValueError) as exc:
         raise BadInput(f"--scheduler {scheduler}: no Dask scheduler there ({exc})") from None
     with client:
-        return client.gather(client.map(evaluate, *zip(*tasks), pure=False)), f"Dask scheduler {scheduler}"
+        found = client.gather(client.map(evaluate, *zip(*tasks), pure=False))  # type: ignore[no-untyped-call]
+        return found, f"Dask scheduler {scheduler}"
 
 
 def run_sweep(spec: str | os.PathLike[str], axes: Sequence[Axis], *, job: str | None = None,
@@ -313,6 +321,18 @@ def run_sweep(spec: str | os.PathLike[str], axes: Sequence[Axis], *, job: str | 
         ok, reason, value = _verdict(r, objective, where)
         out.append(Point(p, ok, reason, value, r["figures"]))
     return SweepResult(list(axes), job, objective, maximize, out, ran_on)
+
+
+def sweep(spec: str | os.PathLike[str], vary: Sequence[str | Axis], *, where: Sequence[str | Condition] = (),
+          job: str | None = None, objective: str | None = None, maximize: bool = False,
+          workers: int | None = None, scheduler: str | None = None) -> SweepResult:
+    """`camtool sweep`: `job` over the grid of the keys in `vary` ("KEY=START:STOP:N" or
+    "KEY=A,B,..." as the command takes them, or `Axis`es), the points ranked by `objective`
+    among those that pass and meet `where` ("KEY<=V" or `Condition`s); `run_sweep`."""
+    axes = [parse_vary(v) if isinstance(v, str) else v for v in vary]
+    conditions = [parse_where(w) if isinstance(w, str) else w for w in where]
+    return run_sweep(spec, axes, job=job, objective=objective, maximize=maximize, where=conditions, workers=workers,
+                     scheduler=scheduler)
 
 
 def csv_text(result: SweepResult) -> str:
