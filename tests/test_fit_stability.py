@@ -91,10 +91,11 @@ def _cutter_path(program: str, comp: str, registers: dict, exact: np.ndarray, to
 
 
 @pytest.mark.slow
-@pytest.mark.parametrize("comp", ["none", "g41"])
-def test_programs_of_a_nudged_unseen_contour_differ_by_at_most_one_move(comp):
+@pytest.mark.parametrize("comp, nudges", [("none", 2), ("g41", 6)])
+def test_programs_of_a_nudged_unseen_contour_differ_by_at_most_one_move(comp, nudges):
     """The issue's acceptance: a cam none of the thresholds were tuned on, given as 2880 points,
-    fitted at three tolerances exactly and with two 1e-12 mm nudges: rs274 accepts every program,
+    fitted at three tolerances exactly and with 1e-12 mm nudges (six for the program whose
+    compensation rs274 applies, two for the tool-centre path): rs274 accepts every program,
     the tool centre it runs lies within the tolerance of the exact offset curve (computed from
     the cam's equation, not from the path the fit was made to) and follows all of it, and the
     programs' move counts at one tolerance differ by at most one."""
@@ -104,7 +105,7 @@ def test_programs_of_a_nudged_unseen_contour_differ_by_at_most_one_move(comp):
     sag = (2.0 * math.pi * 50.0 / 2880) ** 2 / (8.0 * 30.0)  # a bound of the contour polyline's chord sag
     for tol in (0.002, 0.005, 0.02):
         moves = []
-        for k in (-1, 0, 1):
+        for k in range(-1, nudges):
             job = run_job("gcode", _spec(nudged(contour, k), tol, comp))
             assert not job.failures, job.failures
             d = job.to_dict()

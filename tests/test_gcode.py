@@ -250,6 +250,30 @@ def test_biarcs_meet_the_tolerance(shape, tol, fitter):
 
 
 @needs_rs274
+def test_rs274_runs_at_once_keep_their_own_tools():
+    """LinuxCNC maps the tool table it reads to $HOME/.tool.mmap; runs at once (a batch's workers)
+    had read each other's tables and rejected sound programs. Eight runs in four threads, each
+    with tools the others lack (T1, or T2 and T3 of other diameters), each the tool radius it was
+    given in its compensated path."""
+    from concurrent.futures import ThreadPoolExecutor
+
+    def program(tool):
+        return (f"%\nG21 G90 G17\nT{tool} M06\nG00 X-20 Y-10 Z5\nG01 Z-1 F100\nG41 D{tool} G01 X0 Y-10\n"
+                "G01 X30 Y-10\nG01 X30 Y10\nG01 X0 Y10\nG01 X0 Y-10\nG40 G01 X-20 Y-10\nM30\n%\n")
+
+    def run(k):
+        tool, table = (1, {1: 4.0}) if k % 2 == 0 else (3, {2: 5.0, 3: 6.0})
+        ok, msg, moves = run_rs274(program(tool), table)
+        assert ok, msg
+        x = [m.end[0] for m in moves if m.kind == "line" and abs(m.end[2] + 1) < 1e-9]
+        return max(x), 30.0 - table[tool] / 2.0  # G41 on a ccw square: the cutter inside it
+
+    with ThreadPoolExecutor(4) as pool:
+        for got, want in pool.map(run, range(8)):
+            assert got == pytest.approx(want, abs=1e-6)
+
+
+@needs_rs274
 def test_rs274_rejects_a_broken_program():
     ok, msg, _ = run_rs274("%\nG21 G90 G17\nG00 X0 Y0 Z5\nG41 D1 G01 X1 Y0 F100\nM30\n%\n", 16.0)
     assert not ok and "radius" in msg.lower()

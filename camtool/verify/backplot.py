@@ -9,6 +9,7 @@ the writer.
 from __future__ import annotations
 
 import math
+import os
 import re
 import shutil
 import subprocess
@@ -227,7 +228,11 @@ def _rs274(text: str, tools: Tools) -> tuple[bool, str, str]:
     registers D1, D2 ... of the program, whose radius the control offsets by.
 
     The tool table of the standalone interpreter is in inches. rs274 exits 0 even on errors; a
-    program is accepted when the interpreter reaches PROGRAM_END."""
+    program is accepted when the interpreter reaches PROGRAM_END. LinuxCNC keeps the tool table it
+    reads in a file mapped into memory at $HOME/.tool.mmap, one for every interpreter of the same
+    HOME: two runs at once (a batch's workers, a test suite's) read each other's tools and reject
+    sound programs ("Requested tool 2 not found in the tool table"), so each run has a HOME of
+    its own."""
     exe = shutil.which("rs274")
     if exe is None:
         raise FileNotFoundError("rs274")
@@ -237,7 +242,8 @@ def _rs274(text: str, tools: Tools) -> tuple[bool, str, str]:
         prog.write_text(text)
         tbl = Path(tmp) / "tool.tbl"
         tbl.write_text("".join(f"T{n} P{n} D{d / 25.4:.6f}\n" for n, d in sorted(table.items())))
-        res = subprocess.run([exe, "-t", str(tbl), "-g", str(prog)], capture_output=True, text=True, timeout=120)
+        res = subprocess.run([exe, "-t", str(tbl), "-g", str(prog)], capture_output=True, text=True, timeout=120,
+                             env={**os.environ, "HOME": tmp})
     out = res.stdout + res.stderr
     ok = "PROGRAM_END()" in out
     message = ""
