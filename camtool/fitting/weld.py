@@ -34,8 +34,11 @@ def _fits(P, i: int, j: int, tol: float) -> bool:
     centre = _circle(a, b, c)
     if centre is None:
         chord = float(np.hypot(*(c - a)))
-        if chord == 0.0:  # the run comes back to its first point (a closed curve's seam): no chord to measure from
-            return bool(np.hypot(*(run - a).T).max() <= tol)
+        reach = float(np.hypot(*(run - a).T).max())
+        if chord <= 1e-9 * reach:
+            # the run comes back to its first point (a closed curve's seam): no chord to measure
+            # the run from, only the point
+            return bool(reach <= tol)
         u = (c - a) / chord
         return bool(np.abs((run - a) @ np.array([-u[1], u[0]])).max() <= tol)
     r = np.linalg.norm(run - centre, axis=1)
