@@ -138,10 +138,11 @@ def test_every_type_the_api_returns_is_exported_and_no_function_returns_any():
         hints = typing.get_type_hints(fn)
         assert "return" in hints, name
         for c in classes(hints["return"]):
-            if c.__module__.startswith("camtool.api"):
+            if c.__module__.startswith(("camtool.api", "camtool.kinds")):
                 names.append((name, c.__name__))
                 assert c.__name__ in api.__all__ and getattr(api, c.__name__) is c, (name, c)
-    assert ("profile", "BarrelProfileResult") in names and ("batch", "BatchResult") in names
+    assert ("profile", "ProfileResult") in names and ("gcode", "GcodeResult") in names
+    assert ("batch", "BatchResult") in names
 
 
 def test_base_dir_is_keyword_only_everywhere():

@@ -182,3 +182,45 @@ def test_every_public_function_is_annotated():
 def test_the_annotation_check_finds_a_gap():
     src = "def f(x: int, y):\n    pass\n\nclass C:\n    def g(self) -> int:\n        return 1\n    def h(self, z: int):\n        pass\n"
     assert _unannotated(src, "m") == ["m:1 f: y, return", "m:7 C.h: return"]
+
+
+#: The names a kind goes by (the registered cam and machining kinds, the indexer's oscillator and
+#: the kinds the next issues add), and the spec models of the built-in kinds' sections.
+KIND_NAMES = ("parallel", "barrel", "roller_gear", "plate", "oscillator", "disc", "pick_and_place")
+KIND_MODELS = ("ParallelCam", "BarrelCam", "RollerGearCam", "PlateMachining", "BarrelMachining",
+               "RollerGearMachining", "ParallelProfileResult", "BarrelProfileResult", "RollerGearProfileResult",
+               "PlateJob", "BarrelJob", "RollerGearJob")
+
+
+def kind_tests(package: Path) -> list[str]:
+    """Lines outside camtool/kinds/ that ask which kind a section is: a comparison of a `kind` (or
+    a union tag) with a kind's name, or an isinstance on a kind's own classes (the spec models
+    may name their partners in spec/model.py, where each section's rules are)."""
+    import re
+
+    names = "|".join(KIND_NAMES)
+    compare = re.compile(rf"(kind|union_tag)\b.*(==|!=|\bin\b).*['\"]({names})['\"]|['\"]({names})['\"]\s*(==|!=|in)\s*\S*(kind|union_tag)")
+    models = re.compile(rf"isinstance\([^)]*\b({'|'.join(KIND_MODELS)})\b")
+    found = []
+    for f in sorted(package.rglob("*.py")):
+        rel = f.relative_to(package.parent).as_posix()
+        if rel.startswith("camtool/kinds/"):
+            continue
+        for n, line in enumerate(f.read_text(encoding="utf-8").splitlines(), 1):
+            if compare.search(line) or (models.search(line) and rel != "camtool/spec/model.py"):
+                found.append(f"{rel}:{n}: {line.strip()}")
+    return found
+
+
+def test_no_module_outside_the_kinds_asks_which_kind_it_has():
+    found = kind_tests(ROOT / "camtool")
+    assert not found, "\n".join(found)
+
+
+def test_a_kind_test_is_caught(tmp_path):
+    pkg = tmp_path / "camtool"
+    (pkg / "api").mkdir(parents=True)
+    (pkg / "api" / "jobs.py").write_text('if cam.kind == "barrel":\n    pass\nok = isinstance(r, BarrelJob)\n')
+    (pkg / "kinds").mkdir()
+    (pkg / "kinds" / "barrel.py").write_text('if cam.kind == "barrel":\n    pass\n')
+    assert [line.split(":")[1] for line in kind_tests(pkg)] == ["1", "3"]

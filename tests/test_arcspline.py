@@ -161,7 +161,7 @@ def test_welder_on_a_circle_and_a_wave():
 def test_parallel_cam_plate_needs_no_more_blocks_than_welding():
     """The issue's criterion on a real plate-cam contour: plate 1 of specs/parallel-4stop.yaml,
     tool-centre path of a 16 mm cutter, at 0.01 mm, against the welder on a 0.05 mm polyline."""
-    from camtool.nc.plate import spec_contour
+    from camtool.kinds.plate import spec_contour
     from camtool.nc.plate import offset_contour
     from camtool.spec.load import load_spec
     from camtool.spec.model import PlateMachining

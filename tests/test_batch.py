@@ -210,7 +210,7 @@ def test_ctrl_c_stops_the_workers_and_writes_what_finished(tmp_path):
     deadline = time.monotonic() + 120
     while not (out / "slow" / "profile.json").exists() and time.monotonic() < deadline:
         time.sleep(0.1)
-    time.sleep(1.0)
+    time.sleep(0.3)  # into the program's fit, which takes about a second on a fast machine (1.1 s here)
     p.send_signal(signal.SIGINT)
     _, err = p.communicate(timeout=60)
     assert p.returncode == 130, err

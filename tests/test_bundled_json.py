@@ -2,6 +2,10 @@
 in tests/data/bundled/ (written by the code before the kind registry's refactoring, issue "one
 home per cam kind"): the same keys, strings, flags and counts, and numbers to six digits (a fit on
 another CPU may move its last digits), so that a refactoring that changes behaviour fails here.
+The triangles of a solid are counted within 1 %: manifold3d's booleans cut the tube of a groove
+where its float arithmetic puts the crossings, and another CPU (an AMD EPYC against the Intel the
+documents were written on) splits a few more or fewer of them (55350 against 55318 for
+roller-gear-8stop) while the volume and the simulation agree to six digits.
 
     CAMTOOL_WRITE_BUNDLED=1 python -m pytest tests/test_bundled_json.py
 
@@ -20,6 +24,8 @@ from camtool.spec.load import load_spec
 from conftest import SPECS, run_job
 
 KEPT = Path(__file__).resolve().parent / "data" / "bundled"
+#: Counts made by a mesh kernel's float arithmetic, compared to a relative tolerance.
+KERNEL_COUNTS = {"triangles": 0.01}
 CASES = [(path.name, job) for path in sorted(SPECS.glob("*.yaml")) for job in load_spec(path).jobs()]
 
 
@@ -38,6 +44,9 @@ def _differences(got, want, where: str = "") -> list[str]:
         if math.isclose(got, want, rel_tol=1e-6, abs_tol=1e-12):
             return []
         return [f"{where}: {got!r} != {want!r}"]
+    key = where.rsplit(".", 1)[-1]
+    if key in KERNEL_COUNTS and type(got) is int and type(want) is int:
+        return [] if abs(got - want) <= KERNEL_COUNTS[key] * want else [f"{where}: {got!r} != {want!r}"]
     if type(got) is not type(want) or got != want:
         return [f"{where}: {got!r} != {want!r}"]
     return []

@@ -16,13 +16,18 @@ from .analyze import analyze
 from .batch import BatchResult, JobRecord, batch
 from .gcode import gcode
 from .jobs import life, profile, size
-from .results import (AnalyzeResult, BarrelProfileResult, GcodeResult, JobResult, LifeResult, ProfileResult,
-                      RollerGearProfileResult, ServoResult, SizeResult, SolidCamResult)
+from ..kinds.barrel import BarrelGcodeResult, BarrelProfileResult
+from ..kinds.parallel import ParallelProfileResult
+from ..kinds.plate import PlateGcodeResult
+from ..kinds.roller_gear import RollerGearGcodeResult, RollerGearProfileResult
+from ..kinds.solid import SolidCamResult
+from .results import AnalyzeResult, GcodeResult, JobResult, LifeResult, ProfileResult, ServoResult, SizeResult
 from .servo import servo
-from .source import Source, SpecLike, open_spec
+from .source import Source, SpecLike, open_spec, spec_schema
 from .sweep import Axis, Condition, Point, SweepResult, sweep
 
-__all__ = ["AnalyzeResult", "Axis", "BarrelProfileResult", "BatchResult", "Condition", "GcodeResult", "JobRecord",
-           "JobResult", "LifeResult", "Point", "ProfileResult", "RollerGearProfileResult", "ServoResult", "SizeResult",
+__all__ = ["AnalyzeResult", "Axis", "BarrelGcodeResult", "BarrelProfileResult", "BatchResult", "Condition",
+           "GcodeResult", "JobRecord", "JobResult", "LifeResult", "ParallelProfileResult", "PlateGcodeResult", "Point",
+           "ProfileResult", "RollerGearGcodeResult", "RollerGearProfileResult", "ServoResult", "SizeResult",
            "SolidCamResult", "Source", "SpecLike", "SweepResult", "analyze", "batch", "gcode", "life", "open_spec",
-           "profile", "servo", "size", "sweep"]
+           "profile", "servo", "size", "spec_schema", "sweep"]

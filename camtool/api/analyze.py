@@ -64,15 +64,16 @@ def index_theory(spec: Spec, base_dir: Path | None) -> IndexTheory:
     """The stops, index angle and law of the spec's cam section, else of its indexer section."""
     from ..accuracy.analysis import IndexTheory
     from ..motion.laws import law_of
+    from ..spec.model import IndexingCam
 
-    if spec.cam is not None:
-        c = spec.cam
+    c = spec.cam
+    if isinstance(c, IndexingCam):  # the stations of an indexing cam (a plain cam has none)
         return IndexTheory(c.stops, math.radians(c.index_angle_deg), law_of(c.motion))
     ix = spec.indexer
     if ix is None:
         raise BadInput("cam: missing section; `camtool analyze` needs the cam (stops, index_angle_deg, motion) or "
                        "the indexer section (stops, input_angle_deg) the rig measured")
-    if ix.kind == "oscillator":
+    if ix.oscillates:
         raise BadInput("indexer.kind: an oscillator swings out and back; `camtool analyze` compares the stations "
                        "of an indexer (parallel, barrel or roller_gear)")
     if ix.motion is not None:

@@ -95,35 +95,28 @@ def _artefacts(job: str, src: Source, step: bool) -> tuple[Any, dict[str, bytes 
     from .gcode import gcode
     from .jobs import life, profile, size
     from .servo import servo
+    from ..kinds import registry
 
     spec = src.spec
+    files: dict[str, bytes | str] = {}
     if job == "size":
         r: Any = size(spec, base_dir=src.base_dir)
     elif job == "life":
         r = life(spec, base_dir=src.base_dir)
     elif job == "profile":
-        kind = spec.cam.kind if spec.cam is not None else None
-        r = profile(spec, base_dir=src.base_dir, solid=True, step=step and kind in ("barrel", "roller_gear"))
+        made = registry.of_cam(spec.cam).profile_result if spec.cam is not None else None
+        r = profile(spec, base_dir=src.base_dir, solid=True, step=step and made is not None and "step" in made.MAKES)
+        files = r.batch_files()
     elif job == "servo":
         r = servo(spec, base_dir=src.base_dir)
     else:
-        from ..spec.model import BarrelMachining
-
         machining = spec.machining
-        r = gcode(spec, node_table=isinstance(machining, BarrelMachining), base_dir=src.base_dir)
-    files: dict[str, bytes | str] = {f"{job}.json": dumps(r.to_dict())}
-    if job == "profile":
-        if hasattr(r, "dxf"):
-            files["profile.dxf"] = r.dxf
-        if getattr(r, "body", None) is not None and r.solid_problem is None:
-            files["cam.stl"] = r.stl
-        if getattr(r, "brep", None) is not None:
-            files["cam.step"] = r.step
-    elif job == "gcode":
+        tables = machining is not None and registry.of_machining(machining).node_table
+        r = gcode(spec, node_table=tables, base_dir=src.base_dir)
         files[PROGRAM_NAMES.get(getattr(machining, "dialect", "fanuc"), "program.ngc")] = r.program
         if r.node_table_csv:
             files["nodes.csv"] = r.node_table_csv
-    return r, files
+    return r, {f"{job}.json": dumps(r.to_dict()), **files}
 
 
 def run_job(job: str, src: Source, out: Path, folder: str, force: bool = False, step: bool = False) -> JobRecord:

@@ -3,7 +3,8 @@ work, so that `camtool check` reports what `size`, `life`, `profile` and `gcode`
 
 Each rule has one home, in the module of the command that needs it; this module only calls
 them: the sizing chain (timing, catalogue, configuration) and the life chain are cheap and run
-whole; the cam's geometry rules; and the machining section's contour and plan, up to the fit.
+whole; the cam's rules and the machining section's (its contour and plan, up to the fit), each
+by its kind (kinds.registry.Kind.check, check_machining).
 """
 
 from __future__ import annotations
@@ -12,8 +13,8 @@ from collections.abc import Callable
 from pathlib import Path
 
 from ..errors import BadInput, CheckFailed
-from ..spec.model import (BarrelCam, BarrelMachining, ParallelCam, PlateMachining, RollerGearCam, RollerGearMachining,
-                          Spec)
+from ..kinds import registry
+from ..spec.model import Spec
 
 
 def preflight(spec: Spec, base_dir: Path | None = None) -> list[str]:
@@ -36,39 +37,9 @@ def preflight(spec: Spec, base_dir: Path | None = None) -> list[str]:
         from .jobs import life_of_spec
 
         run(lambda: life_of_spec(spec, base_dir))
-    cam = spec.cam
-    if isinstance(cam, ParallelCam):  # barrel and roller-gear rules are all in their models
-        from ..geometry.design import geometry_from_spec
-
-        run(lambda: geometry_from_spec(cam))
-        if cam.hub is not None:
-            from ..geometry.design import check_hub, design_parallel
-
-            run(lambda: check_hub(design_parallel(spec, base_dir), cam))
-    if spec.machining is not None:
-        run(lambda: _machining(spec, base_dir))
+    cam, machining = spec.cam, spec.machining
+    if cam is not None:
+        run(lambda: registry.of_cam(cam).check(spec, base_dir))
+    if machining is not None:
+        run(lambda: registry.of_machining(machining).check_machining(spec, base_dir))
     return list(dict.fromkeys(found))
-
-
-def _machining(spec: Spec, base_dir: Path | None) -> None:
-    m, cam = spec.machining, spec.cam
-    if isinstance(m, RollerGearMachining):
-        from ..geometry.roller_gear_design import roller_gear_geometry
-        from ..nc.roller_gear import build_roller_gear_job
-
-        assert isinstance(cam, RollerGearCam)  # the spec model holds one beside this section
-        build_roller_gear_job(spec.name, m, roller_gear_geometry(cam))
-        return
-    if isinstance(m, BarrelMachining):
-        from ..motion.laws import law_of
-        from ..nc.barrel import build_barrel_job
-        from ..nc.barrel_nodes import groove_of
-
-        assert isinstance(cam, BarrelCam)  # the spec model holds one beside this section
-        build_barrel_job(spec.name, m, groove_of(cam, m.barrel), law_of(cam.motion))
-        return
-    from ..dialects.base import get_dialect
-    from ..nc.plate import plan_plate_job, spec_contour
-
-    assert isinstance(m, PlateMachining)  # the caller has a machining section
-    plan_plate_job(spec_contour(spec, m, base_dir), m, get_dialect(m.dialect).unit)

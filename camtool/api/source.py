@@ -10,6 +10,7 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any, Union
 
+from .. import kinds  # noqa: F401  (every kind's sections are in the spec's unions before a spec is read)
 from ..errors import BadInput
 from ..spec.load import load_spec, validate
 from ..spec.model import Spec
@@ -48,3 +49,9 @@ def about(label: str) -> Iterator[None]:
         if str(exc).startswith(str(label)):
             raise
         raise BadInput(f"{label}: {exc}") from None
+
+
+def spec_schema() -> dict[str, object]:
+    """The JSON Schema of the design spec, with the sections of every registered kind (those of
+    other packages too; camtool.kinds)."""
+    return Spec.model_json_schema()

@@ -3,11 +3,9 @@ back (the job is `camtool.api.gcode`)."""
 
 from __future__ import annotations
 
-import math
-
 import click
 
-from .options import emit_program, fixed, force_option, json_option, rs274_line, spec_argument
+from .options import emit_program, force_option, json_option, spec_argument
 
 
 def _unit(value):
@@ -63,48 +61,7 @@ def gcode(spec: str, output: str | None, dialect: str | None, arc_format: str, i
         raise BadInput("--json writes to standard output; give -o and --table file names")
     result = gcode_job(spec, dialect=dialect, arc_format=arc_format, integer_units=integer_units,
                        node_table=bool(table_csv))
-    from ..nc.barrel import BarrelJob
-    from ..nc.roller_gear import RollerGearJob
-
-    summary = (_barrel_summary if isinstance(result.job, BarrelJob) else
-               _roller_gear_summary if isinstance(result.job, RollerGearJob) else _plate_summary)
     contents: dict[str, bytes | str] = {}
     if table_csv and result.node_table_csv is not None:  # the job refuses a table it cannot make
         contents["--table"] = result.node_table_csv
-    emit_program(result, outputs, contents, as_json, lambda out, headline: summary(result, out, headline))
-
-
-def _plate_summary(result, out, headline: str) -> None:
-    d = result.to_dict()
-    walls = ", ".join(f"{w['wall']} {fixed(w['max_deviation_mm'], 5)}" for w in d["walls"])
-    out.print(f"{headline}: {d['cut']} cut, {d['blocks']} blocks, {d['arcs']} arcs and {d['lines']} lines per "
-              f"pass, {d['passes']} depth passes; deviation {walls} mm (tolerance {d['tolerance_mm']:g}); "
-              f"path {fixed(d['path_length_mm'], 1)} mm, {fixed(d['machining_time_s'], 0)} s")
-    if d["registers"]:
-        out.print("offset registers: " + ", ".join(f"{k} = {v:.4f} mm" for k, v in d["registers"].items()))
-    out.print(rs274_line(d["rs274"]))
-
-
-def _roller_gear_summary(result, out, headline: str) -> None:
-    d = result.document
-    fl = d["flanks"] or {}
-    out.print(f"{headline}: {d['blocks']} blocks, {d['nodes_per_index']} nodes per index, "
-              f"{len(d['passes'])} pass(es) of a {d['cutter_diameter_mm']:g} mm cutter; index "
-              f"{d['index_pulses']['A']} A and {d['index_pulses']['B']} B pulses; deviation on the pitch surface "
-              f"{fixed(d['pitch_deviation_mm'], 4)} mm, flanks {fixed(fl.get('max_stock_mm', math.inf), 4)} mm "
-              f"stock, {fixed(fl.get('max_gouge_mm', math.inf), 4)} mm gouge (tolerance {d['tolerance_mm']:g})")
-    out.print(rs274_line(d["rs274"]))
-
-
-def _barrel_summary(result, out, headline: str) -> None:
-    d = result.to_dict()
-    c = d["closure"]
-    out.print(f"{headline}: {d['blocks']} blocks over {d['nodes']} nodes; cam curve "
-              f"{d['x_pulses_total']:+d} X and {d['table_pulses_total']:+d} table pulses; "
-              f"closure X {c['X']:+d}, table {c['Y']:+d}, Z {c['Z']:+d}; "
-              f"deviation {fixed(d['max_deviation_mm'], 4)} mm (bound {fixed(d['deviation_bound_mm'], 4)})")
-    out.print(rs274_line(d["rs274"]))
-    if d["cutter_radius_offset_mm"] > 0:
-        out.print(f"micro compensation {d['cutter_radius_offset_mm']:g} mm: groove {d['groove_width_min_mm']:.3f} ... "
-                  f"{d['groove_width_max_mm']:.3f} mm; offsets "
-                  + ", ".join(f"{p['flank']} {p['offset_mm']:.3f}" for p in d["passes"]))
+    emit_program(result, outputs, contents, as_json)

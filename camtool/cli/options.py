@@ -6,18 +6,20 @@ inside the command body, so that `camtool --help` and `--version` stay fast.
 
 from __future__ import annotations
 
-import math
 import sys
 from collections.abc import Callable
 from typing import TYPE_CHECKING, Any
 
 import click
 
+from ..report import fixed, fmt  # noqa: F401  (the commands' number formats; a module of no package)
+
 if TYPE_CHECKING:
     from rich.console import Console
 
     from ..api.results import GcodeResult, JobResult
     from ..atomic import Outputs
+    from ..report import Report
 
 json_option = click.option(
     "--json", "as_json", is_flag=True, help="Print one JSON object on stdout (units in the key names)."
@@ -75,19 +77,11 @@ def emit_json(obj: Any) -> None:
     sys.stdout.write(dumps(obj))
 
 
-def rs274_line(rs: dict) -> str:
-    """One line for people on what LinuxCNC's rs274 made of a program."""
-    if "skipped" in rs:
-        return f"rs274: not run: {rs['skipped']}"
-    return "rs274: accepted" if rs["accepted"] else f"rs274: REJECTED: {rs['message']}"
-
-
-def emit_program(result: GcodeResult, outputs: Outputs, contents: dict[str, bytes | str], as_json: bool,
-                 summary: Callable[[Console, str], None]) -> None:
+def emit_program(result: GcodeResult, outputs: Outputs, contents: dict[str, bytes | str], as_json: bool) -> None:
     """The end of `camtool gcode`: write `contents` (the program under "-o", the node table...)
     unless a check failed; then the JSON (with the program when no file holds it), the program on
-    stdout when it has no file, or `summary(console, headline)` for people; exit 3 on failures.
-    A failed program is never printed as a program: it is in the JSON only."""
+    stdout when it has no file, or the result's summary after the headline for people; exit 3 on
+    failures. A failed program is never printed as a program: it is in the JSON only."""
     from ..errors import EXIT_CHECK_FAILED
 
     program, failures = result.program, result.failures
@@ -101,8 +95,9 @@ def emit_program(result: GcodeResult, outputs: Outputs, contents: dict[str, byte
     else:
         o = outputs.targets.get("-o") if "-o" in outputs else None
         where = o.given if o is not None and o.path is not None else "standard output"
-        summary(console(stderr=outputs.uses_stdout or not to_file),
-                f"wrote {where}" if not failures else f"not written: {where}")
+        out = console(stderr=outputs.uses_stdout or not to_file)
+        for line in result.summary(f"wrote {where}" if not failures else f"not written: {where}"):
+            out.print(line)
     if failures:
         for f in failures:
             click.echo(f"camtool: {f}", err=True)
@@ -135,16 +130,25 @@ def key_value_table(title: str, rows: list[tuple[str, str]]) -> Any:
     return t
 
 
-def fmt(value: float | None, digits: int = 4) -> str:
-    """A number for a table: 'inf' for unbounded values, else `digits` significant digits."""
-    if value is None:
-        return "-"
-    if isinstance(value, float) and math.isinf(value):
-        return "∞" if value > 0 else "-∞"
-    return f"{value:.{digits}g}"
+def print_report(report: Report, result: JobResult, out: Console) -> None:
+    """A kind's report for people (camtool.report.Report): the headline, its tables, then the
+    result's failures, the report's advice and the result's warnings."""
+    from rich.table import Table
 
-
-def fixed(value: float | None, decimals: int) -> str:
-    """A JSON number with `decimals` places, or "-" where the document has none (JSON's null: a
-    value that was not finite, such as the deviation of a wall the program never reached)."""
-    return "-" if value is None else f"{value:.{decimals}f}"
+    out.print(report.headline)
+    for table in report.tables:
+        if not table.columns:
+            out.print(key_value_table(table.title, [(k, v) for k, v in table.rows]))
+            continue
+        t = Table(title=table.title)
+        for col in table.columns:
+            t.add_column(col, justify="right")
+        for row in table.rows:
+            t.add_row(*row)
+        out.print(t)
+    for p in result.failures:
+        out.print(f"[red]infeasible[/red]: {p}")
+    for line in report.advice:
+        out.print(line)
+    for w in result.warnings:
+        out.print(f"[yellow]warning[/yellow]: {w}")

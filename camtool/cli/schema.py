@@ -19,12 +19,11 @@ def schema() -> None:
       camtool schema > camtool-spec.schema.json
     """
     from .. import __version__
-    from ..spec import Spec
+    from ..api import spec_schema
 
-    doc = Spec.model_json_schema()
     doc = {
         "$schema": "https://json-schema.org/draft/2020-12/schema",
         "$comment": f"camtool {__version__} design spec",
-        **doc,
+        **spec_schema(),
     }
     emit_json(doc)

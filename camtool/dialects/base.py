@@ -46,6 +46,17 @@ def register(cls: type[D]) -> type[D]:
     return cls
 
 
+def render(writer: Dialect, program: Program) -> str:
+    """The program in the writer's dialect; a block the control cannot run (the writer's
+    ValueError) is bad input of the machining section."""
+    from ..errors import BadInput
+
+    try:
+        return writer.render(program)
+    except ValueError as exc:
+        raise BadInput(f"machining.dialect: {exc}") from None
+
+
 def get_dialect(name: str, **options: Any) -> Dialect:
     """A writer of the named dialect, made with `options` (its unit, arc format...)."""
     if name not in DIALECTS:

@@ -17,9 +17,7 @@ from . import checks
 from .parallel import ParallelGeometry, contour_points, path_points, roller_centre, synthesise
 
 if TYPE_CHECKING:
-    from pathlib import Path
-
-    from ..spec.model import Cam, ParallelCam, Spec
+    from ..spec.model import ParallelCam
 
 
 class Simulated(Protocol):
@@ -105,21 +103,17 @@ class ParallelDesign:
         }
 
 
-def geometry_from_spec(cam: Cam) -> ParallelGeometry:
+def geometry_from_spec(cam: ParallelCam) -> ParallelGeometry:
     """The parallel geometry of a cam section (its fit is checked by the spec model)."""
-    if cam.kind != "parallel":
-        raise BadInput(f"cam.kind: {cam.kind} cams have no plates; this needs a parallel cam (camtool profile "
-                       "checks barrel and roller_gear cams)")
     return ParallelGeometry(
         cam.stops, cam.rollers_per_index, math.radians(cam.index_angle_deg), cam.center_distance_mm / 1000.0,
         cam.roller_pitch_radius_mm / 1000.0, cam.roller_radius_mm / 1000.0, law_of(cam.motion),
     )
 
 
-def design_parallel(spec: Spec, base_dir: Path | None = None) -> ParallelDesign:
-    """Synthesise and check the plates of the spec's cam section; the simulation that verifies
+def design_parallel(cam: ParallelCam) -> ParallelDesign:
+    """Synthesise and check the plates of a parallel cam section; the simulation that verifies
     them (verify.conjugacy.simulate_design) is the caller's next step."""
-    cam = spec.require("cam", command="profile")
     g = geometry_from_spec(cam)
     with progress.task("synthesising the plates", total=2) as bar:
         plates = synthesise(g)

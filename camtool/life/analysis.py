@@ -151,7 +151,7 @@ def follower_load_history(spec: Spec, sizing: Sizing, a4: float,
     if life.follower.pressure_angle_deg is not None:
         phi = math.radians(life.follower.pressure_angle_deg)
     else:
-        if spec.cam is None or spec.cam.kind != "parallel" or pressure_history is None:
+        if spec.cam is None or pressure_history is None:
             raise BadInput("life.follower.pressure_angle_deg: required without a parallel cam section")
         phi = pressure_history()
         if phi is None:
@@ -159,7 +159,7 @@ def follower_load_history(spec: Spec, sizing: Sizing, a4: float,
                            "life.follower.pressure_angle_deg")
     cyc, t = sizing.cycle, sizing.torques
     # an oscillator strokes out and back in one turn: two equal halves (example 6's t2 = t4)
-    halves = 2.0 if indexer.kind == "oscillator" else 1.0
+    halves = 2.0 if indexer.oscillates else 1.0
     index_fraction = cyc.index_angle_rad * halves / (2.0 * math.pi)
     return cycle_history(
         sizing.law, index_fraction, cyc.output_angle_rad, cyc.index_time_s,
@@ -265,8 +265,8 @@ def _backlash(spec, sizing) -> dict:
     stages = [(s.backlash_deg, s.speed_ratio) for s in spec.life.clearance.input_stages]
     B_i = fx.input_backlash_deg(stages, sel.center_distance_mm)
     ix = spec.indexer
-    stops = ix.stops if ix.kind != "oscillator" else 1
-    angle = ix.input_angle_deg if ix.kind != "oscillator" else ix.rise_angle_deg
+    stops = 1 if ix.oscillates else ix.stops
+    angle = ix.rise_angle_deg if ix.oscillates else ix.input_angle_deg
     B_a = fx.output_backlash_deg(B_i, sizing.coefficients.Cv, stops, angle)
     eps = fx.inertia_load_ratio(t.inertia, t.internal_inertia, t.friction, sel.static_torque_Nm)
     return {"input_backlash_deg": B_i, "output_backlash_deg": B_a, "inertia_load_ratio_pct": 100.0 * eps}

@@ -30,10 +30,8 @@ from ..geometry.plane import closed_curvature, is_ccw, spikes, turn_angles_deg
 from ..spec.model import ArcTo, LineTo
 
 if TYPE_CHECKING:
-    from pathlib import Path
-
     from ..geometry.design import ParallelDesign
-    from ..spec.model import PlateMachining, Spec
+    from ..spec.model import PlateMachining
 
 CLEARANCE_Z_MM = 5.0
 #: Longest contour, in tolerances, that a job fits: the fit and its verification grow with the
@@ -124,27 +122,6 @@ def _seam_on_smooth(exact: list) -> list:
     k = max(range(len(exact)), key=lambda i: exact[i].length)
     first, second = halves(exact[k])
     return [second, *exact[k + 1:], *exact[:k], first]
-
-
-def spec_contour(spec: Spec, m: PlateMachining, base_dir: Path | None = None) -> Contour:
-    """The contour the spec's machining section names, in mm: a plate of its parallel cam
-    (source: cam1 | cam2), a list curve (points, densified to its parabolic interpolant) or lines
-    and arcs; BadInput (exit 2) when it cannot be made."""
-    c = m.contour
-    if c.source:
-        from ..geometry.design import design_parallel
-
-        result = design_parallel(spec, base_dir)
-        if not result.feasible:
-            raise BadInput(f"machining.contour.source: the cam is infeasible ({result.report.problems[0]})")
-        return plate_contour(result, int(c.source[-1]), m.tolerance_mm)
-    if c.points:
-        from ..fitting.newton import densify
-
-        # the list curve's true shape is its parabolic interpolant (appendix 1), sampled finely
-        return Contour.from_points(densify(c.points, m.tolerance_mm * 0.02))
-    assert c.start is not None and c.elements is not None  # ContourSection holds one of the three
-    return contour_from_elements(c.start, c.elements)
 
 
 def plate_contour(design: ParallelDesign, number: int, tolerance_mm: float) -> Contour:

@@ -57,7 +57,7 @@ def book_method(spec: m.Spec, result: Sizing, Ja: float | None) -> dict:
     J_printed = spec.reference.printed.J_T if spec.reference is not None else None
     J_T = J_printed or J_computed
     t1 = cyc.index_time_s
-    if indexer.kind == "oscillator":
+    if indexer.oscillates:
         H = indexer.stroke_deg
         # example 6: M_J = J_T Ca H / (572.9 t1^2); M_e = (M_J + M_1) k + Cv (M_F + M_L) H / T_A
         M_J = J_T * Ca * H / (572.9 * t1**2)
@@ -89,7 +89,7 @@ def comparison(spec: m.Spec, result: Sizing, Ja: float | None) -> dict:
     t = result.torques
     ours = {"M_J": t.inertia, "M_D": t.dynamic, "M_V": t.design, "M_e": t.input_peak, "P_kW": result.power_W / 1000}
     indexer = spec.require("indexer", command="size")
-    half_turn = indexer.kind != "oscillator" and result.cycle.cam_angle_rad < result.cycle.index_angle_rad
+    half_turn = not indexer.oscillates and result.cycle.cam_angle_rad < result.cycle.index_angle_rad
     quantities = {}
     for key, value in ours.items():
         reason = _REASONS[key]

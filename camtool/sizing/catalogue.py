@@ -137,7 +137,7 @@ class Catalogue(Section):
         mine = [c for c in self.configurations if c.kind == kind]
         if not mine:
             raise BadInput(f"indexer.kind: catalogue {self.series} has no {kind} indexers")
-        if kind == "oscillator":
+        if indexer.oscillates:
             key, value, field, offered = "strokes_deg", indexer.stroke_deg, "stroke_deg", "strokes"
             angle, angle_field = indexer.rise_angle_deg, "rise_angle_deg"
         else:
@@ -181,7 +181,7 @@ class Catalogue(Section):
 
     def designation_of(self, size: CatalogueSize, indexer: Indexer) -> str:
         """The order designation of `size` for `indexer`, from the catalogue's template."""
-        if indexer.kind == "oscillator":
+        if indexer.oscillates:
             return fill(self.designation.oscillator, series=self.series, size=size.size,
                         stroke=f"{indexer.stroke_deg:g}", angle=f"{indexer.rise_angle_deg:g}")
         return fill(self.designation.indexer, series=self.series, size=size.size, stops=indexer.stops,

@@ -77,7 +77,7 @@ def size_indexer(spec: Spec, base_dir: Path | None = None) -> Sizing:
     config = catalogue.configuration(indexer)
     warnings: list[str] = []
 
-    if indexer.kind == "oscillator":
+    if indexer.oscillates:
         cycle = oscillator_cycle(indexer.stroke_deg, indexer.rise_angle_deg, timing)
     else:
         cycle = indexer_cycle(indexer.stops, indexer.input_angle_deg, timing)

@@ -19,7 +19,7 @@ import yaml
 from pydantic import BaseModel, ValidationError
 
 from ..errors import BadInput
-from .model import Spec, unit_of
+from .model import Registered, Spec, unit_of
 
 
 @dataclass(frozen=True)
@@ -299,8 +299,12 @@ def _models_in(annotation) -> list[type[BaseModel]]:
     """The pydantic model classes an annotation can hold (through Optional, list, Union...)."""
     if isinstance(annotation, type) and issubclass(annotation, BaseModel):
         return [annotation]
+    args = typing.get_args(annotation)
+    registered = [a for a in args if isinstance(a, Registered)]
+    if registered:  # a field of the kinds' sections (spec.model.Registered): the sections, not their base
+        return [m for r in registered for m in r.models()]
     out = []
-    for arg in typing.get_args(annotation):
+    for arg in args:
         out.extend(_models_in(arg))
     return out
 

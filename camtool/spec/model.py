@@ -8,12 +8,15 @@ so a misspelt key is never silently ignored. The spec keeps the units the engine
 from __future__ import annotations
 
 import math
+import typing
 from fractions import Fraction
 from typing import Annotated, Any, ClassVar, Literal, Union
 
 from pydantic import (
-    BaseModel, BeforeValidator, ConfigDict, Discriminator, Field, Tag, WithJsonSchema, field_validator, model_validator,
+    BaseModel, BeforeValidator, ConfigDict, Discriminator, Field, GetCoreSchemaHandler, Tag, WithJsonSchema,
+    field_validator, model_validator,
 )
+from pydantic_core import CoreSchema
 
 from .laws import bind
 
@@ -114,6 +117,10 @@ class MotionSpec(BaseModel):
 # indexer ------------------------------------------------------------------------------------
 
 
+#: The indexer kinds whose output swings out and back in one cam turn instead of stepping on.
+OSCILLATING = ("oscillator",)
+
+
 class Indexer(Section):
     """What the indexer must do (book 5.1). An oscillator gives its stroke instead of stops."""
 
@@ -132,9 +139,15 @@ class Indexer(Section):
     motion: MotionSpec | None = Field(None, description="default: the catalogue's law for the configuration")
     size: str | None = Field(None, description="fix a catalogue size, e.g. 130P, to report its margin")
 
+    @property
+    def oscillates(self) -> bool:
+        """The output swings out and back in one cam turn (a stroke H over rise_angle_deg, book
+        5.1) instead of stepping on by a station."""
+        return self.kind in OSCILLATING
+
     @model_validator(mode="after")
     def _kind_fields(self):
-        if self.kind == "oscillator":
+        if self.oscillates:
             for name in ("stroke_deg", "rise_angle_deg"):
                 if getattr(self, name) is None:
                     raise ValueError(f"an oscillator needs {name}")
@@ -327,7 +340,30 @@ class Load(Section):
 # cam ----------------------------------------------------------------------------------------
 
 
-class _CamCommon(Section):
+class CamSection(Section):
+    """The base of every cam section: its `kind` names the kind's module (camtool/kinds/), which
+    registers the section's model (`register_sections`) with the steps that design it."""
+
+    kind: str
+
+
+class MachiningSection(Section):
+    """The base of every machining section. `union_tag` names it among the sections; `marker` is
+    the key that tells it apart in a mapping (None: the section a mapping without any marker is)."""
+
+    union_tag: ClassVar[str]
+    marker: ClassVar[str | None] = None
+
+    def dialect_problem(self, dialect: str) -> str | None:
+        """What keeps `dialect` from writing this machining section, or None."""
+        return None
+
+    def cam_problem(self, cam: CamSection | None) -> str | None:
+        """What keeps this section from milling the spec's cam section `cam` (None: it can)."""
+        return None
+
+
+class IndexingCam(CamSection):
     """What every indexing cam has: the stops of its output, the cam angle of one index and the
     motion law (book 3.3)."""
 
@@ -359,7 +395,7 @@ class Hub(Section):
         return self
 
 
-class ParallelCam(_CamCommon):
+class ParallelCam(IndexingCam):
     """The two conjugate plate cams of a parallel indexer (book 3.3.1 and chapter 8)."""
 
     kind: Literal["parallel"] = Field("parallel", description="the indexer family: parallel (conjugate plate cams)")
@@ -399,7 +435,7 @@ class ParallelCam(_CamCommon):
         return self
 
 
-class _SolidCam(_CamCommon):
+class _SolidCam(IndexingCam):
     """What the right-angle cams, made as solids, share."""
 
     mesh_tolerance_mm: Annotated[float, Field(ge=0.001, le=1.0)] = Field(
@@ -567,16 +603,6 @@ class RollerGearCam(_SolidCam):
         return self
 
 
-def _cam_kind(value) -> str:
-    kind = value.get("kind", "parallel") if isinstance(value, dict) else getattr(value, "kind", "parallel")
-    return kind if isinstance(kind, str) else "?"
-
-
-Cam = Annotated[
-    Union[Annotated[ParallelCam, Tag("parallel")], Annotated[BarrelCam, Tag("barrel")],
-          Annotated[RollerGearCam, Tag("roller_gear")]],
-    Discriminator(_cam_kind),
-]
 
 
 # machining ----------------------------------------------------------------------------------
@@ -692,7 +718,7 @@ class BarrelGroove(Section):
     guide_arcs: GuideArcs | None = Field(None, description="the entry and exit S curves (11.1.6 (2), Fig 11-9)")
 
 
-class _MachiningCommon(Section):
+class _MachiningCommon(MachiningSection):
     """What every NC job has: the control, the cutter, the feeds and the program's number."""
 
     dialect: Literal["fanuc", "bk211"] = Field("fanuc", description="the control's program format")
@@ -744,6 +770,13 @@ class PlateMachining(_MachiningCommon):
                     "use fit: lines and compensation: none")
         return None
 
+    def cam_problem(self, cam: CamSection | None) -> str | None:
+        """A contour from the cam synthesis (source: cam1 | cam2) needs a parallel cam section."""
+        if self.contour.source and not isinstance(cam, ParallelCam):
+            return (f"machining.contour.source: {self.contour.source} is a plate of a parallel cam; add a cam "
+                    "section of kind parallel, or give the contour as points or elements")
+        return None
+
     @model_validator(mode="after")
     def _cut_and_fit(self):
         problem = self.dialect_problem(self.dialect)
@@ -763,6 +796,7 @@ class BarrelMachining(_MachiningCommon):
     """A barrel cam's groove milled on X and a rotary table (book 11.1)."""
 
     union_tag: ClassVar[str] = "barrel"
+    marker: ClassVar[str | None] = "barrel"
     barrel: BarrelGroove = Field(description="the groove and the machine's steps (Table 11-1)")
     cutter_radius_offset_mm: Annotated[float, Field(ge=0, le=10)] = Field(
         0.0, description="delta of the micro compensation (11.1.7 item 4), mm"
@@ -777,6 +811,13 @@ class BarrelMachining(_MachiningCommon):
 
     def dialect_problem(self, dialect: str) -> str | None:
         """Both dialects write a groove program."""
+        return None
+
+    def cam_problem(self, cam: CamSection | None) -> str | None:
+        """The groove milled is a barrel cam section's."""
+        if not isinstance(cam, BarrelCam):
+            return ("machining.barrel: the groove milled is the cam's; add a cam section of kind barrel "
+                    "(stops, index_angle_deg, roller_pitch_radius_mm, ... : see docs/barrel.md)")
         return None
 
 
@@ -811,6 +852,7 @@ class RollerGearMachining(_MachiningCommon):
     the cutter on the roller's axis at the roller's radial place (docs/roller-gear.md)."""
 
     union_tag: ClassVar[str] = "roller_gear"
+    marker: ClassVar[str | None] = "roller_gear"
     roller_gear: Generating = Field(description="the nodes and the axes' steps")
     tolerance_mm: Annotated[float, Field(ge=1e-4, le=1)] = Field(
         0.01, description="how far the cut may lie from the true flanks (mm): the linear A-B interpolation on the pitch "
@@ -827,6 +869,18 @@ class RollerGearMachining(_MachiningCommon):
             raise ValueError("give one of contour (a plate cam), barrel (a barrel cam's groove) and roller_gear")
         return data
 
+    def cam_problem(self, cam: CamSection | None) -> str | None:
+        """The grooves generated are a roller-gear cam section's, the cutter no larger than its
+        rollers."""
+        if not isinstance(cam, RollerGearCam):
+            return ("machining.roller_gear: the grooves generated are the cam's; add a cam section of kind "
+                    "roller_gear (stops, index_angle_deg, center_distance_mm, ... : see docs/roller-gear.md)")
+        if self.cutter_diameter_mm > 2.0 * cam.roller_radius_mm:
+            return (f"machining.cutter_diameter_mm: {self.cutter_diameter_mm:g} mm is larger than the rollers "
+                    f"({2.0 * cam.roller_radius_mm:g} mm); the cutter plays the roller: use its diameter or "
+                    "a smaller one (two passes)")
+        return None
+
     def dialect_problem(self, dialect: str) -> str | None:
         """FANUC writes the 4-axis program; BK211 drives X and one table."""
         if dialect != "fanuc":
@@ -841,17 +895,73 @@ class RollerGearMachining(_MachiningCommon):
         return self
 
 
-def _machining_kind(value) -> str:
-    if isinstance(value, dict):
-        return "roller_gear" if "roller_gear" in value else "barrel" if "barrel" in value else "plate"
-    return getattr(value, "union_tag", "plate")
+# the sections of the kinds -------------------------------------------------------------------
+
+#: The cam sections by `kind`, and the machining sections by `union_tag`: the built-in kinds'
+#: models, and those a kind's module adds with `register_sections`. The first cam section is the
+#: kind of a cam section that names none.
+CAM_SECTIONS: dict[str, type[CamSection]] = {"parallel": ParallelCam, "barrel": BarrelCam, "roller_gear": RollerGearCam}
+MACHINING_SECTIONS: dict[str, type[MachiningSection]] = {
+    m.union_tag: m for m in (PlateMachining, BarrelMachining, RollerGearMachining)}
 
 
-Machining = Annotated[
-    Union[Annotated[PlateMachining, Tag("plate")], Annotated[BarrelMachining, Tag("barrel")],
-          Annotated[RollerGearMachining, Tag("roller_gear")]],
-    Discriminator(_machining_kind),
-]
+def _cam_kind(value: Any) -> str:
+    default = next(iter(CAM_SECTIONS))
+    kind = value.get("kind", default) if isinstance(value, dict) else getattr(value, "kind", default)
+    return kind if isinstance(kind, str) else "?"
+
+
+def _machining_kind(value: Any) -> str:
+    if not isinstance(value, dict):
+        return str(getattr(value, "union_tag", "?"))
+    marked = [tag for tag, m in MACHINING_SECTIONS.items() if m.marker is not None and m.marker in value]
+    return marked[0] if marked else next(tag for tag, m in MACHINING_SECTIONS.items() if m.marker is None)
+
+
+class Registered:
+    """A spec field that is one of the registered sections, told apart by `discriminator`: a
+    tagged union made when the model's schema is built, and again when a kind registers its
+    sections (`register_sections`)."""
+
+    def __init__(self, sections: dict[str, type[CamSection]] | dict[str, type[MachiningSection]],
+                 discriminator: Any) -> None:
+        self.sections, self.discriminator = sections, discriminator
+
+    def models(self) -> list[type[Section]]:
+        """The sections registered now."""
+        return list(self.sections.values())
+
+    def __get_pydantic_core_schema__(self, source: Any, handler: GetCoreSchemaHandler) -> CoreSchema:
+        members = tuple(Annotated[m, Tag(tag)] for tag, m in self.sections.items())
+        return handler.generate_schema(Annotated[Union[members], Discriminator(self.discriminator)])
+
+
+Cam = Annotated[CamSection, Registered(CAM_SECTIONS, _cam_kind)]
+Machining = Annotated[MachiningSection, Registered(MACHINING_SECTIONS, _machining_kind)]
+
+
+def register_sections(cam: type[CamSection] | None = None, machining: type[MachiningSection] | None = None) -> None:
+    """Add a kind's cam section (by its `kind`) and machining section (by its `union_tag`) to the
+    spec, and rebuild the spec's model with them. A name already taken by another model is a
+    ValueError; the same model again is nothing."""
+    for sections, model, name in ((CAM_SECTIONS, cam, "kind"), (MACHINING_SECTIONS, machining, "union_tag")):
+        if model is None:
+            continue
+        tag = _section_tag(model, name)
+        if sections.get(tag, model) is not model:
+            raise ValueError(f"the {name} {tag!r} is taken by {sections[tag].__qualname__}")
+        sections[tag] = model  # type: ignore[assignment]  # each dict holds its own base's models
+    Spec.model_rebuild(force=True)
+
+
+def _section_tag(model: type[Section], name: str) -> str:
+    """The tag of a section model: its `kind` literal's one value, or its `union_tag`."""
+    if name == "union_tag":
+        return str(getattr(model, "union_tag"))
+    args = typing.get_args(model.model_fields["kind"].annotation)
+    if len(args) != 1 or not isinstance(args[0], str):
+        raise ValueError(f"{model.__qualname__}.kind must be a Literal of one name")
+    return args[0]
 
 
 # servo --------------------------------------------------------------------------------------
@@ -1207,23 +1317,13 @@ class Spec(Section):
     def _sections_fit(self):
         """A machining section that mills the spec's cam needs a cam of its kind; a servo section
         needs a feed, its own or the machining section's."""
-        m, cam = self.machining, self.cam
-        if isinstance(m, PlateMachining) and m.contour.source and not isinstance(cam, ParallelCam):
-            raise ValueError(f"machining.contour.source: {m.contour.source} is a plate of a parallel cam; add a cam "
-                             "section of kind parallel, or give the contour as points or elements")
-        if isinstance(m, RollerGearMachining) and not isinstance(cam, RollerGearCam):
-            raise ValueError("machining.roller_gear: the grooves generated are the cam's; add a cam section of kind "
-                             "roller_gear (stops, index_angle_deg, center_distance_mm, ... : see docs/roller-gear.md)")
-        if isinstance(m, RollerGearMachining) and m.cutter_diameter_mm > 2.0 * cam.roller_radius_mm:
-            raise ValueError(f"machining.cutter_diameter_mm: {m.cutter_diameter_mm:g} mm is larger than the rollers "
-                             f"({2.0 * cam.roller_radius_mm:g} mm); the cutter plays the roller: use its diameter or "
-                             "a smaller one (two passes)")
+        m = self.machining
+        problem = m.cam_problem(self.cam) if m is not None else None
+        if problem:
+            raise ValueError(problem)
         if self.servo is not None and self.servo.feed_mm_min is None and m is None:
             raise ValueError("servo.feed_mm_min: missing; give the feed whose following error is reported (mm/min), "
                              "or a machining section with its feed_mm_min")
-        if isinstance(m, BarrelMachining) and not isinstance(cam, BarrelCam):
-            raise ValueError("machining.barrel: the groove milled is the cam's; add a cam section of kind barrel "
-                             "(stops, index_angle_deg, roller_pitch_radius_mm, ... : see docs/barrel.md)")
         return self
 
     def require(self, *sections: str, command: str) -> Any:
