@@ -104,7 +104,7 @@ def test_a_kind_of_another_package_runs_through_check_profile_schema_and_batch(t
     theta, lift = map(float, rows[91].split(","))  # 90 degrees: s = e
     assert theta == pytest.approx(90.0) and lift == pytest.approx(7.5 * (1 - math.cos(math.radians(theta))), abs=1e-6)
     # an artefact the kind does not make is refused before the work, and leaves no file
-    assert got["profile_stl"]["code"] == 2 and "--stl: this cam kind makes no" in got["profile_stl"]["output"]
+    assert got["profile_stl"]["code"] == 2 and "--stl: not made for this cam kind, which makes --csv" in got["profile_stl"]["output"]
     assert not (tmp_path / "cam.stl").exists()
     assert "eccentric cam: R = 40 mm, e = 7.5 mm" in got["text"]["output"] and "15.000 mm" in got["text"]["output"]
 

@@ -5,34 +5,28 @@ from __future__ import annotations
 
 import click
 
+from ..artefacts import ARTEFACTS, FORMS, option  # a module of no package: the options' vocabulary
 from .options import console, emit_json, force_option, json_option, print_report, spec_argument
+
+
+def _artefact_options(command):
+    """An option for each artefact of camtool.artefacts: a file to write, or a flag for a form of
+    another's file (--dxf-points)."""
+    for name, text in reversed(ARTEFACTS.items()):
+        if name in FORMS:
+            command = click.option(option(name), name, is_flag=True, help=text)(command)
+        else:
+            command = click.option(option(name), name, type=click.Path(dir_okay=False), help=text)(command)
+    return command
 
 
 @click.command()
 @spec_argument
-@click.option("--dxf", "dxf_path", type=click.Path(dir_okay=False),
-              help="Write a DXF drawing (mm, R2010): the plates (the assembly, and a sheet per plate with its "
-              "layout; contours as fitted arcs), or a barrel cam's developed groove.")
-@click.option("--dxf-points", is_flag=True,
-              help="With --dxf: a parallel cam's contours as point polylines instead of fitted arcs.")
-@click.option("--pdf", "pdf_path", type=click.Path(dir_okay=False),
-              help="Write the plates' sheets as a PDF, one page per plate (needs matplotlib).")
-@click.option("--csv", "csv_path", type=click.Path(dir_okay=False),
-              help="Write the contour points (mm), or a barrel cam's machining coordinates (Eq 3-13, 3-14).")
-@click.option("--plot", "plot_path", type=click.Path(dir_okay=False),
-              help="Draw the cam and its pressure angles to a figure (.png, .jpg, .svg or .pdf).")
-@click.option("--stl", "stl_path", type=click.Path(dir_okay=False),
-              help="Write a barrel cam's solid (the blank less the groove) as binary STL, mm.")
-@click.option("--flanks-stl", "flanks_path", type=click.Path(dir_okay=False),
-              help="Write a barrel cam's flanks (every groove, index and dwell, out of the material) as binary STL, mm.")
-@click.option("--step", "step_path", type=click.Path(dir_okay=False),
-              help="Write a barrel cam's solid as one B-rep in a STEP file (AP214, mm; needs camtool[cad]).")
+@_artefact_options
 @click.option("--allow-infeasible", is_flag=True, help="Exit 0 and write outputs even when a check fails.")
 @json_option
 @force_option
-def profile(spec: str, dxf_path: str | None, dxf_points: bool, pdf_path: str | None, csv_path: str | None,
-            plot_path: str | None, stl_path: str | None, flanks_path: str | None, step_path: str | None,
-            allow_infeasible: bool, as_json: bool, force: bool) -> None:
+def profile(spec: str, allow_infeasible: bool, as_json: bool, force: bool, **artefacts: str | bool | None) -> None:
     """Synthesise the two conjugate plates of a parallel indexer (book 3.3.1, chapter 8), or
     check the groove of a barrel cam (3.3.2-3.3.4).
 
@@ -54,31 +48,31 @@ def profile(spec: str, dxf_path: str | None, dxf_points: bool, pdf_path: str | N
     from ..atomic import Outputs
     from ..errors import EXIT_CHECK_FAILED, BadInput, CheckFailed
 
-    paths = {"--dxf": dxf_path, "--pdf": pdf_path, "--csv": csv_path, "--plot": plot_path, "--stl": stl_path,
-             "--flanks-stl": flanks_path, "--step": step_path}
+    paths = {option(name): str(path) if path else None for name, path in artefacts.items() if name not in FORMS}
     outputs = Outputs(force, **paths)
     if as_json and outputs.uses_stdout:
         raise BadInput("--json writes to standard output; give the other outputs file names")
-    if dxf_points and not dxf_path:
-        raise BadInput("--dxf-points: the point form of the --dxf drawing; give --dxf FILE too")
-    # each output option and the artefact of the result it takes (kinds.results.ARTEFACTS)
-    wanted = {option: option[2:].replace("-", "_") for option, path in paths.items() if path}
-    if dxf_points:
-        wanted["--dxf"] = "dxf_points"
+    # each output option and the artefact of the result it takes: its own, or the form asked for
+    wanted = {option(name): name for name, path in artefacts.items() if name not in FORMS and path}
+    for form, of in FORMS.items():
+        if artefacts[form] and option(of) not in wanted:
+            raise BadInput(f"{option(form)}: a form of the {option(of)} file; give {option(of)} FILE too")
+        if artefacts[form]:
+            wanted[option(of)] = form
     figure_fmt = None
-    if plot_path or pdf_path:
+    if artefacts["plot"] or artefacts["pdf"]:
         from ..plots import figure_format, pyplot
 
-        figure_fmt = figure_format(plot_path) if plot_path else None
+        figure_fmt = figure_format(str(artefacts["plot"])) if artefacts["plot"] else None
         pyplot()  # --pdf draws with matplotlib as well
-    result = profile_job(spec, step=bool(step_path), artefacts=tuple(wanted.values()))
+    result = profile_job(spec, step=bool(artefacts["step"]), artefacts=tuple(wanted.values()))
     writing = result.passed or allow_infeasible
     if writing:
-        for option, artefact in wanted.items():
+        for opt, artefact in wanted.items():
             problem = result.problem(artefact)
             if problem:
-                raise CheckFailed(f"{option}: {problem}")
-        outputs.write({option: result.artefact(artefact, figure_fmt or "png") for option, artefact in wanted.items()})
+                raise CheckFailed(f"{opt}: {problem}")
+        outputs.write({opt: result.artefact(artefact, figure_fmt or "png") for opt, artefact in wanted.items()})
     if as_json:
         emit_json(result.to_dict())
     else:

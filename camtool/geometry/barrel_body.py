@@ -139,9 +139,5 @@ def flank_mesh(g: b.BarrelGeometry, tolerance_m: float) -> FlankMesh:
 
 def groove_model(g: b.BarrelGeometry) -> GrooveModel:
     """The barrel cam's grooves as the B-rep fit takes them (fitting.groove_surfaces)."""
-    return GrooveModel(
-        chains=threads(g), start_angle=lambda Gn: float(g.start_angle(Gn)),
-        section=lambda T, tau_0, rim_steps, k: section(g, T, tau_0, rim_steps, k),
-        flank_points=lambda T, along, tau_0, flank: b.flank_points(g, T, along, tau_0, flank),
-        on_cam=lambda P: np.hypot(P[..., 1], P[..., 2]) <= g.outer_radius_m,
-        roller_radius_m=g.roller_radius_m, index_angle_rad=g.index_angle_rad, flank_samples=FLANK_SAMPLES)
+    return GrooveModel.of(g, threads(g), section, b.flank_points,
+                          lambda P: np.hypot(P[..., 1], P[..., 2]) <= g.outer_radius_m, FLANK_SAMPLES)

@@ -5,7 +5,7 @@ outer edge, the machining coordinates and the developed groove."""
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 from typing import TYPE_CHECKING
 
 import numpy as np
@@ -14,7 +14,7 @@ from ..arrays import Floats
 from ..motion.characteristics import characteristics
 from ..motion.laws import law_of
 from . import barrel as b
-from .flank_checks import CheckedFlanks, FlankReport, flank_figures, largest
+from .flank_checks import CheckedFlanks, FlankReport, flank_report, secondary_warnings
 
 if TYPE_CHECKING:
     from ..spec.model import BarrelCam
@@ -60,19 +60,10 @@ class GrooveReport(FlankReport):
 
 
 def _groove(g: b.BarrelGeometry, Gn: int, T: np.ndarray, l3: np.ndarray) -> GrooveReport:
-    tau_0 = float(g.start_angle(Gn))
-    TT, LL = T[:, None], l3[None, :]
-    found = flank_figures(T, l3, b.pressure_angle(g, TT, LL, tau_0), contacts_on_cam(g, TT, LL, tau_0),
-                          lambda f: b.flank_section_radius(g, TT, LL, tau_0, f),
-                          lambda f: b.book_flank_radius(g, TT, LL, tau_0, f))
-    # Eq 3-10, where the roller meets the cam at R_c
-    at_R_c = contacts_on_cam(g, T, g.effective_radius_m, tau_0)
-    return GrooveReport(Gn=Gn, main=bool(Gn in g.main_grooves), tau_0_rad=tau_0,
-                        approximate_max_rad=largest(b.groove_approximation(g, Gn, T),
-                                                    at_R_c[b.PRESSING] | at_R_c[b.RELEASING]),
-                        exact_max_rad=found.exact_max_rad, exact_max_at=found.exact_max_at,
-                        min_flank_radius_m=found.min_flank_radius_m,
-                        book_min_flank_radius_m=found.book_min_flank_radius_m, undercut=found.undercut)
+    """Groove Gn along the roller l3, with Eq 3-10 where the roller meets the cam at R_c."""
+    return flank_report(GrooveReport, b, g, Gn, bool(Gn in g.main_grooves), T, l3,
+                        lambda T, s, tau_0: contacts_on_cam(g, T, s, tau_0), b.groove_approximation(g, Gn, T),
+                        g.effective_radius_m)
 
 
 @dataclass(kw_only=True)
@@ -80,14 +71,11 @@ class BarrelDesign(CheckedFlanks):
     """A barrel cam's groove, checked (book 3.3.2-3.3.4)."""
 
     geometry: b.BarrelGeometry
-    pressure_angle_limit_rad: float
     grooves: list[GrooveReport]
     nominal_rad: float  # psi_sm of Eq 3-12
     # R_c whose psi_m (Eq 3-10) is the limit (Fig 3-21), and the R_c at which the roller's inner end
     # in the groove meets it exactly (Eq 3-23 equals Eq 3-10 with l3 for R_c)
     effective_radius_for_limit_m: tuple[float, float] | None
-    mesh_tolerance_m: float  # how far the solid may lie from the true surfaces
-    warnings: list[str] = field(default_factory=list)
 
     @property
     def reports(self) -> list[FlankReport]:
@@ -95,42 +83,21 @@ class BarrelDesign(CheckedFlanks):
 
     @property
     def failures(self) -> list[str]:
-        out = []
-        lim = math.degrees(self.pressure_angle_limit_rad)
-        if not self.max_pressure_angle_rad <= self.pressure_angle_limit_rad:
-            out.append(f"the largest pressure angle on the main groove is {math.degrees(self.max_pressure_angle_rad):.1f}"
-                       f" deg, above cam.pressure_angle_limit_deg = {lim:g}; use a larger effective_radius_mm"
-                       + (f" (at least {self.effective_radius_for_limit_m[1] * 1000:.1f} mm, where the roller's "
-                          "inner end meets the limit)" if self.effective_radius_for_limit_m else "")
-                       + " or a larger index_angle_deg")
-        return out + self.undercut_failures("use a larger effective radius or index angle, or a smaller roller")
+        at_least = (f" (at least {self.effective_radius_for_limit_m[1] * 1000:.1f} mm, where the roller's inner end "
+                    "meets the limit)" if self.effective_radius_for_limit_m else "")
+        return self.flank_failures(f"use a larger effective_radius_mm{at_least} or a larger index_angle_deg",
+                                   "use a larger effective radius or index angle, or a smaller roller")
 
     def as_dict(self) -> dict:
         g = self.geometry
-        return {
-            "kind": "barrel",
-            "stops": g.stops, "threads": g.threads, "rollers": g.rollers, "hand": g.hand,
-            "index_angle_deg": math.degrees(g.index_angle_rad), "motion_law": g.law.label(),
-            "kp": g.kp,
-            "max_pressure_angle_deg": {
-                "exact": math.degrees(self.max_pressure_angle_rad),
-                "approximate": math.degrees(self.approximate_max_rad),
-                "straight_follower": math.degrees(self.nominal_rad),
-            },
-            "pressure_angle_limit_deg": math.degrees(self.pressure_angle_limit_rad),
+        return self.document("barrel", {"kp": g.kp}, ("straight_follower", self.nominal_rad), {
             "effective_radius_mm": g.effective_radius_m * 1000.0,
             "effective_radius_for_limit_mm": None if self.effective_radius_for_limit_m is None else dict(
                 zip(("approximate", "exact"), (v * 1000.0 for v in self.effective_radius_for_limit_m))),
             "outer_radius_mm": g.outer_radius_m * 1000.0,
             "groove_depth_mm": g.groove_depth_m * 1000.0,
             "contact_band_mm": [v * 1000.0 for v in g.contact_band_m],
-            "min_flank_curvature_radius_mm": self.min_flank_radius_m * 1000.0,
-            "undercut": self.undercut,
-            "grooves": [r.as_dict() for r in self.grooves],
-            "feasible": self.feasible,
-            "failures": self.failures,
-            "warnings": self.warnings,
-        }
+        }, {})
 
 
 def design_barrel(cam: BarrelCam) -> BarrelDesign:
@@ -153,11 +120,7 @@ def design_barrel(cam: BarrelCam) -> BarrelDesign:
     except ValueError as exc:
         R_for = None
         warnings.append(f"cam.pressure_angle_limit_deg: {exc}")
-    for r in grooves:
-        if not r.main and r.exact_max_at is not None and r.exact_max_rad > limit:
-            warnings.append(f"groove {r.Gn} (a secondary groove, where a roller enters or leaves the cam) reaches "
-                            f"{math.degrees(r.exact_max_rad):.1f} deg at T = {r.exact_max_at[0]:.3f}; it carries load "
-                            "only beside the main groove (3.3.2)")
+    warnings += secondary_warnings(grooves, limit, " (3.3.2)")
     return BarrelDesign(geometry=g, pressure_angle_limit_rad=limit, grooves=grooves,
                         nominal_rad=b.nominal_pressure_angle(g.kp, characteristics(g.law).Cv),
                         effective_radius_for_limit_m=R_for, mesh_tolerance_m=cam.mesh_tolerance_mm / 1000.0,

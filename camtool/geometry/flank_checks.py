@@ -8,8 +8,8 @@ from __future__ import annotations
 
 import math
 from collections.abc import Callable
-from dataclasses import dataclass
-from typing import ClassVar
+from dataclasses import dataclass, field
+from typing import Any, ClassVar, Protocol, TypeVar
 
 import numpy as np
 
@@ -88,8 +88,59 @@ def largest(values: np.ndarray, where: np.ndarray) -> float:
     return float(np.max(np.abs(values), where=where, initial=-math.inf)) if np.any(where) else math.nan
 
 
+R = TypeVar("R", bound=FlankReport)
+
+
+def secondary_warnings(reports: list[R], limit_rad: float, cite: str = "") -> list[str]:
+    """A warning for each secondary groove or rib (where a roller enters or leaves the cam) whose
+    exact pressure angle passes the limit: it carries load only beside the main one (3.3.2)."""
+    return [f"{r.LABEL} {r.Gn} (a secondary {r.LABEL}, where a roller enters or leaves the cam) reaches "
+            f"{math.degrees(r.exact_max_rad):.1f} deg at T = {r.exact_max_at[0]:.3f}; it carries load only beside "
+            f"the main {r.LABEL}{cite}"
+            for r in reports if not r.main and r.exact_max_at is not None and r.exact_max_rad > limit_rad]
+
+
+class Family(Protocol):
+    """A right-angle cam family's equations over (T, s): s along the roller, tau_0 the roller's
+    start angle (geometry.barrel, geometry.roller_gear)."""
+
+    def pressure_angle(self, g: Any, T: np.ndarray, s: np.ndarray, tau_0: float) -> np.ndarray: ...
+
+    def flank_section_radius(self, g: Any, T: np.ndarray, s: np.ndarray, tau_0: float, flank: int) -> FlankCurvature: ...
+
+    def book_flank_radius(self, g: Any, T: np.ndarray, s: np.ndarray, tau_0: float, flank: int) -> np.ndarray: ...
+
+
+def flank_report(report: type[R], family: Family, g: Any, Gn: int, main: bool, T: np.ndarray, s: np.ndarray,
+                 contacts: Callable[[np.ndarray, np.ndarray | float, float], dict[int, np.ndarray]],
+                 approximate: np.ndarray, approximate_at: float) -> R:
+    """Roller Gn's report over the index T and along the roller s: the exact pressure angle where
+    its contact lies on the cam (`contacts(T, s, tau_0)` per flank), the flanks' radii and
+    undercut (`flank_figures`), and the family's approximation over T (`approximate`, where the
+    contact at s = `approximate_at` is on the cam)."""
+    tau_0 = float(g.start_angle(Gn))
+    TT, SS = T[:, None], s[None, :]
+    found = flank_figures(T, s, family.pressure_angle(g, TT, SS, tau_0), contacts(TT, SS, tau_0),
+                          lambda f: family.flank_section_radius(g, TT, SS, tau_0, f),
+                          lambda f: family.book_flank_radius(g, TT, SS, tau_0, f))
+    at = contacts(T, approximate_at, tau_0)
+    return report(Gn=Gn, main=main, tau_0_rad=tau_0,
+                  approximate_max_rad=largest(approximate, at[FLANKS[0]] | at[FLANKS[1]]),
+                  exact_max_rad=found.exact_max_rad, exact_max_at=found.exact_max_at,
+                  min_flank_radius_m=found.min_flank_radius_m,
+                  book_min_flank_radius_m=found.book_min_flank_radius_m, undercut=found.undercut)
+
+
+@dataclass(kw_only=True)
 class CheckedFlanks:
-    """The design's figures over its reports (`reports`: every groove or rib that meets the cam)."""
+    """The design's figures over its reports (`reports`: every groove or rib that meets the cam),
+    its verdict and the parts of its document every family has. A family's design names the type
+    of its `geometry` (stops, threads, hand, index angle and law) and adds its reports."""
+
+    geometry: Any  # the family's geometry (its own type)
+    pressure_angle_limit_rad: float
+    mesh_tolerance_m: float  # how far the solid may lie from the true surfaces
+    warnings: list[str] = field(default_factory=list)
 
     @property
     def reports(self) -> list[FlankReport]:
@@ -129,3 +180,32 @@ class CheckedFlanks:
         """One failure for each groove or rib with an undercut flank, with the remedy."""
         return [f"{r.LABEL} {r.Gn}: a flank is undercut (the roller cannot pass); {remedy}"
                 for r in self.reports if r.undercut]
+
+    def flank_failures(self, pressure_remedy: str, undercut_remedy: str) -> list[str]:
+        """The main groove's or rib's largest pressure angle above the limit (3.3.2), and each
+        undercut flank, with their remedies."""
+        out = []
+        if not self.max_pressure_angle_rad <= self.pressure_angle_limit_rad:
+            out.append(f"the largest pressure angle on the main {self.reports[0].LABEL} is "
+                       f"{math.degrees(self.max_pressure_angle_rad):.1f} deg, above cam.pressure_angle_limit_deg = "
+                       f"{math.degrees(self.pressure_angle_limit_rad):g}; {pressure_remedy}")
+        return out + self.undercut_failures(undercut_remedy)
+
+    def document(self, kind: str, ratio: dict[str, float], third_angle: tuple[str, float], figures: dict[str, Any],
+                 checks: dict[str, Any]) -> dict[str, Any]:
+        """The design's document: the cam's kind and index, the family's `ratio`, the largest
+        pressure angles (exact, by the approximation, and the family's `third_angle`: its name
+        and value [rad]) and their limit, the family's `figures`, the flanks' figures, the
+        family's `checks` and every report."""
+        g = self.geometry
+        return {
+            "kind": kind, "stops": g.stops, "threads": g.threads, "rollers": g.threads * g.stops, "hand": g.hand,
+            "index_angle_deg": math.degrees(g.index_angle_rad), "motion_law": g.law.label(), **ratio,
+            "max_pressure_angle_deg": {"exact": math.degrees(self.max_pressure_angle_rad),
+                                       "approximate": math.degrees(self.approximate_max_rad),
+                                       third_angle[0]: math.degrees(third_angle[1])},
+            "pressure_angle_limit_deg": math.degrees(self.pressure_angle_limit_rad), **figures,
+            "min_flank_curvature_radius_mm": self.min_flank_radius_m * 1000.0, "undercut": self.undercut, **checks,
+            f"{self.reports[0].LABEL}s": [r.as_dict() for r in self.reports],
+            "feasible": self.feasible, "failures": self.failures, "warnings": self.warnings,
+        }

@@ -195,9 +195,8 @@ def flank_mesh(g: rg.RollerGearGeometry, tolerance_m: float) -> FlankMesh:
 
 def groove_model(g: rg.RollerGearGeometry) -> GrooveModel:
     """The roller-gear cam's grooves as the B-rep fit takes them (fitting.groove_surfaces)."""
-    return GrooveModel(
-        chains=threads(g), start_angle=lambda Gn: float(g.start_angle(Gn)),
-        section=lambda T, tau_0, rim_steps, k: section(g, T, tau_0, rim_steps, k),
-        flank_points=lambda T, along, tau_0, flank: rg.flank_points(g, T, -along, tau_0, flank),
-        on_cam=g.inside_blank, roller_radius_m=g.roller_radius_m, index_angle_rad=g.index_angle_rad,
-        flank_samples=FLANK_SAMPLES)
+    def flank_points(g: rg.RollerGearGeometry, T: np.ndarray, along: np.ndarray, tau_0: float,
+                     flank: int) -> np.ndarray:
+        return rg.flank_points(g, T, -along, tau_0, flank)  # the fit's `along` is -r2 on this cam
+
+    return GrooveModel.of(g, threads(g), section, flank_points, g.inside_blank, FLANK_SAMPLES)

@@ -5,7 +5,7 @@ roller (Eq 3-38), the flanks' curvature in the roller's section and undercut."""
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 from typing import TYPE_CHECKING
 
 import numpy as np
@@ -13,7 +13,7 @@ import numpy as np
 from ..motion.characteristics import characteristics
 from ..motion.laws import law_of
 from . import roller_gear as rg
-from .flank_checks import CheckedFlanks, FlankReport, flank_figures, largest
+from .flank_checks import CheckedFlanks, FlankReport, flank_report, secondary_warnings
 from .indexing import main_rollers
 
 if TYPE_CHECKING:
@@ -67,32 +67,20 @@ def _contacts(g: rg.RollerGearGeometry, T: np.ndarray, r2: np.ndarray | float, t
 
 
 def _rib(g: rg.RollerGearGeometry, Gn: int, T: np.ndarray, r2: np.ndarray) -> RibReport:
-    tau_0 = float(g.start_angle(Gn))
-    TT, RR = T[:, None], r2[None, :]
-    found = flank_figures(T, r2, rg.pressure_angle(g, TT, RR, tau_0), _contacts(g, TT, RR, tau_0),
-                          lambda f: rg.flank_section_radius(g, TT, RR, tau_0, f),
-                          lambda f: rg.book_flank_radius(g, TT, RR, tau_0, f))
-    # Eq 3-29 at the pitch point, where it meets the cam
-    at_l = _contacts(g, T, g.pitch_radius_m, tau_0)
-    return RibReport(Gn=Gn, main=bool(Gn in main_rollers(g.threads)), tau_0_rad=tau_0,
-                     approximate_max_rad=largest(rg.approximate_pressure_angle(g, T, tau_0),
-                                                 at_l[rg.PRESSING] | at_l[rg.RELEASING]),
-                     exact_max_rad=found.exact_max_rad, exact_max_at=found.exact_max_at,
-                     min_flank_radius_m=found.min_flank_radius_m,
-                     book_min_flank_radius_m=found.book_min_flank_radius_m, undercut=found.undercut)
+    """Rib Gn along the roller r2, with Eq 3-29 at the pitch point, where it meets the cam."""
+    return flank_report(RibReport, rg, g, Gn, bool(Gn in main_rollers(g.threads)), T, r2,
+                        lambda T, s, tau_0: _contacts(g, T, s, tau_0),
+                        rg.approximate_pressure_angle(g, T, float(g.start_angle(Gn))), g.pitch_radius_m)
 
 
-@dataclass
+@dataclass(kw_only=True)
 class RollerGearDesign(CheckedFlanks):
     """A roller-gear cam's ribs, checked (book 3.3.5-3.3.6)."""
 
     geometry: rg.RollerGearGeometry
-    pressure_angle_limit_rad: float
     ribs: list[RibReport]
     eq_3_30_rad: float  # psi_m of Eq 3-30 for this l / c and law
     l_over_c_for_limit: float | None  # Eq 3-30 read the other way
-    mesh_tolerance_m: float  # how far the solid may lie from the true surfaces
-    warnings: list[str] = field(default_factory=list)
 
     @property
     def reports(self) -> list[FlankReport]:
@@ -100,45 +88,24 @@ class RollerGearDesign(CheckedFlanks):
 
     @property
     def failures(self) -> list[str]:
-        out = []
-        g = self.geometry
-        if not self.max_pressure_angle_rad <= self.pressure_angle_limit_rad:
-            hint = ""
-            if self.l_over_c_for_limit is not None:
-                hint = (f" (Eq 3-30: l / c1 = {self.l_over_c_for_limit:.4f}, l = "
-                        f"{self.l_over_c_for_limit * g.center_distance_m * 1000:.1f} mm at this c1, at the pitch point)")
-            out.append(f"the largest pressure angle on the main rib is {math.degrees(self.max_pressure_angle_rad):.1f} "
-                       f"deg, above cam.pressure_angle_limit_deg = {math.degrees(self.pressure_angle_limit_rad):g}; "
-                       f"use a smaller roller_pitch_radius_mm against center_distance_mm{hint}, or a larger "
-                       "index_angle_deg")
-        return out + self.undercut_failures("use a larger index angle or centre distance, or a smaller roller")
+        hint = ""
+        if self.l_over_c_for_limit is not None:
+            hint = (f" (Eq 3-30: l / c1 = {self.l_over_c_for_limit:.4f}, l = "
+                    f"{self.l_over_c_for_limit * self.geometry.center_distance_m * 1000:.1f} mm at this c1, at the "
+                    "pitch point)")
+        return self.flank_failures(f"use a smaller roller_pitch_radius_mm against center_distance_mm{hint}, or a "
+                                   "larger index_angle_deg",
+                                   "use a larger index angle or centre distance, or a smaller roller")
 
     def as_dict(self) -> dict:
         g = self.geometry
-        return {
-            "kind": "roller_gear",
-            "stops": g.stops, "threads": g.threads, "rollers": g.threads * g.stops, "hand": g.hand,
-            "index_angle_deg": math.degrees(g.index_angle_rad), "motion_law": g.law.label(),
-            "l_over_c": g.l_over_c,
-            "max_pressure_angle_deg": {
-                "exact": math.degrees(self.max_pressure_angle_rad),
-                "approximate": math.degrees(self.approximate_max_rad),
-                "eq_3_30": math.degrees(self.eq_3_30_rad),
-            },
-            "pressure_angle_limit_deg": math.degrees(self.pressure_angle_limit_rad),
+        return self.document("roller_gear", {"l_over_c": g.l_over_c}, ("eq_3_30", self.eq_3_30_rad), {
             "l_over_c_for_limit": self.l_over_c_for_limit,
             "outer_radius_mm": g.outer_radius_m * 1000.0,
             "length_mm": g.length_m * 1000.0,
             "end_radius_mm": float(g.blank_radius(g.length_m / 2.0)) * 1000.0,
             "roller_span_mm": [v * 1000.0 for v in g.roller_span_m],
-            "min_flank_curvature_radius_mm": self.min_flank_radius_m * 1000.0,
-            "undercut": self.undercut,
-            "mesh_tolerance_mm": self.mesh_tolerance_m * 1000.0,
-            "ribs": [r.as_dict() for r in self.ribs],
-            "feasible": self.feasible,
-            "failures": self.failures,
-            "warnings": self.warnings,
-        }
+        }, {"mesh_tolerance_mm": self.mesh_tolerance_m * 1000.0})
 
 
 def design_roller_gear(cam: RollerGearCam) -> RollerGearDesign:
@@ -160,11 +127,7 @@ def design_roller_gear(cam: RollerGearCam) -> RollerGearDesign:
     except ValueError as exc:
         for_limit = None
         warnings.append(f"cam.pressure_angle_limit_deg: {exc}")
-    for r in reports:
-        if not r.main and r.exact_max_at is not None and r.exact_max_rad > limit:
-            warnings.append(f"rib {r.Gn} (a secondary rib, where a roller enters or leaves the cam) reaches "
-                            f"{math.degrees(r.exact_max_rad):.1f} deg at T = {r.exact_max_at[0]:.3f}; it carries load "
-                            "only beside the main rib")
+    warnings += secondary_warnings(reports, limit)
     return RollerGearDesign(geometry=g, pressure_angle_limit_rad=limit, ribs=reports, eq_3_30_rad=eq_3_30,
                             l_over_c_for_limit=for_limit, mesh_tolerance_m=cam.mesh_tolerance_mm / 1000.0,
                             warnings=warnings)

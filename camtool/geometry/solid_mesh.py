@@ -106,6 +106,19 @@ class GrooveModel:
     index_angle_rad: float
     flank_samples: int
 
+    @classmethod
+    def of(cls, g: Any, chains: list[list[int]], section: Callable[..., Section],
+           flank_points: Callable[[Any, np.ndarray, np.ndarray, float, int], np.ndarray],
+           on_cam: Callable[[np.ndarray], np.ndarray], flank_samples: int) -> GrooveModel:
+        """The model of a family's geometry `g` (its start angles, roller radius and index
+        angle), its threads' chains, its `section(g, T, tau_0, rim_steps, k)` and
+        `flank_points(g, T, along, tau_0, flank)`."""
+        return cls(chains=chains, start_angle=lambda Gn: float(g.start_angle(Gn)),
+                   section=lambda T, tau_0, rim_steps, k: section(g, T, tau_0, rim_steps, k),
+                   flank_points=lambda T, along, tau_0, flank: flank_points(g, T, along, tau_0, flank),
+                   on_cam=on_cam, roller_radius_m=g.roller_radius_m, index_angle_rad=g.index_angle_rad,
+                   flank_samples=flank_samples)
+
 
 def closed_tube(rings: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     """The closed tube through rings (n, k, 3), each joined to the next and both ends capped by a

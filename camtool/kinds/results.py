@@ -10,6 +10,7 @@ from collections.abc import Mapping
 from dataclasses import dataclass, field
 from typing import TYPE_CHECKING, Any, ClassVar
 
+from ..artefacts import ARTEFACTS, option
 from ..errors import BadInput
 
 if TYPE_CHECKING:
@@ -30,25 +31,6 @@ class JobResult:
     def to_dict(self) -> dict[str, Any]:
         """The command's `--json` document (a copy: the result stays as it was)."""
         return copy.deepcopy(self.document)
-
-
-#: The artefacts a `profile` result may make, by name (`camtool profile --NAME`, with - for _):
-#: what each is.
-ARTEFACTS = {
-    "dxf": "a DXF drawing (mm, R2010)",
-    "dxf_points": "the DXF drawing with the contours as point polylines",
-    "pdf": "the drawing's sheets as a PDF",
-    "csv": "a table of the contour's or the machining coordinates",
-    "plot": "a figure of the cam and its pressure angles",
-    "stl": "the cam's solid as binary STL",
-    "flanks_stl": "the cam's flanks as an open binary STL",
-    "step": "the cam's solid as one B-rep in a STEP file",
-}
-
-
-def option(artefact: str) -> str:
-    """The `camtool profile` option of an artefact."""
-    return "--" + artefact.replace("_", "-")
 
 
 @dataclass(frozen=True, kw_only=True)
@@ -72,7 +54,7 @@ class ProfileResult(JobResult):
     @classmethod
     def not_made(cls, artefact: str) -> str:
         """The reason (without the option) a kind gives for an artefact it does not make."""
-        return f"this cam kind makes no {ARTEFACTS[artefact]}; it makes {', '.join(map(option, cls.MAKES)) or 'none'}"
+        return f"not made for this cam kind, which makes {', '.join(map(option, cls.MAKES)) or 'no file'}"
 
     @classmethod
     def check_artefacts(cls, artefacts: tuple[str, ...]) -> None:
