@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import click
 
-from .options import finish, json_option, spec_argument
+from .options import finish, json_option, print_warnings, spec_argument
 
 
 def _report(job, out) -> None:
@@ -49,8 +49,7 @@ def _report(job, out) -> None:
             line += (f"; for {i['required_life_h']:g} h it needs {i['required_rated_torque_Nm']:.4g} N·m: "
                      f"{i['size_for_required_life'] or 'no catalogue size'}")
         out.print(line)
-    for w in result.warnings:
-        out.print(f"[yellow]warning[/yellow]: {w}")
+    print_warnings(result.warnings, out)
 
 
 @click.command()

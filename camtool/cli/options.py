@@ -7,7 +7,7 @@ inside the command body, so that `camtool --help` and `--version` stay fast.
 from __future__ import annotations
 
 import sys
-from collections.abc import Callable
+from collections.abc import Callable, Iterable
 from typing import TYPE_CHECKING, Any
 
 import click
@@ -150,5 +150,10 @@ def print_report(report: Report, result: JobResult, out: Console) -> None:
         out.print(f"[red]infeasible[/red]: {p}")
     for line in report.advice:
         out.print(line)
-    for w in result.warnings:
+    print_warnings(result.warnings, out)
+
+
+def print_warnings(warnings: Iterable[str], out: Console) -> None:
+    """A job's warnings for people, one a line, after its report."""
+    for w in warnings:
         out.print(f"[yellow]warning[/yellow]: {w}")

@@ -5,7 +5,8 @@ from __future__ import annotations
 import click
 
 from .options import (
-    finish_with_figure, fixed, fmt, force_option, json_option, key_value_table, plot_target, spec_argument,
+    finish_with_figure, fixed, fmt, force_option, json_option, key_value_table, plot_target, print_warnings,
+    spec_argument,
 )
 
 
@@ -46,8 +47,7 @@ def _report(job, out) -> None:
         verdict = {True: "pass", False: "FAIL", None: "not evaluated"}[ch["passed"]]
         t.add_row(ch["name"], fmt(ch["value"]), ch["limit"], ch["reference"], verdict)
     out.print(t)
-    for w in d["warnings"]:
-        out.print(f"[yellow]warning[/yellow]: {w}")
+    print_warnings(d["warnings"], out)
 
 
 @click.command()

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import click
 
-from .options import finish, json_option, key_value_table, spec_argument
+from .options import finish, json_option, key_value_table, print_warnings, spec_argument
 
 
 def _print_report(job, out) -> None:
@@ -72,8 +72,7 @@ def _print_report(job, out) -> None:
         out.print(f"book selected {bc['book_size']}; camtool selects {bc['camtool_size']}")
     for note in bc.get("notes", []):
         out.print(f"book note: {note}")
-    for w in result.warnings:
-        out.print(f"[yellow]warning[/yellow]: {w}")
+    print_warnings(result.warnings, out)
 
 
 @click.command()

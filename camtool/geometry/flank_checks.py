@@ -13,6 +13,7 @@ from typing import Any, ClassVar, Protocol, TypeVar
 
 import numpy as np
 
+from ..arrays import Floats
 from .indexing import FlankCurvature
 
 #: The flanks: the one the roller presses during the index, and the other (Eq 3-21, 3-33).
@@ -50,39 +51,6 @@ class FlankReport:
         }
 
 
-@dataclass(frozen=True)
-class FlankFigures:
-    """What `flank_figures` finds over a (T, s) grid."""
-
-    exact_max_rad: float
-    exact_max_at: tuple[float, float] | None
-    min_flank_radius_m: float
-    book_min_flank_radius_m: float
-    undercut: bool
-
-
-def flank_figures(T: np.ndarray, s: np.ndarray, psi: np.ndarray, inside: dict[int, np.ndarray],
-                  section: Callable[[int], FlankCurvature], book: Callable[[int], np.ndarray]) -> FlankFigures:
-    """Over the grid T (n,) x s (m,): the largest |psi| where either flank's contact point is on
-    the cam (`inside`, per flank), the smallest |radius| of each flank there (`section(flank)`)
-    and by the book's formula (`book(flank)`), and whether it is undercut there."""
-    contact = inside[FLANKS[0]] | inside[FLANKS[1]]
-    exact, at = math.nan, None
-    if np.any(contact):
-        where = np.abs(np.where(contact, psi, np.nan))
-        i, j = np.unravel_index(np.nanargmax(where), where.shape)
-        exact, at = float(where[i, j]), (float(T[i]), float(s[j]))
-    radii, printed, undercut = [math.inf], [math.inf], False
-    for f in FLANKS:
-        if not np.any(inside[f]):
-            continue
-        c = section(f)
-        radii.append(float(np.nanmin(np.abs(c.radius_m[inside[f]]))))
-        printed.append(float(np.nanmin(book(f)[inside[f]])))
-        undercut = undercut or bool(np.any(c.undercut[inside[f]]))
-    return FlankFigures(exact, at, min(radii), min(printed), undercut)
-
-
 def largest(values: np.ndarray, where: np.ndarray) -> float:
     """The largest |value| where `where` holds; nan where it never does."""
     return float(np.max(np.abs(values), where=where, initial=-math.inf)) if np.any(where) else math.nan
@@ -104,31 +72,43 @@ class Family(Protocol):
     """A right-angle cam family's equations over (T, s): s along the roller, tau_0 the roller's
     start angle (geometry.barrel, geometry.roller_gear)."""
 
-    def pressure_angle(self, g: Any, T: np.ndarray, s: np.ndarray, tau_0: float) -> np.ndarray: ...
+    def pressure_angle(self, g: Any, T: Floats, s: Floats, tau_0: Floats) -> np.ndarray: ...
 
-    def flank_section_radius(self, g: Any, T: np.ndarray, s: np.ndarray, tau_0: float, flank: int) -> FlankCurvature: ...
+    def flank_section_radius(self, g: Any, T: Floats, s: Floats, tau_0: Floats, flank: int) -> FlankCurvature: ...
 
-    def book_flank_radius(self, g: Any, T: np.ndarray, s: np.ndarray, tau_0: float, flank: int) -> np.ndarray: ...
+    def book_flank_radius(self, g: Any, T: Floats, s: Floats, tau_0: Floats, flank: int) -> np.ndarray: ...
 
 
 def flank_report(report: type[R], family: Family, g: Any, Gn: int, main: bool, T: np.ndarray, s: np.ndarray,
                  contacts: Callable[[np.ndarray, np.ndarray | float, float], dict[int, np.ndarray]],
                  approximate: np.ndarray, approximate_at: float) -> R:
-    """Roller Gn's report over the index T and along the roller s: the exact pressure angle where
-    its contact lies on the cam (`contacts(T, s, tau_0)` per flank), the flanks' radii and
-    undercut (`flank_figures`), and the family's approximation over T (`approximate`, where the
-    contact at s = `approximate_at` is on the cam)."""
+    """Roller Gn's report over the grid T (n,) x s (m,), s along the roller: the largest exact
+    |psi| where either flank's contact point is on the cam (`contacts(T, s, tau_0)`, per flank),
+    the smallest |radius| of each flank there (in the roller's section, and by the book's
+    formula), whether it is undercut there, and the family's approximation over T
+    (`approximate`, where the contact at s = `approximate_at` is on the cam)."""
     tau_0 = float(g.start_angle(Gn))
     TT, SS = T[:, None], s[None, :]
-    found = flank_figures(T, s, family.pressure_angle(g, TT, SS, tau_0), contacts(TT, SS, tau_0),
-                          lambda f: family.flank_section_radius(g, TT, SS, tau_0, f),
-                          lambda f: family.book_flank_radius(g, TT, SS, tau_0, f))
+    inside = contacts(TT, SS, tau_0)
+    contact = inside[FLANKS[0]] | inside[FLANKS[1]]
+    exact, exact_at = math.nan, None
+    if np.any(contact):
+        where = np.abs(np.where(contact, family.pressure_angle(g, TT, SS, tau_0), np.nan))
+        i, j = np.unravel_index(np.nanargmax(where), where.shape)
+        exact, exact_at = float(where[i, j]), (float(T[i]), float(s[j]))
+    radii, printed, undercut = [math.inf], [math.inf], False
+    for f in FLANKS:
+        if not np.any(inside[f]):
+            continue
+        c = family.flank_section_radius(g, TT, SS, tau_0, f)
+        radii.append(float(np.nanmin(np.abs(c.radius_m[inside[f]]))))
+        printed.append(float(np.nanmin(family.book_flank_radius(g, TT, SS, tau_0, f)[inside[f]])))
+        undercut = undercut or bool(np.any(c.undercut[inside[f]]))
     at = contacts(T, approximate_at, tau_0)
     return report(Gn=Gn, main=main, tau_0_rad=tau_0,
                   approximate_max_rad=largest(approximate, at[FLANKS[0]] | at[FLANKS[1]]),
-                  exact_max_rad=found.exact_max_rad, exact_max_at=found.exact_max_at,
-                  min_flank_radius_m=found.min_flank_radius_m,
-                  book_min_flank_radius_m=found.book_min_flank_radius_m, undercut=found.undercut)
+                  exact_max_rad=exact, exact_max_at=exact_at, min_flank_radius_m=min(radii),
+                  book_min_flank_radius_m=min(printed), undercut=undercut)
 
 
 @dataclass(kw_only=True)

@@ -7,6 +7,7 @@ import numpy as np
 
 from ..geometry.barrel_design import BarrelDesign
 from ..geometry.design import ParallelDesign
+from ..geometry.flank_checks import Family
 from ..geometry.roller_gear_design import RollerGearDesign
 from . import pyplot, render
 
@@ -53,28 +54,15 @@ def plot_barrel(result: BarrelDesign, fmt: str = "png") -> bytes:
     exact Eq 3-23 at both ends of the roller), and the main groove's largest along the roller."""
     from ..geometry import barrel as b
 
-    plt = pyplot()
     g = result.geometry
-    fig, (ax, bx) = plt.subplots(1, 2, figsize=(12, 5))
     T = np.linspace(0.0, 1.0, 401)
     lo, hi = g.contact_band_m
-    for k, Gn in enumerate(g.grooves):
-        tau_0 = float(g.start_angle(Gn))
-        kind = "main" if Gn in g.main_grooves else "secondary"
-        approx = b.groove_approximation(g, Gn, T)
-        ax.plot(T, np.degrees(approx), color=f"C{k}", label=f"groove {Gn} ({kind}), Eq 3-10 at R_c")
-        for l3, ls in ((lo, ":"), (hi, "--")):
-            ax.plot(T, np.degrees(b.pressure_angle(g, T, l3, tau_0)), color=f"C{k}", ls=ls, lw=0.8)
-    _over_the_index(ax, result.pressure_angle_limit_rad,
-                    f"kp = {g.kp:.3f}; dotted, dashed: exact at l3 = {lo * 1000:.1f}, {hi * 1000:.1f} mm")
-    along = np.linspace(lo, hi, 41)
-    for k, Gn in enumerate(g.main_grooves):
-        psi = b.pressure_angle(g, T[:, None], along[None, :], float(g.start_angle(Gn)))
-        bx.plot(along * 1000.0, np.degrees(np.max(np.abs(psi), axis=0)), color=f"C{k + 1}", label=f"groove {Gn}")
-    _along_the_roller(bx, result.pressure_angle_limit_rad, (g.effective_radius_m, "R_c"), "l3, along the roller (mm)",
-                      "main groove along the roller (Eq 3-23)")
-    fig.tight_layout()
-    return render(fig, fmt)
+    curves = [(int(Gn), Gn in g.main_grooves, float(g.start_angle(Gn)), b.groove_approximation(g, Gn, T))
+              for Gn in g.grooves]
+    mains = [(int(Gn), float(g.start_angle(Gn))) for Gn in g.main_grooves]
+    return _flank_figure(b, result, T, (lo, hi), curves, mains, ("groove", "Eq 3-10 at R_c", "l3"),
+                         f"kp = {g.kp:.3f}", (g.effective_radius_m, "R_c"), "l3, along the roller (mm)",
+                         "main groove along the roller (Eq 3-23)", fmt)
 
 
 def plot_roller_gear(result: RollerGearDesign, fmt: str = "png") -> bytes:
@@ -82,25 +70,40 @@ def plot_roller_gear(result: RollerGearDesign, fmt: str = "png") -> bytes:
     Eq 3-38 at both ends of the roller), and the main rib's largest along the roller."""
     from ..geometry import roller_gear as rg
 
+    g = result.geometry
+    T = np.linspace(0.0, 1.0, 401)
+    curves = [(r.Gn, r.main, r.tau_0_rad, rg.approximate_pressure_angle(g, T, r.tau_0_rad)) for r in result.ribs]
+    mains = [(r.Gn, r.tau_0_rad) for r in result.main]
+    return _flank_figure(rg, result, T, g.roller_span_m, curves, mains, ("rib", "Eq 3-29 at l", "r2"),
+                         f"l/c1 = {g.l_over_c:.3f}", (g.pitch_radius_m, "pitch point l"),
+                         "r2, along the roller from the turret axis (mm)", "main rib along the roller (Eq 3-38)", fmt)
+
+
+def _flank_figure(family: Family, result: BarrelDesign | RollerGearDesign, T: np.ndarray, span: tuple[float, float],
+                  curves: list[tuple[int, bool, float, np.ndarray]], mains: list[tuple[int, float]],
+                  names: tuple[str, str, str], ratio: str, mark: tuple[float, str], xlabel: str, title: str,
+                  fmt: str) -> bytes:
+    """A right-angle cam's figure: over the index, each groove's or rib's approximation
+    (`curves`: Gn, main, tau_0 and the curve over T) with the exact pressure angle at both ends
+    of the roller's `span`; along the roller, each main one's largest (`mains`: Gn, tau_0).
+    `names`: what one is called, the approximation's name and the place along the roller's."""
     plt = pyplot()
     g = result.geometry
     fig, (ax, bx) = plt.subplots(1, 2, figsize=(12, 5))
-    T = np.linspace(0.0, 1.0, 401)
-    lo, hi = g.roller_span_m
-    for k, rib in enumerate(result.ribs):
-        kind = "main" if rib.main else "secondary"
-        ax.plot(T, np.degrees(rg.approximate_pressure_angle(g, T, rib.tau_0_rad)), color=f"C{k}",
-                label=f"rib {rib.Gn} ({kind}), Eq 3-29 at l")
-        for r2, ls in ((lo, ":"), (hi, "--")):
-            ax.plot(T, np.degrees(rg.pressure_angle(g, T, r2, rib.tau_0_rad)), color=f"C{k}", ls=ls, lw=0.8)
+    lo, hi = span
+    label, approximation, along_name = names
+    for k, (Gn, main, tau_0, approx) in enumerate(curves):
+        ax.plot(T, np.degrees(approx), color=f"C{k}",
+                label=f"{label} {Gn} ({'main' if main else 'secondary'}), {approximation}")
+        for s, ls in ((lo, ":"), (hi, "--")):
+            ax.plot(T, np.degrees(family.pressure_angle(g, T, s, tau_0)), color=f"C{k}", ls=ls, lw=0.8)
     _over_the_index(ax, result.pressure_angle_limit_rad,
-                    f"l/c1 = {g.l_over_c:.3f}; dotted, dashed: exact at r2 = {lo * 1000:.1f}, {hi * 1000:.1f} mm")
+                    f"{ratio}; dotted, dashed: exact at {along_name} = {lo * 1000:.1f}, {hi * 1000:.1f} mm")
     along = np.linspace(lo, hi, 41)
-    for k, main in enumerate(result.main):
-        psi = rg.pressure_angle(g, T[:, None], along[None, :], main.tau_0_rad)
-        bx.plot(along * 1000.0, np.degrees(np.max(np.abs(psi), axis=0)), color=f"C{k + 1}", label=f"rib {main.Gn}")
-    _along_the_roller(bx, result.pressure_angle_limit_rad, (g.pitch_radius_m, "pitch point l"),
-                      "r2, along the roller from the turret axis (mm)", "main rib along the roller (Eq 3-38)")
+    for k, (Gn, tau_0) in enumerate(mains):
+        psi = family.pressure_angle(g, T[:, None], along[None, :], tau_0)
+        bx.plot(along * 1000.0, np.degrees(np.max(np.abs(psi), axis=0)), color=f"C{k + 1}", label=f"{label} {Gn}")
+    _along_the_roller(bx, result.pressure_angle_limit_rad, mark, xlabel, title)
     fig.tight_layout()
     return render(fig, fmt)
 

@@ -56,6 +56,32 @@ def _check(name: str, given: float, implied: float, what: str, warnings: list[st
         warnings.append(f"timing.{name} = {given:g} is {err:.1%} off the {implied:.4g} implied by {what}; using the latter")
 
 
+def _index_speed(angle_deg: float, turns: float, timing: Timing, angle_name: str, index_rate: float | None,
+                 warnings: list[str]) -> tuple[float, float]:
+    """(t1 [s], n_u [1/min]): the index time and the index rate from the angle of one index and
+    one of t1 or the index rate `index_rate` (None: the kind has none to give; an oscillator's is
+    its input speed) or the input speed n_e = n_u * turns (Eq 5-3..5-5: n_u = angle / (6 t1));
+    any further value checked against them."""
+    if timing.index_time_s is not None:
+        t1 = timing.index_time_s
+        n_u = angle_deg / (6.0 * t1)
+        if index_rate is not None:
+            _check("index_rate_per_min", index_rate, n_u, f"index_time_s and {angle_name}", warnings)
+        if timing.input_speed_rpm is not None:
+            _check("input_speed_rpm", timing.input_speed_rpm, n_u * turns, f"index_time_s and {angle_name}", warnings)
+    elif index_rate is not None:
+        n_u = index_rate
+        t1 = angle_deg / (6.0 * n_u)
+        if timing.input_speed_rpm is not None:
+            _check("input_speed_rpm", timing.input_speed_rpm, n_u * turns, "index_rate_per_min", warnings)
+    elif timing.input_speed_rpm is not None:
+        n_u = timing.input_speed_rpm / turns
+        t1 = angle_deg / (6.0 * n_u)
+    else:  # an oscillator given its index rate only (the model holds one of t1, n_e and n_u)
+        raise BadInput("timing: an oscillator needs index_time_s (stroke time) or input_speed_rpm")
+    return t1, n_u
+
+
 def indexer_cycle(stops: int, index_angle_deg: float, timing: Timing) -> Cycle:
     """Resolve the cycle of an indexer with `stops` stations (Eq 5-1..5-5).
 
@@ -65,23 +91,7 @@ def indexer_cycle(stops: int, index_angle_deg: float, timing: Timing) -> Cycle:
     warnings: list[str] = []
     beta = index_angle_deg
     turns = cam_turns_per_index(stops)
-    # n_u = beta / (6 t1) (Eq 5-3), n_e = n_u * turns (Eq 5-4, 5-5)
-    if timing.index_time_s is not None:
-        t1 = timing.index_time_s
-        n_u = beta / (6.0 * t1)
-        if timing.index_rate_per_min is not None:
-            _check("index_rate_per_min", timing.index_rate_per_min, n_u, "index_time_s and the index angle", warnings)
-        if timing.input_speed_rpm is not None:
-            _check("input_speed_rpm", timing.input_speed_rpm, n_u * turns, "index_time_s and the index angle", warnings)
-    elif timing.index_rate_per_min is not None:
-        n_u = timing.index_rate_per_min
-        t1 = beta / (6.0 * n_u)
-        if timing.input_speed_rpm is not None:
-            _check("input_speed_rpm", timing.input_speed_rpm, n_u * turns, "index_rate_per_min", warnings)
-    else:
-        assert timing.input_speed_rpm is not None  # Timing holds one of t1, n_e and n_u
-        n_u = timing.input_speed_rpm / turns
-        t1 = beta / (6.0 * n_u)
+    t1, n_u = _index_speed(beta, turns, timing, "the index angle", timing.index_rate_per_min, warnings)
     t2 = timing.dwell_time_s
     if t2 is not None:
         # Eq 5-2: the time the cam takes over its dwell arc at index speed
@@ -109,16 +119,7 @@ def oscillator_cycle(stroke_deg: float, rise_angle_deg: float, timing: Timing) -
     """
     warnings: list[str] = []
     rise = rise_angle_deg
-    if timing.index_time_s is not None:
-        t1 = timing.index_time_s
-        n_e = rise / (6.0 * t1)
-        if timing.input_speed_rpm is not None:
-            _check("input_speed_rpm", timing.input_speed_rpm, n_e, "index_time_s and rise_angle_deg", warnings)
-    elif timing.input_speed_rpm is not None:
-        n_e = timing.input_speed_rpm
-        t1 = rise / (6.0 * n_e)
-    else:
-        raise BadInput("timing: an oscillator needs index_time_s (stroke time) or input_speed_rpm")
+    t1, n_e = _index_speed(rise, 1.0, timing, "rise_angle_deg", None, warnings)
     return Cycle(
         math.radians(rise), math.radians(rise), math.radians(stroke_deg), t1, timing.dwell_time_s, n_e, n_e,
         tuple(warnings),
