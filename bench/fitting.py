@@ -42,8 +42,8 @@ def parallel_cam_contour(cutter_radius=8.0):
     """Plate 1 of specs/parallel-4stop.yaml, offset outwards by the cutter radius (mm)."""
     from pathlib import Path
 
-    from camtool.nc.plate import spec_contour
-    from camtool.nc.plate import offset_contour
+    from camtool.kinds.plate import spec_contour
+    from camtool.fitting.contour import offset_contour
     from camtool.spec.load import load_spec
     from camtool.spec.model import PlateMachining
 

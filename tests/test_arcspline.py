@@ -162,7 +162,7 @@ def test_parallel_cam_plate_needs_no_more_blocks_than_welding():
     """The issue's criterion on a real plate-cam contour: plate 1 of specs/parallel-4stop.yaml,
     tool-centre path of a 16 mm cutter, at 0.01 mm, against the welder on a 0.05 mm polyline."""
     from camtool.kinds.plate import spec_contour
-    from camtool.nc.plate import offset_contour
+    from camtool.fitting.contour import offset_contour
     from camtool.spec.load import load_spec
     from camtool.spec.model import PlateMachining
     from conftest import SPECS

@@ -34,7 +34,8 @@ def fitted_plates(design: ParallelDesign, cam: ParallelCam, fit: bool = True) ->
     against the true profile, as a program is (verify.backplot.deviation). Without `fit`, the
     plates with their point contours only (the drawing's point form)."""
     from ..fitting.path import Arc
-    from ..nc.plate import fit_contour, plate_contour
+    from ..fitting.contour import plate_contour
+    from ..fitting.contour_fit import fit_contour
     from ..verify.backplot import deviation as two_way_deviation
 
     tol = cam.chord_tolerance_mm or DEFAULT_TOLERANCE_MM

@@ -24,7 +24,7 @@ if TYPE_CHECKING:
     from ..drawing.plates import FittedPlate
     from ..geometry.design import ParallelDesign
     from ..life.load import PressureAngle
-    from ..nc.plate import Contour
+    from ..fitting.contour import Contour
     from ..spec.model import CamSection, Spec
     from ..verify.conjugacy import ConjugacyReport
 
@@ -190,7 +190,7 @@ class Parallel(KindBase):
         """Plate 1 or 2 (source cam1 | cam2) as drawn, sampled far finer than the fit."""
         from ..errors import BadInput
         from ..geometry.design import design_parallel
-        from ..nc.plate import plate_contour
+        from ..fitting.contour import plate_contour
 
         design = design_parallel(own(spec.cam, ParallelCam))
         if not design.feasible:

@@ -16,7 +16,8 @@ from .results import GcodeResult
 
 if TYPE_CHECKING:
     from ..dialects.base import Dialect
-    from ..nc.plate import Contour, PlateJob
+    from ..fitting.contour import Contour
+    from ..nc.plate import PlateJob
     from ..servo.analysis import ContourArc
     from ..spec.model import Spec
 
@@ -42,7 +43,7 @@ def spec_contour(spec: Spec, m: PlateMachining, base_dir: Path | None = None) ->
     """The contour the spec's machining section names, in mm: a plate of its cam (source: cam1 |
     cam2, made by the cam's kind), a list curve (points, densified to its parabolic interpolant)
     or lines and arcs; BadInput (exit 2) when it cannot be made."""
-    from ..nc.plate import Contour, contour_from_elements
+    from ..fitting.contour import Contour, contour_from_elements
 
     c = m.contour
     if c.source:
@@ -109,7 +110,7 @@ class Plate(KindBase):
     def check_machining(self, spec: Spec, base_dir: Path | None) -> None:
         """The contour and the plate's plan, up to the fit."""
         from ..dialects.base import get_dialect
-        from ..nc.plate import plan_plate_job
+        from ..nc.plate_plan import plan_plate_job
 
         m = own(spec.machining, PlateMachining)
         plan_plate_job(spec_contour(spec, m, base_dir), m, get_dialect(m.dialect).unit)

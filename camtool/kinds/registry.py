@@ -21,7 +21,7 @@ from ..errors import BadInput
 
 if TYPE_CHECKING:
     from ..life.load import PressureAngle
-    from ..nc.plate import Contour
+    from ..fitting.contour import Contour
     from ..servo.analysis import ContourArc
     from ..spec.model import CamSection, MachiningSection, Spec
     from .results import GcodeResult, ProfileResult
