@@ -153,3 +153,14 @@ def test_the_parallel_report_shows_the_simulated_mechanism():
     clearance = re.search(r"smallest clearance of free rollers\s*│\s*([0-9.]+) mm", r.output)
     assert error and clearance, r.output
     assert 0 <= float(error.group(1)) < 1e-3 and float(clearance.group(1)) > 0
+
+
+def test_a_plugin_that_cannot_load_is_one_line_exit_2(tmp_path):
+    site = _plugin(tmp_path)
+    (site / "camtool_eccentric-0.1.dist-info" / "entry_points.txt").write_text(
+        "[camtool.kinds]\neccentric = camtool_no_such_module\n", encoding="utf-8")
+    (tmp_path / "toy.yaml").write_text(TOY, encoding="utf-8")
+    got = _run({"check": ["check", str(tmp_path / "toy.yaml")]}, site, tmp_path)
+    out = got["check"]["output"]
+    assert got["check"]["code"] == 2 and "the cam kind plugin eccentric (camtool_no_such_module) cannot be loaded" in out
+    assert "Traceback" not in out and len(out.strip().splitlines()) == 1
