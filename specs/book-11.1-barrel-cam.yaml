@@ -22,6 +22,11 @@ machining:
   feed_mm_min: 60
   backlash_takeup_mm: {x: 5.37, rotary_deg: 2.0}
   barrel:
+    # the book's method: X and the rotary table, the roller's arc corrected at the cam's diameter
+    # (Eq 11-1). Its rollers stand radial at the dwell but 2.4 mm beside the cam axis at mid-index
+    # (b2 cos tau - c), so its flanks are up to 0.38 mm off at the groove bottom (0.19 mm at R_c):
+    # camtool gcode warns. A control with a Y axis cuts them exactly: dialect fanuc, axes xya.
+    axes: xa
     groove_tolerance_mm: [0.020, 0.053]   # 22F8
     step_deg: 1
     linear_unit_mm: 0.01

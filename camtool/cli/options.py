@@ -98,6 +98,7 @@ def emit_program(result: GcodeResult, outputs: Outputs, contents: dict[str, byte
         out = console(stderr=outputs.uses_stdout or not to_file)
         for line in result.summary(f"wrote {where}" if not failures else f"not written: {where}"):
             out.print(line)
+        print_warnings(result.warnings, out)
     if failures:
         for f in failures:
             click.echo(f"camtool: {f}", err=True)

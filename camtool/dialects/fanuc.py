@@ -119,7 +119,7 @@ class Fanuc(Dialect):
             if isinstance(b, RotaryMove):
                 if self.incremental:
                     raise ValueError("incremental FANUC programs here have no A-B moves")
-                words = [self.word("A", b.a), self.word("B", b.b)]
+                words = [self.word("X", b.x), self.word("Y", b.y), self.word("A", b.a), self.word("B", b.b)]
                 if b.minutes:
                     mode = "" if inverse_time else "G93 "
                     inverse_time = True

@@ -10,6 +10,7 @@ from functools import cached_property
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
+from ..errors import BadInput
 from ..jsondoc import jsonable
 from ..report import Report, fixed, rs274_line
 from ..spec.model import BarrelCam, BarrelMachining
@@ -90,17 +91,23 @@ class BarrelGcodeResult(GcodeResult):
 
     def summary(self, headline: str) -> list[str]:
         d = self.document
-        c = d["closure"]
-        lines = [f"{headline}: {d['blocks']} blocks over {d['nodes']} nodes; cam curve "
-                 f"{d['x_pulses_total']:+d} X and {d['table_pulses_total']:+d} table pulses; "
-                 f"closure X {c['X']:+d}, table {c['Y']:+d}, Z {c['Z']:+d}; "
-                 f"deviation {fixed(d['max_deviation_mm'], 4)} mm (bound {fixed(d['deviation_bound_mm'], 4)})",
-                 rs274_line(d["rs274"])]
-        if d["cutter_radius_offset_mm"] > 0:
-            lines.append(f"micro compensation {d['cutter_radius_offset_mm']:g} mm: groove "
-                         f"{d['groove_width_min_mm']:.3f} ... {d['groove_width_max_mm']:.3f} mm; offsets "
-                         + ", ".join(f"{p['flank']} {p['offset_mm']:.3f}" for p in d["passes"]))
-        return lines
+        flanks = (f"flanks {fixed(d['flank_error_mm'], 4)} mm off the exact ones ({fixed(d['flank_stock_mm'], 4)} "
+                  f"left, {fixed(d['flank_gouge_mm'], 4)} gouged; tolerance {d['flank_tolerance_mm']:g})")
+        if d["axes"] == "xya":
+            lines = [f"{headline}: exact X-Y-A, {d['blocks']} blocks over {d['nodes']} nodes; the blocks within "
+                     f"{fixed(d['axis_deviation_mm'], 4)} mm of the roller's axis; {flanks}"]
+        else:
+            c = d["closure"]
+            lines = [f"{headline}: {d['blocks']} blocks over {d['nodes']} nodes; cam curve "
+                     f"{d['x_pulses_total']:+d} X and {d['table_pulses_total']:+d} table pulses; "
+                     f"closure X {c['X']:+d}, table {c['Y']:+d}, Z {c['Z']:+d}; "
+                     f"deviation {fixed(d['max_deviation_mm'], 4)} mm (bound {fixed(d['deviation_bound_mm'], 4)}) "
+                     f"from the developed path; {flanks}"]
+            if d["cutter_radius_offset_mm"] > 0:
+                lines.append(f"micro compensation {d['cutter_radius_offset_mm']:g} mm: groove "
+                             f"{d['groove_width_min_mm']:.3f} ... {d['groove_width_max_mm']:.3f} mm; offsets "
+                             + ", ".join(f"{p['flank']} {p['offset_mm']:.3f}" for p in d["passes"]))
+        return lines + [rs274_line(d["rs274"])]
 
 
 class Barrel(KindBase):
@@ -131,55 +138,111 @@ class Barrel(KindBase):
                              lambda: Turret.of(g), brep if step else None, "docs/barrel.md")
         return BarrelProfileResult(design=barrel, **parts)
 
-    def _job(self, spec: Spec) -> BarrelJob:
+    def _job(self, spec: Spec, dialect: str) -> BarrelJob:
+        """The groove's job for `dialect`: the exact X-Y-A program (axes: xya) or the book's X-A one."""
+        from ..geometry.barrel_design import barrel_geometry
         from ..motion.laws import law_of
-        from ..nc.barrel import build_barrel_job
+        from ..nc.barrel import build_barrel_job, build_barrel_xya_job
         from ..nc.barrel_nodes import groove_of
 
         cam, m = own(spec.cam, BarrelCam), own(spec.machining, BarrelMachining)
-        return build_barrel_job(spec.name, m, groove_of(cam, m.barrel), law_of(cam.motion))
+        cyl, law = groove_of(cam, m.barrel), law_of(cam.motion)
+        if m.axes(dialect) == "xya":
+            return build_barrel_xya_job(spec.name, m, cyl, law, barrel_geometry(cam))
+        return build_barrel_job(spec.name, m, cyl, law)
+
+    def option_problem(self, options: GcodeOptions) -> str | None:
+        """The exact program writes decimal words."""
+        return None
 
     def check_machining(self, spec: Spec, base_dir: Path | None) -> None:
-        self._job(spec)
+        self._job(spec, own(spec.machining, BarrelMachining).dialect)
 
     def gcode(self, spec: Spec, base_dir: Path | None, options: GcodeOptions) -> BarrelGcodeResult:
-        """The groove's program on X and the table (11.1), its node table, read back and closed."""
+        """The groove's program, read back and measured against the exact flanks: the exact
+        X-Y-A program (nc.barrel_exact), or the book's on X and the table (11.1) with its node
+        table (Table 11-1) and closure."""
         from ..dialects.base import count_blocks, get_dialect, render
+        from ..geometry.barrel_design import barrel_geometry
+        from ..nc.barrel_exact import exact_table_csv
         from ..nc.barrel_nodes import node_table_csv
+        from ..verify.barrel_cut import flank_problem, verify_exact
         from ..verify.job import barrel_failures, verify_barrel
 
-        m, name, integer_units = own(spec.machining, BarrelMachining), options.dialect, options.integer_units
-        job = self._job(spec)
+        cam, m = own(spec.cam, BarrelCam), own(spec.machining, BarrelMachining)
+        name, integer_units = options.dialect, options.integer_units
+        axes = m.axes(name)
+        if axes == "xya" and integer_units:
+            raise BadInput("--integer-units: the exact X-Y-A program writes decimal words; leave it out, or use "
+                           "machining.barrel.axes: xa")
+        job = self._job(spec, name)
+        g = barrel_geometry(cam)
         cyl = job.barrel
-        if name == "bk211":
-            writer = get_dialect("bk211", unit=cyl.linear_unit_mm, rotary_unit=1.0 / cyl.rotary_pulses_per_deg)
-            units = (cyl.linear_unit_mm, 1.0 / cyl.rotary_pulses_per_deg, cyl.linear_unit_mm)
+        if axes == "xya":
+            text = render(get_dialect("fanuc"), job.program)
+            report = verify_exact(text, job, g, m.cutter_diameter_mm)
+            failures = _exact_failures(report, m.tolerance_mm)
+            table = exact_table_csv(job.exact or []) if options.node_table else None
+            document: dict = {"dialect": name, "axes": axes, "blocks": count_blocks(text), "nodes": len(job.exact or []),
+                              "axis_deviation_mm": report["axis_deviation_mm"], "tolerance_mm": m.tolerance_mm}
         else:
-            writer = get_dialect("fanuc", integer_unit=integer_units, incremental=True, rotary="A")
-            units = (writer.unit,) * 3
-        text = render(writer, job.program)
-        report = verify_barrel(text, job, name, units, m.cutter_diameter_mm, integer_words=bool(integer_units))
-        failures = barrel_failures(report)
-        document = {
-            "dialect": name,
-            "blocks": count_blocks(text),
-            "nodes": len(job.table.rows),
-            "x_pulses_total": report["x_pulses_total"],
-            "table_pulses_total": report["table_pulses_total"],
-            "closure": report["closure"],
-            "max_deviation_mm": report["max_deviation_mm"],
-            "deviation_bound_mm": report["deviation_bound_mm"],
-            "width_gain_min_mm": job.gain_min_mm,
-            "width_gain_max_mm": job.gain_max_mm,
-            "groove_width_min_mm": job.width_min_mm,
-            "groove_width_max_mm": job.width_max_mm,
-            "cutter_radius_offset_mm": m.cutter_radius_offset_mm,
-            "passes": job.passes,
-            "rs274": report["rs274"],
-            "failures": failures,
-        }
-        return BarrelGcodeResult(failures=tuple(failures), document=jsonable(document), program=text, job=job,
-                                 node_table_csv=node_table_csv(job.table.rows) if options.node_table else None)
+            if name == "bk211":
+                writer = get_dialect("bk211", unit=cyl.linear_unit_mm, rotary_unit=1.0 / cyl.rotary_pulses_per_deg)
+                units = (cyl.linear_unit_mm, 1.0 / cyl.rotary_pulses_per_deg, cyl.linear_unit_mm)
+            else:
+                writer = get_dialect("fanuc", integer_unit=integer_units, incremental=True, rotary="A")
+                units = (writer.unit,) * 3
+            text = render(writer, job.program)
+            report = verify_barrel(text, job, name, units, m.cutter_diameter_mm, g, integer_words=bool(integer_units))
+            failures = barrel_failures(report)
+            table = node_table_csv(job.table.rows) if options.node_table else None
+            document = {
+                "dialect": name, "axes": axes,
+                "blocks": count_blocks(text),
+                "nodes": len(job.table.rows),
+                "x_pulses_total": report["x_pulses_total"],
+                "table_pulses_total": report["table_pulses_total"],
+                "closure": report["closure"],
+                "max_deviation_mm": report["max_deviation_mm"],
+                "deviation_bound_mm": report["deviation_bound_mm"],
+                "width_gain_min_mm": job.gain_min_mm,
+                "width_gain_max_mm": job.gain_max_mm,
+                "groove_width_min_mm": job.width_min_mm,
+                "groove_width_max_mm": job.width_max_mm,
+                "cutter_radius_offset_mm": m.cutter_radius_offset_mm,
+                "passes": job.passes,
+            }
+        tolerance = m.flank_tolerance_mm
+        flanks = {k: report[k] for k in ("flank_error_mm", "flank_stock_mm", "flank_gouge_mm", "flank_error_at",
+                                         "flank_error_at_effective_radius_mm")}
+        problem = flank_problem(report, tolerance, axes, m.cutter_diameter_mm, 2.0 * cam.roller_radius_mm)
+        warnings = []
+        if problem and m.barrel.axes == "xa":  # the book's method chosen: its flank error is known and said
+            warnings.append(problem)
+        elif problem:
+            failures.append(problem)
+        document.update(flanks, flank_tolerance_mm=tolerance, rs274=report["rs274"], failures=failures,
+                        warnings=warnings)
+        return BarrelGcodeResult(failures=tuple(failures), warnings=tuple(warnings), document=jsonable(document),
+                                 program=text, job=job, node_table_csv=table)
+
+
+def _exact_failures(report: dict, tolerance_mm: float) -> list[str]:
+    """What fails in an exact program's reading (verify.barrel_cut.verify_exact) besides its
+    flanks: a cut that misses its nodes, blocks beyond the tolerance, and rs274's rejection."""
+    from ..verify.job import rs274_rejection
+
+    out = []
+    if not report["nodes_reached"]:
+        out.append("the program's cut does not pass through its nodes")
+    elif report["axis_deviation_mm"] > tolerance_mm:
+        out.append(f"the program's blocks leave the roller's axis by {report['axis_deviation_mm']:.4f} mm, beyond "
+                   f"machining.tolerance_mm = {tolerance_mm:g}")
+    rs = report["rs274"]
+    out.extend(rs274_rejection(rs))
+    if rs.get("accepted") and not rs["nodes_reached"]:
+        out.append("rs274 reads the program differently: its cut misses nodes of the program")
+    return out
 
 
 KIND = register(Barrel())

@@ -23,11 +23,18 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
+import math
+from typing import TYPE_CHECKING
+
 from ..motion.laws import MotionLaw
 from ..errors import BadInput, CheckFailed, checked
 from ..spec.model import BarrelMachining
+from .barrel_exact import exact_rows
 from .barrel_nodes import Groove, NodeTable, groove_table
-from .blocks import Block, Comment, CompOff, Coolant, Feed, Program, Rapid, Spindle, StretchedFeed
+from .blocks import Block, Comment, CompOff, Coolant, Feed, Program, Rapid, RotaryMove, Spindle, StretchedFeed
+
+if TYPE_CHECKING:
+    from ..geometry.barrel import BarrelGeometry
 
 
 @dataclass
@@ -41,15 +48,61 @@ class BarrelJob:
     gain_max_mm: float
     width_min_mm: float
     width_max_mm: float
+    axes: str = "xa"  # xa: X and the table (11.1); xya: X, Y and A on the roller's axis (nc.barrel_exact)
+    exact: list[dict] | None = None  # the xya program's rows (X, Y, A), nc.barrel_exact.exact_rows
+
+
+def _table(cyl: Groove, law: MotionLaw) -> NodeTable:
+    """The groove's node table (Table 11-1); guide arcs that cannot join the groove are bad input."""
+    try:
+        return groove_table(cyl, law)
+    except ValueError as exc:
+        raise BadInput(f"machining.barrel.guide_arcs: {exc}") from None
+
+
+def build_barrel_xya_job(name: str, m: BarrelMachining, cyl: Groove, law: MotionLaw, g: BarrelGeometry) -> BarrelJob:
+    """The exact program of the groove (axes: xya): the book's path (entry arcs, dwell grooves)
+    with its cam curve on roller Gn's axis in X, Y and A (nc.barrel_exact), absolute, each cutting
+    block at an inverse-time feed that keeps the cutter's speed at the cam's radius."""
+    if m.cutter_radius_offset_mm > 0:
+        raise BadInput("machining.cutter_radius_offset_mm: the micro compensation widens the book's X-A groove "
+                       "(11.1.7 item 4); the X-Y-A program cuts the roller's own flanks: give the cutter the groove's "
+                       "width (within groove_tolerance_mm) and leave the offset 0, or use machining.barrel.axes: xa")
+    table = _table(cyl, law)
+    rows = exact_rows(table.rows, g, int(g.main_grooves[0]), m.tolerance_mm)
+    take = m.backlash_takeup_mm
+    tx = (take.x or 0.0) if take else 0.0
+    tr = (take.rotary_deg or 0.0) if take else 0.0
+    a1 = rows[0]
+    Q = a1["x_mm"] + cyl.approach_mm
+    P = Q + tx
+    radius = g.outer_radius_m * 1000.0
+    blocks: list[Block] = [Comment(f"{name}: barrel groove, X-Y-A"),
+                           Spindle(m.spindle_rpm), Coolant(True),
+                           Rapid(x=P, y=a1["y_axis_mm"]), Rapid(x=Q), Rapid(x=a1["x_mm"])]
+    if tr > 0:
+        blocks += [RotaryMove(a=a1["a_deg"] + tr), RotaryMove(a=a1["a_deg"] + tr / 2.0)]
+    blocks += [RotaryMove(a=a1["a_deg"]), Feed(z=-cyl.groove_depth_mm, feed=m.feed_mm_min / 2.0)]
+    for r0, r in zip(rows, rows[1:]):
+        length = math.hypot(r["x_mm"] - r0["x_mm"], r["y_axis_mm"] - r0["y_axis_mm"],
+                            math.radians(r["a_deg"] - r0["a_deg"]) * radius)
+        if length > 0.0:  # a node where the path meets itself (a dwell groove of no length) writes no block
+            blocks.append(RotaryMove(x=r["x_mm"], y=r["y_axis_mm"], a=r["a_deg"], minutes=length / m.feed_mm_min))
+    blocks += [Rapid(z=0.0), Rapid(x=P), Rapid(x=0.0, y=0.0)]
+    if tr > 0:
+        blocks += [RotaryMove(a=tr), RotaryMove(a=tr / 2.0)]
+    blocks += [RotaryMove(a=0.0), Coolant(False)]
+    prog = Program(m.program_number, name)
+    prog.blocks = blocks
+    D = m.cutter_diameter_mm
+    return BarrelJob(prog, table, cyl, law, [{"flank": "both", "offset_mm": D / 2.0}], 0.0, 0.0, D, D,
+                     axes="xya", exact=rows)
 
 
 def build_barrel_job(name: str, m: BarrelMachining, cyl: Groove, law: MotionLaw) -> BarrelJob:
     """The program for the groove `cyl` (the cam's, `barrel_nodes.groove_of`) with the machining
     section `m`."""
-    try:
-        table = groove_table(cyl, law)
-    except ValueError as exc:  # guide arcs that cannot join the groove
-        raise BadInput(f"machining.barrel.guide_arcs: {exc}") from None
+    table = _table(cyl, law)
     rows = table.rows
     R_f = m.cutter_diameter_mm / 2.0
     delta = m.cutter_radius_offset_mm

@@ -38,11 +38,14 @@ class StretchedFeed(Feed):
 @dataclass(frozen=True)
 class RotaryMove:
     """A move of the rotary axes A and B [deg] (a roller-gear cam: the cam's axis and the swivel
-    about the turret axis): rapid, or in `minutes` at an inverse-time feed (G93, F = 1/minutes)."""
+    about the turret axis; a barrel cam's exact groove: A with X and Y [mm]): rapid, or in
+    `minutes` at an inverse-time feed (G93, F = 1/minutes)."""
 
     a: float | None = None
     b: float | None = None
     minutes: float | None = None
+    x: float | None = None
+    y: float | None = None
 
 
 @dataclass(frozen=True)

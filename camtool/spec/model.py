@@ -716,6 +716,11 @@ class BarrelGroove(Section):
     )
     approach_mm: MachineLength = Field(20.0, description="X feed onto the first node after the take-up (mm); book: 20")
     guide_arcs: GuideArcs | None = Field(None, description="the entry and exit S curves (11.1.6 (2), Fig 11-9)")
+    axes: Literal["xya", "xa"] | None = Field(
+        None, description="xya: the exact cut, X, Y and A together on the roller's axis (Eq 3-13, 3-14; FANUC); xa: "
+        "the book's X and rotary table with the arc correction of Eq 11-1 (11.1; BK211), whose flanks are off where "
+        "the roller does not stand radial to the cam; default xya for FANUC, xa for BK211"
+    )
 
 
 class _MachiningCommon(MachiningSection):
@@ -731,6 +736,14 @@ class _MachiningCommon(MachiningSection):
     )
     program_number: Annotated[int, Field(ge=1, le=9999)] = Field(1, description="the O number of the program")
     backlash_takeup_mm: Backlash | None = Field(None, description="backlash take-up per axis (11.1.7 items 1-2)")
+
+    @model_validator(mode="after")
+    def _dialect(self):
+        """The section's own dialect can write it (`dialect_problem`)."""
+        problem = self.dialect_problem(self.dialect)
+        if problem:
+            raise ValueError(problem)
+        return self
 
 
 class PlateMachining(_MachiningCommon):
@@ -779,9 +792,6 @@ class PlateMachining(_MachiningCommon):
 
     @model_validator(mode="after")
     def _cut_and_fit(self):
-        problem = self.dialect_problem(self.dialect)
-        if problem:
-            raise ValueError(problem)
         if (self.cut == "groove") != (self.groove_width_mm is not None):
             raise ValueError("give groove_width_mm with cut: groove, and only then")
         if self.fit == "lines" and self.compensation != "none":
@@ -801,6 +811,10 @@ class BarrelMachining(_MachiningCommon):
     cutter_radius_offset_mm: Annotated[float, Field(ge=0, le=10)] = Field(
         0.0, description="delta of the micro compensation (11.1.7 item 4), mm"
     )
+    tolerance_mm: Annotated[float, Field(ge=1e-4, le=1)] = Field(
+        0.01, description="how far the cut may lie from the exact flanks where the groove has no groove_tolerance_mm, "
+        "and how far the X-Y-A program's straight blocks may leave the roller's axis (mm)"
+    )
 
     @model_validator(mode="before")
     @classmethod
@@ -810,8 +824,23 @@ class BarrelMachining(_MachiningCommon):
         return data
 
     def dialect_problem(self, dialect: str) -> str | None:
-        """Both dialects write a groove program."""
+        """Both dialects write the book's X-A program; only FANUC has the Y axis of the exact one."""
+        if dialect == "bk211" and self.barrel.axes == "xya":
+            return ("machining.barrel.axes: xya moves X, Y and the table together; BK211 drives X and one rotary table "
+                    "(Table 11-2): use dialect fanuc, or axes: xa (the book's method)")
         return None
+
+
+    def axes(self, dialect: str) -> str:
+        """The program's axes: as given, else xya where the control has a Y axis (FANUC), xa on BK211."""
+        return self.barrel.axes or ("xa" if dialect == "bk211" else "xya")
+
+    @property
+    def flank_tolerance_mm(self) -> float:
+        """How far the cut may lie from either exact flank: the groove's width tolerance's larger
+        deviation, else tolerance_mm."""
+        band = self.barrel.groove_tolerance_mm
+        return max(abs(band[0]), abs(band[1])) if band is not None else self.tolerance_mm
 
     def cam_problem(self, cam: CamSection | None) -> str | None:
         """The groove milled is a barrel cam section's."""
@@ -887,12 +916,6 @@ class RollerGearMachining(_MachiningCommon):
             return "a roller-gear cam is generated on A and B together; BK211 drives X and one rotary table: use fanuc"
         return None
 
-    @model_validator(mode="after")
-    def _dialect(self):
-        problem = self.dialect_problem(self.dialect)
-        if problem:
-            raise ValueError(problem)
-        return self
 
 
 # the sections of the kinds -------------------------------------------------------------------

@@ -260,6 +260,17 @@ def run_rs274(text: str, tools: Tools) -> tuple[bool, str, list[Move]]:
     return ok, message, _canon_moves(out)
 
 
+def rs274_skip_reason(dialect: str, integer_words: bool) -> str | None:
+    """Why LinuxCNC's rs274 cannot read a program, or None when it can."""
+    if dialect == "bk211":
+        return "rs274 reads ISO words; BK211 programs are not ISO"
+    if integer_words:
+        return "rs274 reads decimal words; to it X149997 would be 149997 mm"
+    if not shutil.which("rs274"):
+        return "rs274 is not installed (Debian package linuxcnc-uspace)"
+    return None
+
+
 def rs274_positions(text: str, tool_diameter_mm: float) -> tuple[bool, str, list[tuple]]:
     """Run rs274 on the program: (accepted, message, the end of every straight move as
     rs274 reports it, all axes: x, y, z, a, b, c)."""

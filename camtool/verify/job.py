@@ -3,9 +3,8 @@
 from __future__ import annotations
 
 import math
-import shutil
 from collections.abc import Sequence
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
@@ -14,7 +13,10 @@ from ..errors import checked
 from ..fitting.path import Arc, Line, compensated_path, distance_to_polyline, offset_path, path_length, sample_path
 from ..nc.barrel import BarrelJob
 from ..nc.plate import PlateJob
-from .backplot import deviation, elements, parse, parse_bk211, rs274_positions, run_rs274
+from .backplot import deviation, elements, parse, parse_bk211, rs274_positions, rs274_skip_reason, run_rs274
+
+if TYPE_CHECKING:
+    from ..geometry.barrel import BarrelGeometry
 
 
 #: A programmed point is the job's point when it lies within this many least increments
@@ -214,17 +216,6 @@ def rs274_rejection(rs: dict) -> list[str]:
     return [f"rs274 rejects the program: {rs['message']}"] if rs.get("accepted") is False else []
 
 
-def rs274_skip_reason(dialect: str, integer_words: bool) -> str | None:
-    """Why LinuxCNC's rs274 cannot read a program, or None when it can."""
-    if dialect == "bk211":
-        return "rs274 reads ISO words; BK211 programs are not ISO"
-    if integer_words:
-        return "rs274 reads decimal words; to it X149997 would be 149997 mm"
-    if not shutil.which("rs274"):
-        return "rs274 is not installed (Debian package linuxcnc-uspace)"
-    return None
-
-
 def _rs274_report(text, job, z, tolerance, unit, step) -> dict:
     """LinuxCNC's reading: accepted or not, and its compensated tool path against each wall."""
     R = job.cutter_radius
@@ -253,9 +244,11 @@ def _rs274_report(text, job, z, tolerance, unit, step) -> dict:
     return entry
 
 
-def verify_barrel(text: str, job: BarrelJob, dialect: str, units: Sequence[float], tool_diameter_mm: float, integer_words: bool = False) -> dict:
+def verify_barrel(text: str, job: BarrelJob, dialect: str, units: Sequence[float], tool_diameter_mm: float,
+                  g: BarrelGeometry, integer_words: bool = False) -> dict:
     """Closure of every axis, the nodes the cut passes through, the deviation from the groove
-    path, and (FANUC with decimal words) rs274's reading."""
+    path, the cut against the exact flanks (verify.barrel_cut; the cutter on the cam's radius),
+    and (FANUC with decimal words) rs274's reading."""
     # the program's own reading, in counts of each axis's step (X, the table, Z)
     if dialect == "bk211":
         counts = [tuple(round(v) for v in m.end) for m in parse_bk211(text, unit=1.0).moves]
@@ -280,6 +273,7 @@ def verify_barrel(text: str, job: BarrelJob, dialect: str, units: Sequence[float
         "deviation_bound_mm": _deviation_bound(job.barrel, units),
         "x_pulses_total": cam[-1]["x_pulses"] - cam[0]["x_pulses"],
         "table_pulses_total": cam[-1]["table_pulses"] - cam[0]["table_pulses"],
+        **_xa_flanks(cut, job, units, tool_diameter_mm, g),
         "rs274": None,
     }
     skipped = rs274_skip_reason(dialect, integer_words)
@@ -292,6 +286,18 @@ def verify_barrel(text: str, job: BarrelJob, dialect: str, units: Sequence[float
         home = bool(ends) and all(abs(v) < 0.5 * u for v, u in zip((ends[-1][0], ends[-1][3], ends[-1][2]), units))
         report["rs274"] = {"accepted": ok, "message": message, "nodes_reached": at_depth == want, "returns_home": home}
     return report
+
+
+def _xa_flanks(cut: list[tuple[int, int]], job: BarrelJob, units: Sequence[float], tool_diameter_mm: float,
+               g: BarrelGeometry) -> dict:
+    """The X-A cut (X and table counts at depth, in the node table's frame) against the main
+    groove's exact flanks, the cutter on the cam's radius (Y = 0)."""
+    from .barrel_cut import measure, program_frame
+
+    Gn = int(g.main_grooves[0])
+    frame = program_frame(g, Gn, [r for r in job.table.rows if r["section"] == "cam"], "table_deg", radial=True)
+    path = np.array([(x * units[0], 0.0, y * units[1]) for x, y in cut])
+    return measure(g, Gn, frame, path, tool_diameter_mm / 2.0)
 
 
 def _deviation_bound(cyl, units) -> float:

@@ -18,8 +18,7 @@ import numpy as np
 from ..geometry import roller_gear as rg
 from ..geometry.indexing import to_cam_frame, vec
 from ..nc.roller_gear import Pass, RollerGearJob, pass_positions
-from .backplot import axis_positions, rs274_positions
-from .job import rs274_skip_reason
+from .backplot import axis_positions, rs274_positions, rs274_skip_reason
 
 #: Flank points per flank and roller measured, and how far [deg of A] either side of a point's
 #: own contact the cutter's moves are searched, at what step.
@@ -123,7 +122,8 @@ def flank_clearance(g: rg.RollerGearGeometry, job: RollerGearJob, segments: Segm
                 points += len(clearance)
                 if len(clearance):
                     stock, gouge = max(stock, float(clearance.max())), max(gouge, float(-clearance.min()))
-    return {"points": points, "max_stock_mm": stock * 1000.0, "max_gouge_mm": gouge * 1000.0}
+    return {"points": points, "max_stock_mm": stock * 1000.0, "max_gouge_mm": gouge * 1000.0,
+            "flank_error_mm": max(stock, gouge) * 1000.0}
 
 
 def _refined_min(d: np.ndarray) -> np.ndarray:
@@ -150,14 +150,17 @@ def verify_roller_gear(text: str, job: RollerGearJob, g: rg.RollerGearGeometry) 
     got = [[(int(round(a * units[0])), int(round(b * units[1]))) for a, b in seg] for seg in segments]
     theta_h, tau_h = math.degrees(g.index_angle_rad), math.degrees(g.tau_h)
     home = bool(moves) and abs(moves[-1][1]["A"]) < 0.5 / units[0] and abs(moves[-1][1]["B"]) < 0.5 / units[1]
-    report = {
+    flanks = flank_clearance(g, job, segments, order) if got == want else None
+    report: dict = {
         "nodes_reached": got == want,
         "nodes_per_index": int(len(job.node_T)),
         "index_pulses": {"A": round(theta_h * units[0]), "B": round(tau_h * units[1])},
         "closes": all(seg[len(job.node_T) - 1][0] - seg[0][0] == round(theta_h * units[0]) for seg in got if seg),
         "returns_home": home,
         "pitch_deviation_mm": pitch_deviation_mm(g, job, segments, order) if got == want else math.inf,
-        "flanks": flank_clearance(g, job, segments, order) if got == want else None,
+        "flanks": flanks,
+        # the cut against the exact flanks (Eq 3-33), as a barrel cam's program is measured
+        "flank_error_mm": flanks["flank_error_mm"] if flanks else math.inf,
     }
     skipped = rs274_skip_reason("fanuc", False)
     if skipped:
