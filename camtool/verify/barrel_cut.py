@@ -247,7 +247,9 @@ def flank_problem(report: dict, tolerance_mm: float, axes: str, cutter_mm: float
     at = report["flank_error_at"]
     what = "material left" if report["flank_stock_mm"] >= report["flank_gouge_mm"] else "a gouge"
     where = f"{at['flank']} flank, T = {at['T']:.3f}, l3 = {at['l3_mm']:.1f} mm"
-    head = (f"the cut lies {error:.3f} mm off the exact flanks ({what}, {where}), beyond the groove's "
+    at_R_c = report.get("flank_error_at_effective_radius_mm")
+    middle = f"; {at_R_c:.3f} mm at the effective radius" if at_R_c is not None else ""
+    head = (f"the cut lies {error:.3f} mm off the exact flanks ({what}, {where}{middle}), beyond the groove's "
             f"{tolerance_mm:g} mm")
     if axes == "xa":
         return (head + "; an X-A program cannot follow both flanks where the roller does not stand radial to the cam "
