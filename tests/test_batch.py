@@ -222,3 +222,24 @@ def test_ctrl_c_stops_the_workers_and_writes_what_finished(tmp_path):
     cases, _ = _junit(junit)
     assert list(cases) == [("fast", "size"), ("slow", "profile")]
     assert sorted(p.name for p in (out / "slow").iterdir()) == ["profile.dxf", "profile.json"]
+
+
+def test_a_job_s_files_are_made_only_when_it_passes(tmp_path, monkeypatch):
+    """A failed design's drawing is never made (a drawing that cannot be made for it would crash
+    the record, issue 'products'); a passed design whose file cannot be made keeps its verdict's
+    figures and says so, exit 1, and writes nothing."""
+    from camtool.api.batch import run_job
+    from camtool.api.source import open_spec
+    from camtool.kinds.parallel import ParallelProfileResult
+
+    def broken(self):
+        raise ZeroDivisionError("float division by zero")
+
+    monkeypatch.setattr(ParallelProfileResult, "batch_files", broken)
+    infeasible = tmp_path / "infeasible.yaml"
+    infeasible.write_text((SPECS / "parallel-4stop.yaml").read_text().replace("index_angle_deg: 180 ", "index_angle_deg: 60 "))
+    bad = run_job("profile", open_spec(infeasible), tmp_path / "out", "infeasible")
+    assert bad.status == "failed" and bad.exit_code == 3 and bad.failures, bad
+    good = run_job("profile", open_spec(SPECS / "parallel-4stop.yaml"), tmp_path / "out", "good")
+    assert good.status == "error" and good.exit_code == 1 and "files cannot be made" in good.message
+    assert good.figures and not (tmp_path / "out" / "good").exists()

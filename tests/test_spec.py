@@ -257,3 +257,27 @@ def test_every_field_is_documented_with_its_unit():
     no_unit = [(s.get("title"), n) for s in sections for n, p in s.get("properties", {}).items()
                if unit_of(n) and unit_of(n).strip() not in p["description"]]
     assert no_unit == []
+
+
+def test_an_implausible_value_warns_naming_its_field_and_strict_refuses_it(tmp_path):
+    """A 40 m disc is valid (the model's ranges bound the numerics) but no indexer's load: size and
+    check warn naming the field and the likely slip; --strict makes it bad input (issue 'products')."""
+    from click.testing import CliRunner
+
+    from camtool import api
+    from camtool.cli.main import cli
+    from camtool.errors import BadInput
+
+    path = tmp_path / "big.yaml"
+    path.write_text((SPECS / "book-5.12-ex1.yaml").read_text().replace("diameter_m: 0.5}", "diameter_m: 40}"))
+    r = api.size(path)
+    assert r.warnings[0].startswith("load.bodies[0].diameter_m = 40 m is over 10 m") and "mm written as m" in r.warnings[0]
+    assert r.to_dict()["warnings"][0] == r.warnings[0]
+    with pytest.raises(BadInput, match=r"load.bodies\[0\].diameter_m = 40 m"):
+        api.size(path, strict=True)
+    ok = CliRunner().invoke(cli, ["check", str(path)])
+    assert ok.exit_code == 0 and "warning:" in ok.output and "diameter_m = 40 m" in ok.output
+    strict = CliRunner().invoke(cli, ["check", "--strict", str(path)])
+    assert strict.exit_code == 2 and "diameter_m = 40 m" in strict.output
+    # the bundled specs are all plausible
+    assert "implausible" not in CliRunner().invoke(cli, ["check", str(SPECS)]).output

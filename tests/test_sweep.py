@@ -130,3 +130,28 @@ def test_bad_sweeps_are_bad_input(runner, cli, tmp_path, args, message):
     assert r.exit_code == 2, r.output
     assert message in r.output and "Traceback" not in r.output
     assert len(r.output.strip().splitlines()) == 1
+
+
+@pytest.mark.slow
+def test_the_help_s_example_finds_feasible_points_and_its_csv_has_one_feasible_column(tmp_path, monkeypatch):
+    """The example `camtool sweep --help` prints, run as printed (from the repository root, the
+    CSV in a temporary folder): some point is feasible, and the CSV has one `feasible` column."""
+    import csv
+    import shlex
+
+    from click.testing import CliRunner
+
+    from camtool.cli.main import cli
+    from conftest import ROOT
+
+    text = CliRunner().invoke(cli, ["sweep", "--help"]).output
+    example = text[text.index("camtool sweep specs/"):text.index("Options:")].replace("\\\n", " ")
+    args = shlex.split(example)[2:]
+    args[args.index("--csv") + 1] = str(tmp_path / "sweep.csv")
+    monkeypatch.chdir(ROOT)
+    r = CliRunner().invoke(cli, ["sweep", *args])
+    assert r.exit_code == 0, r.output
+    rows = list(csv.reader((tmp_path / "sweep.csv").open()))
+    assert rows[0].count("feasible") == 1
+    at = rows[0].index("feasible")
+    assert any(row[at] == "true" for row in rows[1:]) and any(row[at] == "false" for row in rows[1:])

@@ -89,8 +89,9 @@ def worker_context() -> Any:
     return multiprocessing.get_context("fork" if "fork" in multiprocessing.get_all_start_methods() else "spawn")
 
 
-def _artefacts(job: str, src: Source, step: bool) -> tuple[Any, dict[str, bytes | str]]:
-    """Run one job through the library: its result and the files it makes, by their fixed names."""
+def _artefacts(job: str, src: Source, step: bool) -> tuple[Any, Callable[[], dict[str, bytes | str]]]:
+    """Run one job through the library: its result, and what makes the files it writes, by their
+    fixed names (made only when the job passes: a drawing need not exist for a failed design)."""
     from ..jsondoc import dumps
     from .gcode import gcode
     from .jobs import life, profile, size
@@ -98,7 +99,7 @@ def _artefacts(job: str, src: Source, step: bool) -> tuple[Any, dict[str, bytes 
     from ..kinds import registry
 
     spec = src.spec
-    files: dict[str, bytes | str] = {}
+    files: Callable[[], dict[str, bytes | str]] = dict
     if job == "size":
         r: Any = size(spec, base_dir=src.base_dir)
     elif job == "life":
@@ -106,17 +107,16 @@ def _artefacts(job: str, src: Source, step: bool) -> tuple[Any, dict[str, bytes 
     elif job == "profile":
         made = registry.of_cam(spec.cam).profile_result if spec.cam is not None else None
         r = profile(spec, base_dir=src.base_dir, solid=True, step=step and made is not None and "step" in made.MAKES)
-        files = r.batch_files()
+        files = r.batch_files
     elif job == "servo":
         r = servo(spec, base_dir=src.base_dir)
     else:
         machining = spec.machining
         tables = machining is not None and registry.of_machining(machining).node_table
         r = gcode(spec, node_table=tables, base_dir=src.base_dir)
-        files[PROGRAM_NAMES.get(getattr(machining, "dialect", "fanuc"), "program.ngc")] = r.program
-        if r.node_table_csv:
-            files["nodes.csv"] = r.node_table_csv
-    return r, {f"{job}.json": dumps(r.to_dict()), **files}
+        program = {PROGRAM_NAMES.get(getattr(machining, "dialect", "fanuc"), "program.ngc"): r.program}
+        files = lambda: {**program, **({"nodes.csv": r.node_table_csv} if r.node_table_csv else {})}  # noqa: E731
+    return r, lambda: {f"{job}.json": dumps(r.to_dict()), **files()}
 
 
 def run_job(job: str, src: Source, out: Path, folder: str, force: bool = False, step: bool = False) -> JobRecord:
@@ -139,13 +139,18 @@ def run_job(job: str, src: Source, out: Path, folder: str, force: bool = False, 
     figures, warnings = flatten(r.to_dict()), list(r.warnings)
     if r.failures:
         return record("failed", EXIT_CHECK_FAILED, failures=list(r.failures), warnings=warnings, figures=figures)
+    try:
+        made = files()
+    except Exception as exc:  # a bug in making an artefact of a passed design: said, the verdict kept
+        return record("error", EXIT_INTERNAL, message=f"the {job} passed, but its files cannot be made: internal "
+                      f"error: {exc.__class__.__name__}: {exc}", warnings=warnings, figures=figures)
     where = out / folder
     try:
         where.mkdir(parents=True, exist_ok=True)
-        Outputs(force, **{name: str(where / name) for name in files}).write(files)
+        Outputs(force, **{name: str(where / name) for name in made}).write(made)
     except (BadInput, OSError) as exc:
         return record("error", EXIT_BAD_INPUT, message=str(exc), warnings=warnings, figures=figures)
-    return record("passed", 0, warnings=warnings, figures=figures, outputs=[f"{folder}/{n}" for n in files])
+    return record("passed", 0, warnings=warnings, figures=figures, outputs=[f"{folder}/{n}" for n in made])
 
 
 def iter_spec(path: Path, out: Path, folder: str, force: bool = False, step: bool = False) -> Iterator[JobRecord]:

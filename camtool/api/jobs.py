@@ -30,13 +30,22 @@ def _computed(spec: SpecLike, base_dir: str | os.PathLike[str] | None,
         return compute(src.spec, src.base_dir)
 
 
-def size(spec: SpecLike, *, base_dir: str | os.PathLike[str] | None = None) -> SizeResult:
-    """Size the indexer (sections indexer, timing, load, life_h, catalogue; chapter 5)."""
+def size(spec: SpecLike, *, base_dir: str | os.PathLike[str] | None = None, strict: bool = False) -> SizeResult:
+    """Size the indexer (sections indexer, timing, load, life_h, catalogue; chapter 5). A value
+    beyond what an indexer plausibly has (spec.plausible) is a warning, with `strict` bad input."""
     from ..sizing.selection import size_indexer
+    from ..spec.plausible import implausible
 
-    sizing = _computed(spec, base_dir, size_indexer)
-    return SizeResult(failures=tuple(sizing.failures), warnings=tuple(sizing.warnings),
-                      document=jsonable(sizing.as_dict()), sizing=sizing)
+    src = open_spec(spec, base_dir)
+    with about(src.label):
+        odd = implausible(src.spec)
+        if strict and odd:
+            raise BadInput(odd[0])
+        sizing = size_indexer(src.spec, src.base_dir)
+    document = jsonable(sizing.as_dict())
+    document["warnings"] = odd + list(document.get("warnings", []))
+    return SizeResult(failures=tuple(sizing.failures), warnings=tuple(odd) + tuple(sizing.warnings),
+                      document=document, sizing=sizing)
 
 
 def life(spec: SpecLike, *, base_dir: str | os.PathLike[str] | None = None) -> LifeResult:

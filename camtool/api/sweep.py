@@ -337,11 +337,11 @@ def sweep(spec: str | os.PathLike[str], vary: Sequence[str | Axis], *, where: Se
 
 def csv_text(result: SweepResult) -> str:
     """Every point: one column per varied key, one per reported key, then objective, feasible
-    and reason."""
+    (the job's verdict and every --where) and reason; the job's own `feasible` is in that one."""
     import csv
     import io
 
-    cols = result.columns()
+    cols = [c for c in result.columns() if c != "feasible"]  # the job's own verdict is in the point's
     buf = io.StringIO()
     w = csv.writer(buf, lineterminator="\n")
     w.writerow([a.key for a in result.axes] + cols + ["objective", "feasible", "reason"])

@@ -20,14 +20,18 @@ def _spec_files(paths: tuple[str, ...]) -> list:
 
 @click.command()
 @click.argument("specs", nargs=-1, required=True, type=click.Path(path_type=str))
+@click.option("--strict", is_flag=True, help="A value beyond what an indexer plausibly has (a 40 m body, a "
+              "5000 r/min input) makes the spec invalid instead of a warning.")
 @json_option
-def check(specs: tuple[str, ...], as_json: bool) -> None:
+def check(specs: tuple[str, ...], strict: bool, as_json: bool) -> None:
     """Validate one or more SPEC files (or folders of *.yaml): the schema, and every rule that
     size, life, profile and gcode enforce as bad input (catalogue, timing, cam geometry,
     contour, machining plan), without their heavy work.
 
     Every error is listed with its file line and field path, for example
-    `spec.yaml:14: load.bodies[1].mass_kg: must be > 0, got -3`.
+    `spec.yaml:14: load.bodies[1].mass_kg: must be > 0, got -3`. A value that is valid but
+    implausible for an indexer (a diameter over 10 m, a mass over 100 t, an input over
+    3000 r/min) is a warning naming the field (an error with --strict).
     Exits 2 if any spec is invalid.
 
     \b
@@ -40,15 +44,20 @@ def check(specs: tuple[str, ...], as_json: bool) -> None:
     from ..api.preflight import preflight
     from ..errors import BadInput
     from ..spec import SpecInvalid, load_spec
+    from ..spec.plausible import implausible
 
     results = []
     for path in _spec_files(specs):
-        entry: dict[str, Any] = {"spec": str(path), "valid": True, "name": None, "sections": [], "problems": []}
+        entry: dict[str, Any] = {"spec": str(path), "valid": True, "name": None, "sections": [], "problems": [],
+                                 "warnings": []}
         try:
             spec = load_spec(path)
             entry["name"] = spec.name
             entry["sections"] = [k for k, v in spec if v is not None and k != "name"]
             found = preflight(spec, Path(path).parent)
+            entry["warnings"] = [f"{path}: {w}" for w in implausible(spec)]
+            if strict:
+                found, entry["warnings"] = found + [w.split(": ", 1)[1] for w in entry["warnings"]], []
             if found:
                 entry["valid"] = False
                 entry["problems"] = [
@@ -73,6 +82,8 @@ def check(specs: tuple[str, ...], as_json: bool) -> None:
         emit_json({"valid": all(r["valid"] for r in results), "specs": results})
     else:
         for r in results:
+            for w in r["warnings"]:
+                click.echo(f"warning: {w}", err=True)
             if r["valid"]:
                 click.echo(f"ok  {r['spec']}  ({r['name']}: {', '.join(r['sections']) or 'no sections'})")
             else:

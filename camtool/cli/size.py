@@ -72,13 +72,15 @@ def _print_report(job, out) -> None:
         out.print(f"book selected {bc['book_size']}; camtool selects {bc['camtool_size']}")
     for note in bc.get("notes", []):
         out.print(f"book note: {note}")
-    print_warnings(result.warnings, out)
+    print_warnings(job.warnings, out)
 
 
 @click.command()
 @spec_argument
+@click.option("--strict", is_flag=True, help="Refuse a value beyond what an indexer plausibly has (a 40 m body, "
+              "a 5000 r/min input) instead of warning.")
 @json_option
-def size(spec: str, as_json: bool) -> None:
+def size(spec: str, strict: bool, as_json: bool) -> None:
     """Size an indexer: torques, input torque, power and catalogue size (book chapter 5).
 
     Reads the sections indexer, timing, load, life_h and catalogue of SPEC. Everything is
@@ -97,4 +99,4 @@ def size(spec: str, as_json: bool) -> None:
     """
     from ..api import size as size_job
 
-    finish(size_job(spec), _print_report, as_json)
+    finish(size_job(spec, strict=strict), _print_report, as_json)

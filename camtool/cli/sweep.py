@@ -64,9 +64,9 @@ def sweep(spec: str, vary: tuple[str, ...], job: str | None, objective: str | No
 
     \b
     Example:
-      camtool sweep specs/parallel-4stop.yaml --vary cam.roller_pitch_radius_mm=40:50:6 \\
-          --vary cam.index_angle_deg=150:240:10 --objective outer_radius_mm \\
-          --where max_pressure_angle_deg<=45 --where undercut==false --csv sweep.csv --plot map.png
+      camtool sweep specs/parallel-4stop.yaml --vary cam.roller_pitch_radius_mm=44:50:4 \\
+          --vary cam.index_angle_deg=160:240:5 --objective outer_radius_mm \\
+          --where max_pressure_angle_deg<=50 --where undercut==false --csv sweep.csv
     """
     from ..api.sweep import csv_text, parse_vary, parse_where, run_sweep, to_dict
     from ..atomic import Outputs

@@ -623,7 +623,8 @@ class ArcTo(Section):
 
 
 def _element_kind(value) -> str:
-    return "arc" if isinstance(value, dict) and "center" in value else "line"
+    """An element with a centre is an arc: a mapping's key, or a model's field (when serialised)."""
+    return "arc" if ("center" in value if isinstance(value, dict) else hasattr(value, "center")) else "line"
 
 
 Element = Annotated[
