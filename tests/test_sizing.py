@@ -160,7 +160,6 @@ def test_fixture_ratio_warning(tmp_path):
         ("mass_kg: 31, diameter_m: 0.5", "mass_kg: 31", "load.bodies[0].diameter_m: required"),
         ("catalogue: cf3", "catalogue: nothere.yaml", "catalogue: 'nothere.yaml': no such catalogue file"),
         ("  kind: parallel ", "  size: 999P\n  kind: parallel ", "indexer.size: '999P' is not in catalogue"),
-        ("  kind: parallel", "  kind: barrel", "indexer.kind: catalogue CF3 has no barrel indexers"),
     ],
 )
 def test_bad_input_exit_2(runner, cli, tmp_path, old, new, message):
@@ -271,3 +270,63 @@ def test_catalogue_is_confined_data(runner, cli, tmp_path, catalogue, message):
         r = runner.invoke(cli, args)
         assert r.exit_code == 2, r.output
         assert message in r.output and len(r.output) < 400 and "daemon" not in r.output
+
+
+def test_a_kind_the_catalogue_has_no_rows_for_is_sized_without_a_size(tmp_path):
+    """CF3 has no barrel indexers: size still computes the cycle, torques and power, says that no
+    size was selected (a warning, exit 0), and its cam turns once per index (a right-angle cam,
+    3.3.2), where a 6-stop parallel indexer's turns half a turn (Eq 5-5)."""
+    from camtool import api
+
+    text = (SPECS / "book-5.12-ex1.yaml").read_text()
+    path = tmp_path / "barrel.yaml"
+    path.write_text(text.replace("  kind: parallel", "  kind: barrel"))
+    r = api.size(path)
+    assert r.passed and r.sizing.selection is None
+    assert any("catalogue CF3 has no barrel indexers, so no size is selected" in w for w in r.warnings)
+    parallel = api.size(SPECS / "book-5.12-ex1.yaml")
+    stops = parallel.sizing.cycle.output_angle_rad
+    assert r.sizing.cycle.cam_angle_rad == pytest.approx(r.sizing.cycle.index_angle_rad)  # one turn per index
+    assert parallel.sizing.cycle.cam_angle_rad == pytest.approx(0.5 * parallel.sizing.cycle.index_angle_rad)
+    assert r.sizing.inertia_kgm2 == pytest.approx(parallel.sizing.inertia_kgm2, rel=1e-12)
+    assert stops == pytest.approx(r.sizing.cycle.output_angle_rad)
+
+
+def test_size_reads_a_roller_gear_cam_section_and_turns_it_once_per_index(tmp_path):
+    """Without an indexer section, size takes the cam's stops, index angle and law: a roller-gear
+    cam of 8 stops turns once per index (3.3.5), so its cam angle per index is the profile's
+    theta_h, 120 deg, where Eq 5-5 would have halved it (issue 'products')."""
+    import math
+
+    import yaml
+
+    from camtool import api
+
+    spec = yaml.safe_load((SPECS / "roller-gear-8stop.yaml").read_text())
+    ex1 = yaml.safe_load(EX1.read_text())
+    spec.update(timing={"index_time_s": 0.2, "dwell_time_s": 0.4}, load=ex1["load"], life_h=16000)
+    spec.pop("machining")
+    r = api.size(spec)
+    c = r.sizing.cycle
+    assert math.degrees(c.cam_angle_rad) == pytest.approx(120.0) and math.degrees(c.index_angle_rad) == pytest.approx(120.0)
+    assert math.degrees(c.output_angle_rad) == pytest.approx(45.0)
+    assert c.index_rate_per_min == pytest.approx(120.0 / (6 * 0.2))  # Eq 5-3: beta / (6 t1)
+    assert r.sizing.coefficients.law.startswith("modified_sine") and r.sizing.selection is None
+    assert "size" in load_spec_jobs(spec)
+    # with an indexer section too, the two must describe one machine
+    from camtool.errors import BadInput
+
+    spec["indexer"] = {"kind": "roller_gear", "stops": 6, "input_angle_deg": 120}
+    with pytest.raises(BadInput, match=r"indexer.stops: 6, but cam.stops is 8"):
+        api.size(spec)
+    spec["indexer"] = {"kind": "roller_gear", "stops": 8, "input_angle_deg": 60}
+    with pytest.raises(BadInput, match=r"indexer.input_angle_deg: 60, but cam.index_angle_deg 120"):
+        api.size(spec)
+    spec["indexer"] = {"kind": "roller_gear", "stops": 8, "input_angle_deg": 120}
+    assert api.size(spec).sizing.cycle.cam_angle_rad == pytest.approx(c.cam_angle_rad)
+
+
+def load_spec_jobs(data):
+    from camtool.spec.load import validate
+
+    return validate(data, "spec").jobs()

@@ -30,9 +30,9 @@ def preflight(spec: Spec, base_dir: Path | None = None) -> list[str]:
             pass  # a failed result (exit 3), not bad input
 
     if not spec.missing_sections("size"):
-        from ..sizing.selection import size_indexer
+        from .jobs import sizing_of
 
-        run(lambda: size_indexer(spec, base_dir))
+        run(lambda: sizing_of(spec, base_dir))
     if spec.life is not None:
         from .jobs import life_of_spec
 

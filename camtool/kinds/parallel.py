@@ -170,6 +170,12 @@ class Parallel(KindBase):
         return ParallelProfileResult(failures=tuple(d["failures"]), warnings=tuple(d["warnings"]),
                                      document=jsonable(d), design=design, conjugacy=conjugacy, cam=cam, name=spec.name)
 
+    def cam_turns_per_index(self, stops: int) -> float:
+        """A whole turn for 1-4 stops, half a turn for 6 and 8 (Eq 5-4, 5-5)."""
+        from ..sizing.timing import cam_turns_per_index
+
+        return cam_turns_per_index(stops)
+
     def check(self, spec: Spec, base_dir: Path | None) -> None:
         """The geometry's rules, and with a hub, the bore and keyway against the plates' root."""
         from ..geometry.design import check_hub, design_parallel, geometry_from_spec

@@ -88,6 +88,11 @@ class Kind(Protocol):
         infeasible)."""
         ...
 
+    def cam_turns_per_index(self, stops: int) -> float:
+        """How many turns the cam makes per index of an indexer of this kind with `stops`
+        stations (the sizing's cycle, Eq 5-3..5-5)."""
+        ...
+
     def plate_contour(self, spec: Spec, base_dir: Path | None, source: str, tolerance_mm: float) -> Contour:
         """The contour `machining.contour.source` names among this cam's plates, in mm."""
         ...
@@ -130,6 +135,10 @@ class KindBase:
 
     def follower_pressure(self, cam: CamSection) -> Callable[[], PressureAngle | None] | None:
         return None
+
+    def cam_turns_per_index(self, stops: int) -> float:
+        """One index per cam turn (the right-angle cams, book 3.3.2, 3.3.5)."""
+        return 1.0
 
     def plate_contour(self, spec: Spec, base_dir: Path | None, source: str, tolerance_mm: float) -> Contour:
         raise BadInput(f"machining.contour.source: a {self.name} cam has no plate {source}; give the contour as "
@@ -205,6 +214,11 @@ def load_plugins() -> None:
 def cam_kinds() -> Iterator[Kind]:
     """The kinds with a cam section, in the order they registered."""
     return iter(list(_CAM.values()))
+
+
+def named(name: str) -> Kind | None:
+    """The cam kind of that name (an indexer.kind), or None (the oscillator has no cam kind)."""
+    return _CAM.get(name)
 
 
 def of_cam(cam: CamSection) -> Kind:

@@ -170,11 +170,13 @@ def follower_load_history(spec: Spec, sizing: Sizing, a4: float,
 
 
 def life_analysis(spec: Spec, base_dir: Path | None = None,
-                  pressure_history: Callable[[], PressureAngle | None] | None = None) -> LifeAnalysis:
+                  pressure_history: Callable[[], PressureAngle | None] | None = None,
+                  sizing_of: Callable[[], Sizing] | None = None) -> LifeAnalysis:
     """Lives of the spec's components, their system life, Hertz pressure and indexer life.
     `pressure_history()`, when given, returns the follower's pressure angle phi(T, torque,
     indexing) over the cycle from the spec's cam (geometry.design.pressure_history), or None for
-    a cam that cannot be made; it is called only when a load history needs it."""
+    a cam that cannot be made; it is called only when a load history needs it. `sizing_of()`
+    sizes the spec's indexer as the size job does (default `size_indexer` of its sections)."""
     life = spec.require("life", command="life")
     warnings: list[str] = []
     a1 = float(fx.reliability_factor(life.reliability_pct, life.reliability_standard))
@@ -193,7 +195,7 @@ def life_analysis(spec: Spec, base_dir: Path | None = None,
     if not spec.missing_sections("size"):
         from ..sizing.selection import size_indexer
 
-        sizing = size_indexer(spec, base_dir)
+        sizing = sizing_of() if sizing_of is not None else size_indexer(spec, base_dir)
     needs_history = any(c.equivalent_load_N is None for c in life.components) or (
         life.contact is not None and life.contact.load_N is None
     )

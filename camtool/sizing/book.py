@@ -8,6 +8,8 @@ difference from camtool (docs/errata.md, docs/sizing.md).
 
 from __future__ import annotations
 
+from typing import Any
+
 from ..spec import model as m
 from .inertia import body_inertia
 from .results import Sizing
@@ -39,14 +41,15 @@ def book_inertia(load: m.Load) -> tuple[float, bool]:
     return total, ring
 
 
-def book_method(spec: m.Spec, result: Sizing, Ja: float | None) -> dict:
+def book_method(spec: m.Spec, result: Sizing, Ja: float | None, indexer: m.Indexer | None = None) -> dict:
     """The book's printed-style M_J, M_D, M_V, M_e [book units] and P [kW] for this spec.
 
     Cv, Ca and k are those the spec's reference prints, else camtool's rounded to 2 decimals;
     J_T is the printed one when the reference gives it (the book rounds it before use), else
     the book's way of computing it.
     """
-    indexer, load = spec.require("indexer", "load", command="size")
+    load = spec.require("load", command="size")
+    ix: Any = indexer or spec.require("indexer", command="size")  # the fields of its kind (Indexer._kind_fields)
     cyc, co, tqs = result.cycle, result.coefficients, result.torques
     given = spec.reference.coefficients if spec.reference is not None else None
     Cv, Ca, k = (
@@ -57,17 +60,17 @@ def book_method(spec: m.Spec, result: Sizing, Ja: float | None) -> dict:
     J_printed = spec.reference.printed.J_T if spec.reference is not None else None
     J_T = J_printed or J_computed
     t1 = cyc.index_time_s
-    if indexer.oscillates:
-        H = indexer.stroke_deg
+    if ix.oscillates:
+        H = ix.stroke_deg
         # example 6: M_J = J_T Ca H / (572.9 t1^2); M_e = (M_J + M_1) k + Cv (M_F + M_L) H / T_A
         M_J = J_T * Ca * H / (572.9 * t1**2)
         M_1 = (Ja or 0.0) * Ca * H / (573.0 * t1**2)
-        lever = H / indexer.rise_angle_deg
+        lever = H / ix.rise_angle_deg
     else:
-        S = indexer.stops
+        S = ix.stops
         M_J = J_T * Ca * 0.628 / (S * t1**2)  # Eq 5-8
         M_1 = (Ja or 0.0) * Ca * 0.628 / (S * t1**2)  # Eq 5-16
-        lever = 360.0 / (S * indexer.input_angle_deg)  # Eq 5-17
+        lever = 360.0 / (S * ix.input_angle_deg)  # Eq 5-17
     M_F, M_L, M_P = tqs.friction, abs(tqs.external), tqs.dwell
     M_D = M_J + M_F + M_L
     M_V = max(M_D, M_P) * Cd
@@ -81,14 +84,14 @@ def book_method(spec: m.Spec, result: Sizing, Ja: float | None) -> dict:
     }
 
 
-def comparison(spec: m.Spec, result: Sizing, Ja: float | None) -> dict:
+def comparison(spec: m.Spec, result: Sizing, Ja: float | None, indexer: m.Indexer | None = None) -> dict:
     """The `book_comparison` block: camtool's value, the book method's, the printed one, why."""
-    book = book_method(spec, result, Ja)
+    book = book_method(spec, result, Ja, indexer)
     ref = spec.reference
     printed = ref.printed.model_dump() if ref is not None else {}
     t = result.torques
     ours = {"M_J": t.inertia, "M_D": t.dynamic, "M_V": t.design, "M_e": t.input_peak, "P_kW": result.power_W / 1000}
-    indexer = spec.require("indexer", command="size")
+    indexer = indexer or spec.require("indexer", command="size")
     half_turn = not indexer.oscillates and result.cycle.cam_angle_rad < result.cycle.index_angle_rad
     quantities = {}
     for key, value in ours.items():

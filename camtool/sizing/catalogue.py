@@ -131,6 +131,10 @@ class Catalogue(Section):
             f"indexer.size: {name!r} is not in catalogue {self.series}; sizes: {', '.join(s.size for s in self.sizes)}"
         )
 
+    def offers(self, kind: str) -> bool:
+        """Whether the catalogue has indexers of `kind` (indexer.kind)."""
+        return any(c.kind == kind for c in self.configurations)
+
     def configuration(self, indexer: Indexer) -> Configuration:
         """The configuration offering `indexer` (kind, stops or stroke, index angle), or BadInput."""
         kind = indexer.kind

@@ -66,12 +66,15 @@ class Sizing:
     law: MotionLaw  # the law used (not serialised)
     output_inertia_kgm2: float = 0.0  # Ja of the chosen size (Table 5-3), 0 without a size
     catalogue: Catalogue  # what it was sized from (not serialised)
+    selectable: bool = True  # the catalogue has indexers of the kind (else nothing is selected, and that is no failure)
 
     @property
     def failures(self) -> list[str]:
         """The required checks that fail: a size that carries M_V at the index rate and whose
-        static limit carries M_P (Eq 5-13, 5-14)."""
+        static limit carries M_P (Eq 5-13, 5-14); none where the catalogue offers no size of the kind."""
         s, t = self.selection, self.torques
+        if s is None and not self.selectable:
+            return []
         if s is None:
             return [f"no size of catalogue {self.catalogue_series} carries M_V = {t.design:.1f} N*m at "
                     f"{self.cycle.index_rate_per_min:.1f} index/min; lengthen the index time or split the load"]

@@ -19,7 +19,7 @@ from .catalogue import Catalogue, CatalogueSize, Configuration, load_catalogue
 from .inertia import body_inertia
 from .results import Coefficients, Selection, Sizing, Torques
 from .timing import Cycle, indexer_cycle, oscillator_cycle
-from ..spec.model import Spec
+from ..spec.model import Indexer, MotionSpec, Spec
 
 #: Largest recommended ratio of fixture centre distance to indexer centre distance (Eq 5-15).
 FIXTURE_RATIO_LIMIT = 4.0
@@ -68,22 +68,38 @@ def _select(catalogue: Catalogue, M_V: float, M_P: float, rate: float) -> Catalo
     return None
 
 
-def size_indexer(spec: Spec, base_dir: Path | None = None) -> Sizing:
-    """Size the indexer of `spec` (sections indexer, timing, load, life_h; catalogue optional)."""
-    indexer, timing, load = spec.require("indexer", "timing", "load", command="size")
+#: The law of a kind no catalogue row gives one for, and the spec names none (book 5.12's default).
+_MODIFIED_SINE = MotionSpec(law="modified_sine")
+
+
+def size_indexer(spec: Spec, base_dir: Path | None = None, *, indexer: Indexer | None = None,
+                 turns: float | None = None) -> Sizing:
+    """Size the indexer of `spec` (sections indexer, timing, load, life_h; catalogue optional):
+    `indexer` for the spec's own section (the one its cam section describes: api.jobs), its cam
+    turning `turns` times per index (default Eq 5-4, 5-5 of the parallel indexers). A catalogue
+    with no indexers of its kind sizes nothing: the cycle, torques and power are computed, and a
+    warning says no size was selected."""
+    timing, load = spec.require("timing", "load", command="size")
+    if indexer is None:
+        indexer = spec.require("indexer", command="size")
     if not load.bodies:
         raise BadInput("load.bodies: empty; list what the output drives (Table 5-2 shapes)")
     catalogue = load_catalogue(spec.catalogue, base_dir)
-    config = catalogue.configuration(indexer)
     warnings: list[str] = []
+    config = catalogue.configuration(indexer) if catalogue.offers(indexer.kind) else None
+    if config is None:
+        warnings.append(f"indexer.kind: catalogue {catalogue.series} has no {indexer.kind} indexers, so no size is "
+                        "selected; give a vendor catalogue with catalogue: FILE.yaml (docs/sizing.md, 'Catalogue files')")
 
     if indexer.oscillates:
+        assert indexer.stroke_deg is not None and indexer.rise_angle_deg is not None  # the model requires them
         cycle = oscillator_cycle(indexer.stroke_deg, indexer.rise_angle_deg, timing)
     else:
-        cycle = indexer_cycle(indexer.stops, indexer.input_angle_deg, timing)
+        assert indexer.stops is not None and indexer.input_angle_deg is not None  # the model requires them
+        cycle = indexer_cycle(indexer.stops, indexer.input_angle_deg, timing, turns)
     warnings.extend(cycle.warnings)
 
-    catalogue_law = law_of(config.motion)
+    catalogue_law = law_of(config.motion if config is not None else indexer.motion or _MODIFIED_SINE)
     if indexer.motion is not None:
         law = law_of(indexer.motion)
         if law.label() != catalogue_law.label():
@@ -115,7 +131,9 @@ def size_indexer(spec: Spec, base_dir: Path | None = None) -> Sizing:
 
     rate = cycle.index_rate_per_min
     chosen: CatalogueSize | None
-    if indexer.size:
+    if config is None:
+        chosen = None
+    elif indexer.size:
         chosen = catalogue.size(indexer.size)
     else:
         chosen = _select(catalogue, M_V, M_P, rate)
@@ -127,6 +145,7 @@ def size_indexer(spec: Spec, base_dir: Path | None = None) -> Sizing:
             catalogue.designation_of(chosen, indexer), chosen.size, rated, chosen.static_torque_Nm,
             rated / M_V, chosen.center_distance_mm, bool(indexer.size),
         )
+        assert config is not None  # a size is chosen only from a configuration of the kind
         Ja_chosen = chosen.output_inertia_kgm2[config.inertia]
         M_1 = tq.inertia_torque(Ja_chosen, a_max)  # Eq 5-16
         if selection.margin < 1.0:
@@ -140,7 +159,7 @@ def size_indexer(spec: Spec, base_dir: Path | None = None) -> Sizing:
                     f"load.fixture_center_distance_m: Ls/L = {ratio:.2f} > {FIXTURE_RATIO_LIMIT:g} (Eq 5-15); "
                     f"indexing accuracy suffers: choose a larger size or move the fixtures in"
                 )
-    else:
+    elif config is not None:
         warnings.append(
             f"no size of catalogue {catalogue.series} carries M_V = {M_V:.1f} N*m at {rate:.1f} index/min "
             f"(largest: {catalogue.sizes[-1].size}); lengthen the index time or split the load"
@@ -156,11 +175,11 @@ def size_indexer(spec: Spec, base_dir: Path | None = None) -> Sizing:
         cycle=cycle, coefficients=coeff, omega_max_rad_s=w_max, alpha_max_rad_s2=a_max, inertia_kgm2=J_T,
         inertia_parts=parts, life_factor=Cd, torques=torques, power_W=P, selection=selection,
         catalogue_series=catalogue.series, warnings=warnings, law=law, output_inertia_kgm2=Ja_chosen,
-        catalogue=catalogue,
+        catalogue=catalogue, selectable=config is not None,
     )
     # the book's M_1 uses the Ja of the size it chose, when the spec records it
     ref_size = spec.reference.size if spec.reference is not None and spec.reference.size else None
     ja_size = (catalogue.find_size(ref_size) or chosen) if ref_size else chosen
-    Ja = ja_size.output_inertia_kgm2[config.inertia] if ja_size is not None else None
-    result.book_comparison = comparison(spec, result, Ja)
+    Ja = ja_size.output_inertia_kgm2[config.inertia] if ja_size is not None and config is not None else None
+    result.book_comparison = comparison(spec, result, Ja, indexer)
     return result

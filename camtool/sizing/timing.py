@@ -82,15 +82,16 @@ def _index_speed(angle_deg: float, turns: float, timing: Timing, angle_name: str
     return t1, n_u
 
 
-def indexer_cycle(stops: int, index_angle_deg: float, timing: Timing) -> Cycle:
-    """Resolve the cycle of an indexer with `stops` stations (Eq 5-1..5-5).
+def indexer_cycle(stops: int, index_angle_deg: float, timing: Timing, turns: float | None = None) -> Cycle:
+    """Resolve the cycle of an indexer with `stops` stations (Eq 5-1..5-5), its cam turning
+    `turns` times per index (default the parallel indexers' Eq 5-4, 5-5: `cam_turns_per_index`).
 
     The index angle and one of t1, n_u or n_e fix the cycle; any further timing value is
     checked against them (exit 2 beyond 2 %, a warning beyond 0.1 %).
     """
     warnings: list[str] = []
     beta = index_angle_deg
-    turns = cam_turns_per_index(stops)
+    turns = cam_turns_per_index(stops) if turns is None else turns
     t1, n_u = _index_speed(beta, turns, timing, "the index angle", timing.index_rate_per_min, warnings)
     t2 = timing.dwell_time_s
     if t2 is not None:

@@ -1318,8 +1318,12 @@ class Spec(Section):
         "servo": ("servo",)}
 
     def missing_sections(self, job: str) -> list[str]:
-        """The sections `job` needs that this spec does not have."""
-        return [s for s in self.JOB_SECTIONS[job] if getattr(self, s) is None]
+        """The sections `job` needs that this spec does not have (an indexing cam section stands
+        for the indexer section of `size`: it has the stops, the index angle and the law)."""
+        present = {s for s in self.JOB_SECTIONS[job] if getattr(self, s) is not None}
+        if job == "size" and isinstance(self.cam, IndexingCam):
+            present.add("indexer")
+        return [s for s in self.JOB_SECTIONS[job] if s not in present]
 
     def jobs(self) -> list[str]:
         """The jobs `camtool batch` runs: the `run` list, or every job whose sections are here."""
