@@ -353,3 +353,31 @@ def test_each_component_reports_its_own_load(runner, cli, tmp_path):
     assert roller["equivalent_load_book"]["eq_4_13_N"] != pytest.approx(ball["equivalent_load_book"]["eq_4_13_N"], rel=1e-6)
     assert given["equivalent_load_N"] == 4000 and given["equivalent_load_book"] is None
     assert life_analysis(s, None, phi).components[0].equivalent_load_N == pytest.approx(roller["equivalent_load_N"])
+
+
+def test_life_on_a_roller_gear_spec_takes_the_designed_pressure_angle():
+    """A roller-gear spec with timing, load and a life section whose follower gives no pressure
+    angle: the load history takes the designed cam's (the main rib at the pitch point, Eq 3-38)
+    and its roller pitch radius, and says so (issue 'products'); a 0 deg angle given by hand
+    gives a smaller load, a 40 deg one a larger (the cam's peaks at 33.5 deg)."""
+    import yaml
+
+    from camtool import api
+
+    spec = yaml.safe_load((SPECS / "roller-gear-8stop.yaml").read_text())
+    life = yaml.safe_load((SPECS / "rotary-table-life.yaml").read_text())["life"]
+    ex1 = yaml.safe_load((SPECS / "book-5.12-ex1.yaml").read_text())
+    spec.pop("machining")
+    life["follower"] = {}
+    life.pop("contact")
+    spec.update(timing={"index_time_s": 0.2, "dwell_time_s": 0.4}, load=ex1["load"], life_h=16000, life=life)
+    r = api.life(spec)
+    d = r.to_dict()
+    assert d["load_history_from"] == {"pressure_angle": "the designed roller_gear cam, over the cycle",
+                                      "pitch_radius": "cam.roller_pitch_radius_mm"}
+    designed = d["components"][0]["equivalent_load_N"]
+    loads = []
+    for angle in (0.0, 40.0):
+        spec["life"]["follower"] = {"pressure_angle_deg": angle}
+        loads.append(api.life(spec).to_dict()["components"][0]["equivalent_load_N"])
+    assert loads[0] < designed < loads[1]

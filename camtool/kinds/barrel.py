@@ -19,6 +19,10 @@ from .results import GcodeResult
 from .solid import SolidCamResult, brep_of, flank_table, solid_fields, solid_report
 
 if TYPE_CHECKING:
+    from collections.abc import Callable
+
+    from ..life.load import PressureAngle
+    from ..spec.model import CamSection
     from ..geometry.barrel_design import BarrelDesign
     from ..geometry.solid_mesh import BodyMesh, FlankMesh
     from ..drawing.step import StepSolid
@@ -137,6 +141,15 @@ class Barrel(KindBase):
         parts = solid_fields(barrel, solid or step, lambda: cam_body(g, barrel.mesh_tolerance_m),
                              lambda: Turret.of(g), brep if step else None, "docs/barrel.md")
         return BarrelProfileResult(design=barrel, **parts)
+
+    def follower_pressure(self, cam: CamSection) -> Callable[[], PressureAngle | None] | None:
+        """The main groove's exact pressure angle at the effective radius R_c (Eq 3-23)."""
+        from ..geometry import barrel as b
+        from ..geometry.barrel_design import barrel_geometry
+        from .solid import follower_pressure
+
+        g = barrel_geometry(own(cam, BarrelCam))
+        return follower_pressure(b, g, g.effective_radius_m)
 
     def _job(self, spec: Spec, dialect: str) -> BarrelJob:
         """The groove's job for `dialect`: the exact X-Y-A program (axes: xya) or the book's X-A one."""

@@ -19,6 +19,10 @@ from .results import GcodeResult
 from .solid import SolidCamResult, brep_of, flank_table, solid_fields, solid_report
 
 if TYPE_CHECKING:
+    from collections.abc import Callable
+
+    from ..life.load import PressureAngle
+    from ..spec.model import CamSection
     from ..drawing.step import StepSolid
     from ..geometry.roller_gear import RollerGearGeometry
     from ..geometry.roller_gear_design import RollerGearDesign
@@ -114,6 +118,15 @@ class RollerGear(KindBase):
         parts = solid_fields(ribs, solid or step, lambda: cam_body(g, ribs.mesh_tolerance_m),
                              lambda: GloboidTurret.of(g), brep if step else None, "docs/roller-gear.md")
         return RollerGearProfileResult(design=ribs, **parts)
+
+    def follower_pressure(self, cam: CamSection) -> Callable[[], PressureAngle | None] | None:
+        """The main rib's exact pressure angle at the rollers' pitch point (Eq 3-38 at r2 = l)."""
+        from ..geometry import roller_gear as rg
+        from ..geometry.roller_gear_design import roller_gear_geometry
+        from .solid import follower_pressure
+
+        g = roller_gear_geometry(own(cam, RollerGearCam))
+        return follower_pressure(rg, g, g.pitch_radius_m)
 
     def option_problem(self, options: GcodeOptions) -> str | None:
         """The program writes decimal words, and makes no node table."""

@@ -9,12 +9,17 @@ from dataclasses import dataclass
 from functools import cached_property
 from typing import TYPE_CHECKING, Any, ClassVar
 
+import numpy as np
+
+from ..geometry.indexing import main_rollers
 from ..jsondoc import jsonable
 from ..report import Report, Table, fmt
 from .results import ProfileResult
 
 if TYPE_CHECKING:
     from ..drawing.step import Blank, StepSolid
+    from ..geometry.flank_checks import Family
+    from ..life.load import PressureAngle
     from ..geometry.barrel_design import BarrelDesign
     from ..geometry.roller_gear_design import RollerGearDesign
     from ..geometry.solid_mesh import BodyMesh, FlankMesh, GrooveModel
@@ -114,6 +119,19 @@ def solid_report(d: dict[str, Any], what: str, ratio: str, rows: tuple[tuple[str
     return Report(headline=f"{what} cam: n = {d['stops']}, Gm = {d['threads']}, θh = {d['index_angle_deg']:g}°, "
                            f"{d['hand']} hand, {ratio}, law {d['motion_law']}",
                   tables=(Table("Design checks", rows), flanks))
+
+
+def follower_pressure(family: Family, g: Any, along_m: float) -> Callable[[], PressureAngle]:
+    """The follower's pressure angle over the cycle of a right-angle cam, for the life job's load
+    history (4.4.1): the main groove's or rib's exact |psi| at `along_m` on the roller (the
+    effective radius R_c, or the pitch point), Eq 3-23 or 3-38, of the first main roller
+    (`indexing.main_rollers`); in the dwell, its value at the index's end, where the roller stands."""
+    tau_0 = float(g.start_angle(int(main_rollers(g.threads)[0])))
+
+    def phi(T: np.ndarray, torque: np.ndarray, indexing: np.ndarray) -> np.ndarray:
+        return np.abs(family.pressure_angle(g, np.where(indexing, T, 1.0), along_m, tau_0))
+
+    return lambda: phi
 
 
 def flank_table(title: str, reports: list[dict[str, Any]], label: str, along: str, approximate: str) -> Table:

@@ -50,6 +50,7 @@ class LifeAnalysis:
     hertz: dict | None = None
     indexer: dict | None = None
     warnings: list[str] = field(default_factory=list)
+    taken_from: dict[str, str] | None = None  # where the load history's pressure angle and radius came from
 
     @property
     def failures(self) -> list[str]:
@@ -100,6 +101,7 @@ class LifeAnalysis:
             "required_life_h": self.required_life_h,
             "limiting_component": self.limiting_component,
             "indexer": self.indexer,
+            **({"load_history_from": self.taken_from} if self.taken_from else {}),
             "feasible": self.feasible,
             "failures": self.failures,
             "warnings": self.warnings,
@@ -140,7 +142,8 @@ def follower_load_history(spec: Spec, sizing: Sizing, a4: float,
                           pressure_history: Callable[[], PressureAngle | None] | None) -> LoadHistory:
     """The follower load over one cycle from the sizing result (needs life.follower), with the
     pressure angle given, or over the cycle from `pressure_history()` (the synthesised cam)."""
-    life, indexer = spec.require("life", "indexer", command="life")
+    life = spec.require("life", command="life")
+    oscillates = spec.indexer is not None and spec.indexer.oscillates  # else the cam section is the indexer
     if life.follower is None:
         raise BadInput("life.follower: needed to derive follower loads; give pressure_angle_deg and pitch_radius_mm, "
                        "or add a cam section")
@@ -152,14 +155,15 @@ def follower_load_history(spec: Spec, sizing: Sizing, a4: float,
         phi = math.radians(life.follower.pressure_angle_deg)
     else:
         if spec.cam is None or pressure_history is None:
-            raise BadInput("life.follower.pressure_angle_deg: required without a parallel cam section")
+            raise BadInput("life.follower.pressure_angle_deg: required without a cam section whose design gives the "
+                           "follower's pressure angle (parallel, barrel, roller_gear)")
         phi = pressure_history()
         if phi is None:
             raise BadInput("cam: the cam is infeasible (camtool profile says why); give "
                            "life.follower.pressure_angle_deg")
     cyc, t = sizing.cycle, sizing.torques
     # an oscillator strokes out and back in one turn: two equal halves (example 6's t2 = t4)
-    halves = 2.0 if indexer.oscillates else 1.0
+    halves = 2.0 if oscillates else 1.0
     index_fraction = cyc.index_angle_rad * halves / (2.0 * math.pi)
     return cycle_history(
         sizing.law, index_fraction, cyc.output_angle_rad, cyc.index_time_s,
@@ -200,6 +204,7 @@ def life_analysis(spec: Spec, base_dir: Path | None = None,
         life.contact is not None and life.contact.load_N is None
     )
     history = None
+    taken: dict[str, str] | None = None
     if needs_history:
         if sizing is None:
             raise BadInput(
@@ -207,6 +212,14 @@ def life_analysis(spec: Spec, base_dir: Path | None = None,
                 "sections to derive it from; give equivalent_load_N"
             )
         history = follower_load_history(spec, sizing, a4, pressure_history)
+        follower = life.follower
+        assert follower is not None  # the history needs it (follower_load_history)
+        taken = {
+            "pressure_angle": ("life.follower.pressure_angle_deg" if follower.pressure_angle_deg is not None
+                               else f"the designed {spec.cam.kind if spec.cam else ''} cam, over the cycle"),
+            "pitch_radius": ("life.follower.pitch_radius_mm" if follower.pitch_radius_mm is not None
+                             else "cam.roller_pitch_radius_mm"),
+        }
 
     comps = []
     for c in life.components:
@@ -247,6 +260,7 @@ def life_analysis(spec: Spec, base_dir: Path | None = None,
     result = LifeAnalysis(
         components=comps, factors={"a1": a1, "a2": a2, "a4": a4, "f_t": f_t, "f_H": f_H, "viscosity_cSt": nu},
         system_life_h=system, limiting_component=limiting, required_life_h=spec.life_h, warnings=warnings,
+        taken_from=taken,
     )
     if life.contact is not None:
         result.hertz = _hertz(spec, history)
