@@ -281,3 +281,39 @@ def test_an_implausible_value_warns_naming_its_field_and_strict_refuses_it(tmp_p
     assert strict.exit_code == 2 and "diameter_m = 40 m" in strict.output
     # the bundled specs are all plausible
     assert "implausible" not in CliRunner().invoke(cli, ["check", str(SPECS)]).output
+
+
+@pytest.mark.parametrize("old, new, message", [
+    ("stops: 6 ", "stops: true ", "indexer.stops: must be a whole number, got true"),
+    ("index_time_s: 0.21", "index_time_s: false", "timing.index_time_s: must be a number, got false"),
+    ("mass_kg: 31,", 'mass_kg: "31",', "load.bodies[0].mass_kg: must be a number, got the text '31'"),
+    ("life_h: 16000", "life_h: '16000'", "life_h: must be a number, got the text '16000'"),
+])
+def test_numbers_are_numbers_as_written(tmp_path, old, new, message):
+    """A boolean or a quoted number in a number field is refused, naming the field (pydantic
+    would read true as 1 and "31" as 31 unseen; issue 'products'); a fraction field still takes
+    "1/6", and a plain 1e-3 (text to YAML 1.1) is a number."""
+    from click.testing import CliRunner
+
+    from camtool.cli.main import cli
+
+    text = (SPECS / "book-5.12-ex1.yaml").read_text()
+    assert old in text
+    path = tmp_path / "s.yaml"
+    path.write_text(text.replace(old, new))
+    r = CliRunner().invoke(cli, ["check", str(path)])
+    assert r.exit_code == 2 and message in r.output and len(r.output.strip().splitlines()) == 1, r.output
+    path.write_text(text.replace("ratio: 1 ", "ratio: 1/6 ").replace("index_time_s: 0.21", "index_time_s: 21e-2"))
+    assert load_spec(path).timing.index_time_s == pytest.approx(0.21) and load_spec(path).load.ratio == pytest.approx(1 / 6)
+
+
+def test_a_mapping_as_pyyaml_gives_it_keeps_its_exponent_numbers():
+    """Through the library a mapping from yaml.safe_load (YAML 1.1: 21e-2 is the text "21e-2")
+    is read as before: only a number quoted in a spec file is refused."""
+    import yaml
+
+    from camtool.spec.load import validate
+
+    data = yaml.safe_load((SPECS / "book-5.12-ex1.yaml").read_text().replace("index_time_s: 0.21", "index_time_s: 21e-2"))
+    assert isinstance(data["timing"]["index_time_s"], str)
+    assert validate(data, "spec").timing.index_time_s == pytest.approx(0.21)

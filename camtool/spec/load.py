@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import difflib
 import math
+import re
 import typing
 from collections.abc import Mapping
 from typing import Any
@@ -19,7 +20,7 @@ import yaml
 from pydantic import BaseModel, ValidationError
 
 from ..errors import BadInput
-from .model import Registered, Spec, unit_of
+from .model import QuotedNumber, Registered, Spec, unit_of
 
 
 @dataclass(frozen=True)
@@ -92,10 +93,32 @@ def _construct_int(loader: yaml.SafeLoader, node: yaml.ScalarNode):
     return yaml.constructor.SafeConstructor.construct_yaml_int(loader, node)
 
 
+def _construct_str(loader: yaml.SafeLoader, node: yaml.ScalarNode):
+    """Text; a finite number in quotes ("12") is marked (spec.model.QuotedNumber), so that a
+    number field refuses it as text where pydantic would read it as the number."""
+    value = yaml.constructor.SafeConstructor.construct_yaml_str(loader, node)
+    if node.style in ("'", '"'):
+        try:
+            if math.isfinite(float(value)):
+                return QuotedNumber(value)
+        except ValueError:
+            pass
+    return value
+
+
+#: A number in scientific notation that YAML 1.2 reads as a float and PyYAML's YAML 1.1 as text
+#: (1e-9 without a point, 1.5e3 without the exponent's sign), which would then reach a number
+#: field as the string "1e-9".
+_EXPONENT_FLOAT = re.compile(r"^[-+]?(?:[0-9][0-9_]*(?:\.[0-9_]*)?|\.[0-9_]+)[eE][-+]?[0-9]+$")
+
+
 def _rules(loader: type[yaml.SafeLoader] | type[yaml.CSafeLoader]) -> None:
-    """The constructors of a spec's loader."""
+    """The constructors and resolvers of a spec's loader: a plain 1e-9 is a number (YAML 1.2),
+    so that quoted text in a number field can be refused as text (spec.model.NotANumber)."""
     loader.add_constructor(yaml.resolver.BaseResolver.DEFAULT_MAPPING_TAG, _construct_mapping)
     loader.add_constructor("tag:yaml.org,2002:int", _construct_int)
+    loader.add_implicit_resolver("tag:yaml.org,2002:float", _EXPONENT_FLOAT, list("-+.0123456789"))
+    loader.add_constructor("tag:yaml.org,2002:str", _construct_str)
 
 
 _rules(_UniqueKeyLoader)

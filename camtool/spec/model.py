@@ -8,6 +8,7 @@ so a misspelt key is never silently ignored. The spec keeps the units the engine
 from __future__ import annotations
 
 import math
+import types
 import typing
 from fractions import Fraction
 from typing import Annotated, Any, ClassVar, Literal, Union
@@ -89,13 +90,76 @@ def _units_in_schema(schema: dict, model) -> None:
             prop["description"] = f"{text} [{unit}]".strip()
 
 
+class NotANumber:
+    """What a number field was given instead of a number: true or false (which would read as 1
+    and 0) or a number as quoted text. No number validator takes it; its repr is the input."""
+
+    def __init__(self, value: bool | str) -> None:
+        self.value = value
+
+    def __repr__(self) -> str:
+        if isinstance(self.value, bool):
+            return str(self.value).lower()
+        return f"the text {self.value!r} (write the number without quotes)"
+
+
+class QuotedNumber(str):
+    """A number written in quotes in a spec file ("12"), as the spec's loader reads it
+    (spec.load): text to YAML, which pydantic would turn into a number unseen."""
+
+
+def _is_number_field(field: Any) -> bool:
+    """Whether a field holds a number (int or float, optional or constrained) and no text: a
+    fraction field (`PositiveRatio`, "1/6") takes text by design."""
+    if any(isinstance(m, BeforeValidator) for m in field.metadata):
+        return False
+
+    def numeric(t: Any) -> bool:
+        if t in (int, float):
+            return True
+        args = [a for a in typing.get_args(t) if a is not type(None)]
+        if typing.get_origin(t) is Annotated:
+            return numeric(args[0])
+        return bool(args) and typing.get_origin(t) in (Union, types.UnionType) and all(numeric(a) for a in args)
+
+    return numeric(field.annotation)
+
+
 class Section(BaseModel):
     """Base of every spec section: unknown keys are rejected, values are validated on edit, and
     no number may be NaN or infinite (nor the strings "nan" and "inf"): a check that compares a
-    NaN passes or fails for no reason."""
+    NaN passes or fails for no reason. A number is a number as written: neither true or false
+    (which pydantic would read as 1 and 0) nor quoted text ("12")."""
 
     model_config = ConfigDict(extra="forbid", validate_assignment=True, frozen=False, allow_inf_nan=False,
                               str_max_length=MAX_TEXT_CHARS, json_schema_extra=_units_in_schema)
+
+    @model_validator(mode="before")
+    @classmethod
+    def _numbers_as_written(cls, data: Any) -> Any:
+        """A number field given true, false or a number in quotes (`QuotedNumber`) gets a value
+        no number parses (`NotANumber`), so that the field itself is refused with its place and
+        its input. Text that is no number is refused by the field as it always was."""
+        if not isinstance(data, dict):
+            return data
+        out = None
+        for name, value in data.items():
+            field = cls.model_fields.get(name)
+            if field is None or not isinstance(value, (bool, QuotedNumber)) or not _is_number_field(field):
+                continue
+            out = dict(data) if out is None else out
+            out[name] = NotANumber(value)
+        return data if out is None else out
+        if isinstance(value, bool):
+            raise ValueError(f"must be a number, not {str(value).lower()}")
+        if isinstance(value, str):
+            try:
+                finite = math.isfinite(float(value))
+            except ValueError:
+                finite = True
+            if finite:  # "nan" and "inf" are refused as every non-finite number is, by pydantic
+                raise ValueError(f"must be a number, not the text {value!r}: write it without quotes")
+        return value
 
 
 class MotionSpec(BaseModel):
