@@ -32,6 +32,13 @@ class CheckFailed(CamtoolError):
     exit_code = EXIT_CHECK_FAILED
 
 
+class ArtefactFailed(CamtoolError):
+    """A sound design's artefact (its B-rep solid) could not be made: a limit of camtool's
+    builder or of the CAD kernel, not of the design (exit 1, with the design's parameters)."""
+
+    exit_code = EXIT_INTERNAL
+
+
 class NonFiniteInCheck(CamtoolError):
     """A NaN or an infinity reached a required check: a bug (exit 1), because a comparison with
     NaN is false either way and the check would pass or fail for no reason."""

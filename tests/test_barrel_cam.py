@@ -335,7 +335,8 @@ def test_stl_is_for_barrel_cams_and_needs_a_solid(runner, cli, tmp_path):
                     .replace("effective_radius_mm: 64", "effective_radius_mm: 30").replace("roller_length_mm: 16",
                                                                                           "roller_length_mm: 10"))
     r = runner.invoke(cli, ["profile", str(spec), "--stl", str(stl), "--allow-infeasible"])
-    assert r.exit_code == 3 and "undercut" in r.output and not stl.exists()
+    # --allow-infeasible writes what can be made and says what it could not (issue 'products')
+    assert r.exit_code == 0 and "undercut" in r.output and "--stl not written" in r.output and not stl.exists()
 
 
 @pytest.mark.slow
@@ -400,13 +401,16 @@ def test_a_solid_with_a_roller_in_it_is_not_written(runner, cli, tmp_path):
     """The cycloid on specs/barrel-6stop.yaml's cam, beyond the pressure-angle limit (51.6 deg):
     where the third roller leaves the cam its pressing flank's envelope folds over, the envelope
     solid is not the swept groove there and the simulation finds that roller in material. The
-    design is infeasible; with --allow-infeasible the drawing is written, the solid is not."""
+    design is infeasible; with --allow-infeasible the drawing is written, the solid is not, and
+    the command says why (a command that writes files exits 0)."""
     spec = tmp_path / "cycloid.yaml"
     spec.write_text(SPEC.read_text().replace("motion: {law: modified_sine}", "motion: {law: cycloid}"))
     stl, dxf = tmp_path / "cam.stl", tmp_path / "groove.dxf"
     r = runner.invoke(cli, ["profile", str(spec), "--stl", str(stl), "--dxf", str(dxf), "--allow-infeasible"])
-    assert r.exit_code == 3 and "--stl: the solid is not written" in r.output and "envelope folds" in r.output
-    assert not stl.exists() and not dxf.exists()
+    assert r.exit_code == 0 and "--stl not written: the solid is not written" in r.output and "envelope folds" in r.output
+    assert not stl.exists() and dxf.exists()
+    r = runner.invoke(cli, ["profile", str(spec), "--stl", str(stl), "--dxf", str(dxf), "--force"])
+    assert r.exit_code == 3 and not stl.exists()
 
 
 def test_a_many_stop_turret_has_more_rollers_in_the_groove():

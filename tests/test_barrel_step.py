@@ -155,7 +155,8 @@ def test_step_is_for_barrel_cams_and_needs_the_kernel(runner, cli, tmp_path, mon
 @pytest.mark.slow
 def test_a_step_solid_that_fails_its_checks_is_not_written(runner, cli, tmp_path, monkeypatch, made, message):
     """The kernel's solid is held to one valid solid of the mesh's volume (within 0.5 %): a solid
-    that is not (here the kernel's answer replaced) exits 3 and writes no file, even with
+    that is not (here the kernel's answer replaced) is the builder's fault, not the design's
+    (issue 'products'): it exits 1 naming the design and writes no file, even with
     --allow-infeasible."""
     import dataclasses
 
@@ -171,4 +172,4 @@ def test_a_step_solid_that_fails_its_checks_is_not_written(runner, cli, tmp_path
     monkeypatch.setattr(step_module, "cam_step", kernel_says)
     step = tmp_path / "cam.step"
     r = runner.invoke(cli, ["profile", str(SPEC), "--step", str(step), "--allow-infeasible"])
-    assert r.exit_code == 3 and message in r.output and not step.exists(), r.output
+    assert r.exit_code == 1 and message in r.output and "not of the design" in r.output and not step.exists(), r.output

@@ -478,3 +478,27 @@ def test_words_longer_than_the_control_holds_are_refused():
     with pytest.raises(ValueError, match="more than 8 digits"):
         get_dialect("fanuc", integer_unit=0.0001).render(Program(1, "t", blocks=[Feed(12345.0, 0.0)]))
     assert "X99999999" in get_dialect("fanuc", integer_unit=0.001).render(Program(1, "t", blocks=[Feed(99999.999, 0.0)]))
+
+
+@pytest.mark.slow
+def test_dialect_bk211_on_the_command_line_writes_a_plate_program_in_chords(tmp_path):
+    """--dialect overrides the spec's dialect where the program can be made (issue 'products'):
+    a plate spec of biarcs under G41 becomes BK211's tool-centre path in chords, said in a
+    warning, and measured within its tolerance; where it cannot (a roller-gear cam on BK211) the
+    option is refused as before."""
+    from click.testing import CliRunner
+
+    from camtool import api
+    from camtool.cli.main import cli
+
+    path = tmp_path / "coarse.yaml"
+    path.write_text((SPECS / "book-11.2-example1.yaml").read_text().replace("tolerance_mm: 0.01", "tolerance_mm: 0.1"))
+    r = api.gcode(path, dialect="bk211")
+    d = r.to_dict()
+    assert r.passed and d["arcs"] == 0 and d["lines"] > 0 and d["dialect"] == "bk211"
+    assert r.warnings[0].startswith("--dialect bk211: the tool-centre path in chords") and d["warnings"] == list(r.warnings)
+    assert all(w["max_deviation_mm"] <= 0.1 for w in d["walls"])
+    out = CliRunner().invoke(cli, ["gcode", str(path), "--dialect", "bk211", "-o", str(tmp_path / "p.bk")])
+    assert out.exit_code == 0 and "warning: --dialect bk211" in out.output and (tmp_path / "p.bk").exists()
+    refused = CliRunner().invoke(cli, ["gcode", str(SPECS / "roller-gear-8stop.yaml"), "--dialect", "bk211"])
+    assert refused.exit_code == 2 and "--dialect bk211" in refused.output

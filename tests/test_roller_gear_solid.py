@@ -9,9 +9,10 @@ import math
 
 import numpy as np
 import pytest
+
 from scipy.integrate import quad
 
-from conftest import SPECS, freecad_reads_mesh, freecad_reads_step
+from conftest import SPECS, freecad_reads_mesh, freecad_reads_step, needs_matplotlib
 from camtool.geometry import roller_gear as rg
 from camtool.geometry import roller_gear_body as rb
 from camtool.geometry.roller_gear_design import ribs, roller_gear_geometry
@@ -245,8 +246,8 @@ def test_step_is_one_valid_solid_in_freecad_with_the_mesh_volume(runner, cli, tm
 def test_a_solid_with_a_roller_in_it_is_not_written(runner, cli, tmp_path):
     """A cycloid over 100 deg: near the line of centres the end discs of the cutter sweep deeper
     than the envelope of their own diameter (the bottom's envelope folds over), so the rollers
-    carried through the turn find material at their outer end: exit 3, the reason given, and no
-    file even with --allow-infeasible (docs/roller-gear.md)."""
+    carried through the turn find material at their outer end: exit 3, the reason given, and with
+    --allow-infeasible no solid, saying why (docs/roller-gear.md)."""
     import yaml
 
     data = yaml.safe_load(SPEC.read_text())
@@ -255,7 +256,65 @@ def test_a_solid_with_a_roller_in_it_is_not_written(runner, cli, tmp_path):
     path.write_text(yaml.safe_dump(data))
     stl = tmp_path / "cam.stl"
     r = runner.invoke(cli, ["profile", str(path), "--stl", str(stl), "--allow-infeasible"])
-    assert r.exit_code == 3 and "the solid is not written" in r.output and "docs/roller-gear.md" in r.output
-    assert not stl.exists()
+    assert r.exit_code == 0 and "--stl not written: the solid is not written" in r.output
+    assert "docs/roller-gear.md" in r.output and not stl.exists()
     r = runner.invoke(cli, ["profile", str(path)])  # the table for people says why, too
     assert r.exit_code == 3 and "infeasible: the simulated rollers against the solid" in r.output, r.output
+
+
+#: A 6-stop roller-gear cam the B-rep builder cannot close (issue 'products': "1 shells, 4 free
+#: edges"): a sound design, its mesh solid verified, only its B-rep fails.
+SIX_STOPS = {"name": "roller-gear 6 stops", "cam": {
+    "kind": "roller_gear", "stops": 6, "threads": 1, "index_angle_deg": 120, "center_distance_mm": 130,
+    "roller_pitch_radius_mm": 65, "roller_radius_mm": 12, "roller_length_mm": 14, "motion": {"law": "modified_sine"}}}
+
+
+@pytest.mark.slow
+@needs_kernel
+def test_a_b_rep_the_builder_cannot_close_is_its_fault_not_the_designs(tmp_path):
+    """The design passes (its verdict does not take in the B-rep); --step then fails with exit 1,
+    saying it is the builder's limit and naming the design, and writes no file; without --step
+    the STL is written."""
+    import yaml
+    from click.testing import CliRunner
+
+    from camtool import api
+    from camtool.cli.main import cli
+
+    r = api.profile(SIX_STOPS, step=True)
+    assert r.passed, r.failures
+    assert r.brep is None and r.step_problem and "free edges" in r.step_problem
+    assert r.fault("step") and "not of the design" in r.fault("step") and r.problem("stl") is None
+    spec = tmp_path / "rg6.yaml"
+    spec.write_text(yaml.safe_dump(SIX_STOPS))
+    out = CliRunner().invoke(cli, ["profile", str(spec), "--step", str(tmp_path / "c.step"), "--stl", str(tmp_path / "c.stl")])
+    assert out.exit_code == 1 and "--step:" in out.output and "stops 6" in out.output and "index_angle_deg 120" in out.output
+    assert not (tmp_path / "c.step").exists() and not (tmp_path / "c.stl").exists()
+    ok = CliRunner().invoke(cli, ["profile", str(spec), "--stl", str(tmp_path / "c.stl")])
+    assert ok.exit_code == 0 and (tmp_path / "c.stl").stat().st_size > 0
+
+
+@pytest.mark.slow
+@needs_matplotlib
+def test_allow_infeasible_writes_every_output_that_can_be_made(tmp_path):
+    """A 4-stop design over its pressure-angle limit whose flanks' envelope folds (a roller in
+    the solid): with --allow-infeasible the JSON and the figure are written and the solid is not,
+    saying why; without it, exit 3 and nothing."""
+    import json
+
+    import yaml
+    from click.testing import CliRunner
+
+    from camtool.cli.main import cli
+
+    spec = json.loads(json.dumps(SIX_STOPS))
+    spec["cam"]["stops"] = 4
+    path = tmp_path / "rg4.yaml"
+    path.write_text(yaml.safe_dump(spec))
+    args = ["profile", str(path), "--stl", str(tmp_path / "c.stl"), "--plot", str(tmp_path / "c.png")]
+    r = CliRunner().invoke(cli, args)
+    assert r.exit_code == 3 and not (tmp_path / "c.png").exists()
+    r = CliRunner().invoke(cli, args + ["--allow-infeasible"])
+    assert r.exit_code == 0, r.output
+    assert (tmp_path / "c.png").exists() and not (tmp_path / "c.stl").exists()
+    assert "--stl not written: the solid is not written" in r.output

@@ -6,12 +6,13 @@ program, its nodes, its deviation on the pitch surface and the flanks its cutter
 
 from __future__ import annotations
 
+import dataclasses
 import math
 import os
 
 from ..errors import BadInput
 from .results import GcodeResult
-from .source import SpecLike, about, open_spec
+from .source import Source, SpecLike, about, open_spec
 
 #: The least increments `integer_units` accepts [mm]: IS-C (0.0001) to a whole millimetre.
 INTEGER_UNIT_RANGE_MM = (1e-4, 1.0)
@@ -50,13 +51,22 @@ def gcode(spec: SpecLike, *, dialect: str | None = None, arc_format: str = "ij",
         m = src.spec.require("machining", command="gcode")
     name = dialect or m.dialect
     problem = m.dialect_problem(name)  # the options' own faults (not the spec's): named by the option
-    if problem:
+    changed = m.for_dialect(name) if problem and dialect and dialect != m.dialect else None
+    if problem and changed is None:
         who = "--dialect" if dialect and dialect != m.dialect else f"{src.label}: machining.dialect"
         raise BadInput(f"{who} {name}: {problem}")
+    note = ""
+    if changed is not None:  # the override, where the program can be made: the section as it writes it
+        m, note = changed
+        src = Source(src.spec.model_copy(update={"machining": m}), src.base_dir, src.label)
     kind = of_machining(m)
     options = GcodeOptions(dialect=name, arc_format=arc_format, integer_units=integer_units, node_table=node_table)
     refused = kind.option_problem(options)
     if refused:
         raise BadInput(refused)
     with about(src.label):
-        return kind.gcode(src.spec, src.base_dir, options)
+        result = kind.gcode(src.spec, src.base_dir, options)
+    if not note:
+        return result
+    document = {**result.document, "warnings": [note, *result.document.get("warnings", [])]}
+    return dataclasses.replace(result, warnings=(note, *result.warnings), document=document)

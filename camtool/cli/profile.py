@@ -46,7 +46,7 @@ def profile(spec: str, allow_infeasible: bool, as_json: bool, force: bool, **art
     """
     from ..api import profile as profile_job
     from ..atomic import Outputs
-    from ..errors import EXIT_CHECK_FAILED, BadInput, CheckFailed
+    from ..errors import EXIT_CHECK_FAILED, ArtefactFailed, BadInput, CheckFailed
 
     paths = {option(name): str(path) if path else None for name, path in artefacts.items() if name not in FORMS}
     outputs = Outputs(force, **paths)
@@ -66,13 +66,23 @@ def profile(spec: str, allow_infeasible: bool, as_json: bool, force: bool, **art
         figure_fmt = figure_format(str(artefacts["plot"])) if artefacts["plot"] else None
         pyplot()  # --pdf draws with matplotlib as well
     result = profile_job(spec, step=bool(artefacts["step"]), artefacts=tuple(wanted.values()))
+    for opt, artefact in wanted.items():
+        fault = result.fault(artefact)
+        if fault:
+            raise ArtefactFailed(f"{opt}: {fault}")
     writing = result.passed or allow_infeasible
+    skipped: dict[str, str] = {}
     if writing:
         for opt, artefact in wanted.items():
             problem = result.problem(artefact)
-            if problem:
+            if problem and not allow_infeasible:
                 raise CheckFailed(f"{opt}: {problem}")
-        outputs.write({opt: result.artefact(artefact, figure_fmt or "png") for opt, artefact in wanted.items()})
+            if problem:  # --allow-infeasible writes every output that can be made
+                skipped[opt] = problem
+        outputs.write({opt: result.artefact(artefact, figure_fmt or "png") for opt, artefact in wanted.items()
+                       if opt not in skipped})
+    for opt, why in skipped.items():
+        click.echo(f"camtool: {opt} not written: {why}", err=True)
     if as_json:
         emit_json(result.to_dict())
     else:

@@ -77,9 +77,15 @@ class ProfileResult(JobResult):
         that writes it fails the check with this (exit 3)."""
         return None
 
+    def fault(self, artefact: str) -> str | None:
+        """Why an artefact of a sound design could not be made (the builder's limit, not the
+        design's): a command that writes it fails with this (exit 1); None when it can be made."""
+        return None
+
     def batch_files(self) -> dict[str, bytes | str]:
         """The artefacts `camtool batch` writes for this result, by their fixed file names."""
-        return {file: self.artefact(name) for file, name in self.BATCH_FILES.items() if self.problem(name) is None}
+        return {file: self.artefact(name) for file, name in self.BATCH_FILES.items()
+                if self.problem(name) is None and self.fault(name) is None}
 
     def figure(self, fmt: str = "png") -> bytes:
         """The cam and its pressure angles as a figure (png, jpg, svg or pdf; needs matplotlib)."""

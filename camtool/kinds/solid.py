@@ -63,14 +63,25 @@ class SolidCamResult(ProfileResult):
 
     def problem(self, artefact: str) -> str | None:
         """The solid is written when it was made and the rollers found it where they run; the
-        B-rep when it was made and passed its checks."""
+        B-rep when it was made and passed its checks (`fault` says why a sound design has none)."""
         if artefact in ("stl", "step") and self.solid_problem:
             return self.solid_problem
         if artefact == "stl" and self.body is None:
             return "the solid was not made (api.profile(..., solid=True))"
-        if artefact == "step" and self.brep is None:
-            return self.step_problem or "the B-rep was not made (api.profile(..., step=True))"
+        if artefact == "step" and self.brep is None and not self.step_problem:
+            return "the B-rep was not made (api.profile(..., step=True))"
         return None
+
+    def fault(self, artefact: str) -> str | None:
+        """Why the B-rep of a design whose solid is sound could not be made (the builder's or
+        the kernel's limit, not the design's), with the design's parameters."""
+        if artefact != "step" or self.brep is not None or not self.step_problem or self.solid_problem:
+            return None
+        d = self.document
+        keys = ("kind", "stops", "threads", "index_angle_deg", "hand", "motion_law")
+        params = ", ".join(f"{k} {d[k]:g}" if isinstance(d[k], float) else f"{k} {d[k]}" for k in keys if k in d)
+        return (f"{self.step_problem}; a limit of camtool's B-rep builder (docs/roller-gear.md, docs/barrel.md), not of "
+                f"the design, whose solid (--stl) is sound; the design: {params}")
 
     @cached_property
     def stl(self) -> bytes:
@@ -85,7 +96,7 @@ class SolidCamResult(ProfileResult):
     def solid_is_the_groove(self) -> bool:
         """Whether the simulated rollers found the solid right where they run: no roller in its
         material beyond the tolerance (a solid with a roller in it is not written, even with
-        --allow-infeasible; docs/barrel.md)."""
+        --allow-infeasible, which writes the other outputs; docs/barrel.md)."""
         return (self.body is not None and self.simulation is not None
                 and self.simulation.max_penetration_m <= self.body.tolerance_m)
 
@@ -184,9 +195,11 @@ def solid_fields(design: BarrelDesign | RollerGearDesign, wanted: bool, make_bod
                       "mesh_tolerance_mm": body.tolerance_m * 1000.0,
                       "x_range_mm": [v * 1000.0 for v in body.x_range_m], "simulation": report.as_dict()}
         if make_brep is not None:
+            # the B-rep is camtool's construction of the same flanks: where it cannot be made, the
+            # design is not the worse for it (SolidCamResult.fault), and its verdict stays as it is
             with progress.task("making the cam's B-rep solid"):
                 brep, d["solid"]["step"], problems = make_brep(body)
-            failures += problems
+            d["solid"]["step"]["problems"] = problems
             step_problem = problems[0] if problems else None
     d["failures"] = failures
     d["feasible"] = not failures

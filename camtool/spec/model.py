@@ -426,6 +426,11 @@ class MachiningSection(Section):
         """What keeps this section from milling the spec's cam section `cam` (None: it can)."""
         return None
 
+    def for_dialect(self, dialect: str) -> tuple[MachiningSection, str] | None:
+        """This section as `dialect` (a command line's override) can write it, with what was
+        changed, or None where it cannot (the section as it is, when it can already)."""
+        return (self, "") if self.dialect_problem(dialect) is None else None
+
 
 class IndexingCam(CamSection):
     """What every indexing cam has: the stops of its output, the cam angle of one index and the
@@ -846,6 +851,17 @@ class PlateMachining(_MachiningCommon):
         if dialect == "bk211" and (self.fit != "lines" or self.compensation != "none"):
             return ("BK211 programs move in straight increments of the tool centre (Table 11-2, 11.1.7 item 4); "
                     "use fit: lines and compensation: none")
+        return None
+
+    def for_dialect(self, dialect: str) -> tuple[MachiningSection, str] | None:
+        """BK211 moves the tool centre in straight increments: the contour fitted with chords and
+        no cutter compensation (Table 11-2, 11.1.7 item 4)."""
+        if self.dialect_problem(dialect) is None:
+            return self, ""
+        if dialect == "bk211":
+            changed = self.model_copy(update={"fit": "lines", "compensation": "none", "dialect": dialect})
+            return changed, ("--dialect bk211: the tool-centre path in chords (fit: lines, compensation: none, "
+                             f"in place of the spec's fit: {self.fit}, compensation: {self.compensation})")
         return None
 
     def cam_problem(self, cam: CamSection | None) -> str | None:
