@@ -126,6 +126,7 @@ def test_delta_out_of_groove_tolerance_is_refused(runner, cli, tmp_path, delta, 
     assert not out.exists() and not table.exists()
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("dialect", ["bk211", "fanuc"])
 @pytest.mark.parametrize("change", ["", "no_delta", "no_takeup", "chord", "no_guides", "no_dwell"])
 def test_every_program_closes(runner, cli, tmp_path, dialect, change):
@@ -233,6 +234,7 @@ def test_table_option_is_for_barrel_cams(runner, cli, tmp_path):
     assert r.exit_code == 2 and "barrel cams" in r.output
 
 
+@pytest.mark.slow
 def test_cut_is_backplotted_against_the_groove_path(runner, cli, tmp_path):
     """The cut's chords stay within the chord tolerance plus half a diagonal of the least
     increments of the true groove path; 5 deg steps on the cam curve do not, and are refused."""
@@ -254,6 +256,7 @@ def test_no_block_is_more_than_one_count_off(rows):
         assert abs(b["dtable_pulses"] - (b["table_deg"] - a["table_deg"]) * 80) < 1.0
 
 
+@pytest.mark.slow
 def test_fanuc_integer_words_close(runner, cli, tmp_path):
     """--integer-units 0.001: words in least increments (no decimal point), still closing."""
     r, d = run(runner, cli, BOOK, "--dialect", "fanuc", "--integer-units", "0.001")

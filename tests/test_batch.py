@@ -224,6 +224,7 @@ def test_ctrl_c_stops_the_workers_and_writes_what_finished(tmp_path):
     assert sorted(p.name for p in (out / "slow").iterdir()) == ["profile.dxf", "profile.json"]
 
 
+@pytest.mark.slow
 def test_a_job_s_files_are_made_only_when_it_passes(tmp_path, monkeypatch):
     """A failed design's drawing is never made (a drawing that cannot be made for it would crash
     the record, issue 'products'); a passed design whose file cannot be made keeps its verdict's
