@@ -157,3 +157,21 @@ def test_estimated_catalogue_is_stated(runner, cli):
     assert "ESTIMATED" in r.output
     d = json.loads(runner.invoke(cli, ["size", str(SPECS / "book-5.12-ex3.yaml"), "--json"]).stdout)
     assert any("estimates, not vendor data" in w for w in d["warnings"])
+
+
+@pytest.mark.parametrize("example", [4, 5, 6])
+def test_where_camtool_picks_another_size_than_the_book_it_says_why(example):
+    """Examples 4-6 select a smaller size than the book's 130P (issue 'products'): the reason
+    gives the book's size's rating against camtool's M_V, and the choice is the smallest size
+    of the catalogue that carries M_V at the index rate (the next smaller one does not)."""
+    from camtool import api
+
+    r = api.size(SPECS / f"book-5.12-ex{example}.yaml")
+    bc, s = r.to_dict()["book_comparison"], r.sizing
+    assert bc["book_size"] == "130P" and bc["camtool_size"] != "130P"
+    assert bc["size_reason"].startswith("the book's 130P carries M_V") and f"but {bc['camtool_size']} is the smallest" in bc["size_reason"]
+    cat, rate, M_V = s.catalogue, s.cycle.index_rate_per_min, s.torques.design
+    sizes = sorted(cat.sizes, key=lambda z: z.center_distance_mm)
+    k = [z.size for z in sizes].index(bc["camtool_size"])
+    assert cat.rated_torque(sizes[k], rate) >= M_V
+    assert k == 0 or cat.rated_torque(sizes[k - 1], rate) < M_V or sizes[k - 1].static_torque_Nm < s.torques.dwell

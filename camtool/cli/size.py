@@ -69,7 +69,8 @@ def _print_report(job, out) -> None:
         )
     bc = result.book_comparison
     if bc.get("book_size"):
-        out.print(f"book selected {bc['book_size']}; camtool selects {bc['camtool_size']}")
+        out.print(f"book selected {bc['book_size']}; camtool selects {bc['camtool_size']}"
+                  + (f": {bc['size_reason']}" if bc.get("size_reason") else ""))
     for note in bc.get("notes", []):
         out.print(f"book note: {note}")
     print_warnings(job.warnings, out)

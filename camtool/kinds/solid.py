@@ -146,18 +146,22 @@ def follower_pressure(family: Family, g: Any, along_m: float) -> Callable[[], Pr
 
 
 def flank_table(title: str, reports: list[dict[str, Any]], label: str, along: str, approximate: str) -> Table:
-    """One row per groove or rib (geometry.flank_checks.FlankReport.as_dict): its largest
-    pressure angle exactly, where, by the approximation, its smallest flank radius, undercut."""
+    """One row per groove or rib (geometry.flank_checks.FlankReport.as_dict), main or secondary:
+    its largest pressure angle exactly, where, by the approximation, its smallest flank radius,
+    undercut."""
     rows = []
     for r in reports:
         at = r["max_pressure_angle_at"]
-        rows.append((f"{r[label]}{' (main)' if r['main'] else ''}", f"{r['tau_0_deg']:.2f}°",
+        rows.append((f"{r[label]} ({'main' if r['main'] else 'secondary'})", f"{r['tau_0_deg']:.2f}°",
                      f"{fmt(r['max_pressure_angle_deg']['exact'])}°",
                      f"{at['T']:.3f}, {at[f'{along}_mm']:.2f} mm" if at else "-",
                      f"{fmt(r['max_pressure_angle_deg']['approximate'])}°",
                      f"{fmt(r['min_flank_curvature_radius_mm'])} mm", "YES" if r["undercut"] else "no"))
     columns = (label, "τ0", "max ψ exact", f"at T, {along}", approximate, "min flank radius", "undercut")
-    return Table(title, tuple(rows), columns)
+    # a secondary one's exact angle may pass the limit (up to 90 deg where its roller just meets the
+    # cam's edge): the design checks hold the main ones to it (3.3.2), so the table says which is which
+    note = f"; the limit holds for the main {label}s, a secondary one (a roller entering or leaving) carries load only beside them"
+    return Table(title + note, tuple(rows), columns)
 
 
 def solid_fields(design: BarrelDesign | RollerGearDesign, wanted: bool, make_body: Callable[[], BodyMesh],

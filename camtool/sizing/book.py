@@ -117,5 +117,29 @@ def comparison(spec: m.Spec, result: Sizing, Ja: float | None, indexer: m.Indexe
         "quantities": quantities,
         "book_size": ref.size if ref is not None else None,
         "camtool_size": result.selection.size if result.selection else None,
+        "size_reason": _size_reason(ref.size if ref is not None else None, result),
         "notes": list(ref.notes) if ref is not None else [],
     }
+
+
+def _size_reason(book_size: str | None, result: Sizing) -> str | None:
+    """Why camtool selects another size than the book (None where they agree or the book names
+    none): the book's size's rating at the index rate against camtool's M_V, and its static limit
+    against M_P (Eq 5-13, 5-14), with the book's own M_V beside."""
+    chosen = result.selection.size if result.selection else None
+    if not book_size or book_size == chosen:
+        return None
+    catalogue, t, rate = result.catalogue, result.torques, result.cycle.index_rate_per_min
+    size = catalogue.find_size(book_size)
+    if size is None:
+        return f"the book's {book_size} is not in catalogue {catalogue.series}"
+    rated = catalogue.rated_torque(size, rate)
+    if rated < t.design:
+        why = (f"the book's {book_size} is rated {rated:.4g} N*m at {rate:.1f} index/min, below camtool's "
+               f"M_V = {t.design:.4g} N*m")
+    elif size.static_torque_Nm < t.dwell:
+        why = f"the book's {book_size} holds {size.static_torque_Nm:.4g} N*m static, below M_P = {t.dwell:.4g} N*m"
+    else:
+        why = (f"the book's {book_size} carries M_V = {t.design:.4g} N*m (rated {rated:.4g} N*m at {rate:.1f} "
+               f"index/min), but {chosen} is the smallest that does")
+    return why
