@@ -9,9 +9,6 @@ from dataclasses import dataclass
 from functools import cached_property
 from typing import TYPE_CHECKING, Any, ClassVar
 
-import numpy as np
-
-from ..geometry.indexing import main_rollers
 from ..jsondoc import jsonable
 from ..report import Report, Table, fmt
 from .results import ProfileResult
@@ -137,6 +134,10 @@ def follower_pressure(family: Family, g: Any, along_m: float) -> Callable[[], Pr
     history (4.4.1): the main groove's or rib's exact |psi| at `along_m` on the roller (the
     effective radius R_c, or the pitch point), Eq 3-23 or 3-38, of the first main roller
     (`indexing.main_rollers`); in the dwell, its value at the index's end, where the roller stands."""
+    import numpy as np
+
+    from ..geometry.indexing import main_rollers
+
     tau_0 = float(g.start_angle(int(main_rollers(g.threads)[0])))
 
     def phi(T: np.ndarray, torque: np.ndarray, indexing: np.ndarray) -> np.ndarray:
