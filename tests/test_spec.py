@@ -204,23 +204,48 @@ def test_checked_refuses_non_finite():
         ("  input_angle_deg: 150", "  index_angle_deg: 150", "indexer.index_angle_deg: renamed input_angle_deg"),
     ],
 )
-def test_old_keys_name_the_new_one(runner, cli, tmp_path, old, new, where):
-    """A key of an earlier spec is bad input that names its new key, at its line."""
+def test_old_keys_are_read_under_their_new_names_with_a_warning(runner, cli, tmp_path, old, new, where):
+    """A key of an earlier spec, renamed in its own section, is read under its new name with a
+    warning naming it at its line, so that a spec that worked last month still works (issue
+    'products'); `check --strict` refuses it; `check --fix` rewrites that key alone, to the
+    character."""
+    import json
+
     text = (SPECS / "book-5.12-ex1.yaml").read_text()
     assert old in text
     spec = tmp_path / "s.yaml"
     spec.write_text(text.replace(old, new))
-    r = runner.invoke(cli, ["size", str(spec)])
     line = 1 + text.split(old)[0].count("\n")
-    assert r.exit_code == 2 and f"s.yaml:{line}: {where}" in r.output, r.output
+    r = runner.invoke(cli, ["size", str(spec), "--json"])
+    assert r.exit_code == 0, r.output
+    warning = json.loads(r.output)["warnings"][0]
+    assert warning.startswith(f"{spec}:{line}: {where}") and "check --fix" in warning
+    assert json.loads(r.output)["selection"] == json.loads(runner.invoke(cli, ["size", str(SPECS / "book-5.12-ex1.yaml"), "--json"]).output)["selection"]
+    assert runner.invoke(cli, ["check", str(spec)]).exit_code == 0
+    strict = runner.invoke(cli, ["check", "--strict", str(spec)])
+    assert strict.exit_code == 2 and f"s.yaml:{line}: {where}" in strict.output
+    fixed = runner.invoke(cli, ["check", "--fix", str(spec)])
+    assert fixed.exit_code == 0 and "fixed" in fixed.output
+    after = spec.read_text().splitlines()
+    assert after == [ln.replace(new.strip(), old.strip()) if i == line - 1 else ln
+                     for i, ln in enumerate(text.replace(old, new).splitlines())]
+    assert not load_spec(spec).deprecations
 
 
-def test_old_barrel_key_names_the_new_one(runner, cli, tmp_path):
+def test_a_key_under_both_its_names_is_refused(runner, cli, tmp_path):
+    text = (SPECS / "book-5.12-ex1.yaml").read_text().replace("catalogue: cf3", "catalogue: cf3\ncatalog: cf3")
+    spec = tmp_path / "s.yaml"
+    spec.write_text(text)
+    r = runner.invoke(cli, ["size", str(spec)])
+    assert r.exit_code == 2 and "catalog: the former name of catalogue, which is given too" in r.output
+
+
+def test_old_barrel_key_is_read_as_the_new_one(runner, cli, tmp_path):
     text = (SPECS / "book-11.1-barrel-cam.yaml").read_text().replace("  barrel:\n", "  cylinder:\n")
     spec = tmp_path / "s.yaml"
     spec.write_text(text)
-    r = runner.invoke(cli, ["gcode", str(spec)])
-    assert r.exit_code == 2 and "machining.cylinder: renamed barrel" in r.output, r.output
+    r = runner.invoke(cli, ["gcode", str(spec), "-o", str(tmp_path / "p.bk")])
+    assert r.exit_code == 0 and "machining.cylinder: renamed barrel" in r.output, r.output
 
 
 def test_cam_and_machining_branch_by_kind():

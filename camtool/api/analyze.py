@@ -11,7 +11,7 @@ from typing import TYPE_CHECKING
 from ..errors import BadInput
 from ..jsondoc import jsonable
 from .results import AnalyzeResult
-from .source import SpecLike, about, open_spec
+from .source import SpecLike, about, noted, open_spec
 
 if TYPE_CHECKING:
     from ..accuracy.analysis import IndexTheory
@@ -56,8 +56,8 @@ def analyze(data: str | os.PathLike[str], spec: SpecLike, *, phase_deg: float | 
         a.document["tolerance_arcsec"] = tolerance_arcsec
         if acc > tolerance_arcsec:
             a.failures.append(f"the indexing accuracy ±{acc:.3g}\" exceeds the tolerance ±{tolerance_arcsec:g}\"")
-    return AnalyzeResult(failures=tuple(a.failures), warnings=tuple(a.warnings), document=jsonable(a.as_dict()),
-                         analysis=a)
+    return noted(AnalyzeResult(failures=tuple(a.failures), warnings=tuple(a.warnings), document=jsonable(a.as_dict()),
+                               analysis=a), src.spec.deprecations)
 
 
 def index_theory(spec: Spec, base_dir: Path | None) -> IndexTheory:

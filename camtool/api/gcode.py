@@ -6,13 +6,12 @@ program, its nodes, its deviation on the pitch surface and the flanks its cutter
 
 from __future__ import annotations
 
-import dataclasses
 import math
 import os
 
 from ..errors import BadInput
 from .results import GcodeResult
-from .source import Source, SpecLike, about, open_spec
+from .source import Source, SpecLike, about, noted, open_spec
 
 #: The least increments `integer_units` accepts [mm]: IS-C (0.0001) to a whole millimetre.
 INTEGER_UNIT_RANGE_MM = (1e-4, 1.0)
@@ -66,7 +65,4 @@ def gcode(spec: SpecLike, *, dialect: str | None = None, arc_format: str = "ij",
         raise BadInput(refused)
     with about(src.label):
         result = kind.gcode(src.spec, src.base_dir, options)
-    if not note:
-        return result
-    document = {**result.document, "warnings": [note, *result.document.get("warnings", [])]}
-    return dataclasses.replace(result, warnings=(note, *result.warnings), document=document)
+    return noted(result, [*src.spec.deprecations, *([note] if note else [])])

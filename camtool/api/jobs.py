@@ -5,14 +5,14 @@ frozen result whose `failures` say whether the required checks pass (exit 0 or 3
 from __future__ import annotations
 
 import os
-from collections.abc import Callable, Sequence
+from collections.abc import Sequence
 from pathlib import Path
-from typing import TYPE_CHECKING, TypeVar
+from typing import TYPE_CHECKING
 
 from ..errors import BadInput
 from .results import LifeResult, ProfileResult, SizeResult
 from ..jsondoc import jsonable
-from .source import SpecLike, about, open_spec
+from .source import SpecLike, about, noted, open_spec
 
 if TYPE_CHECKING:
     from ..life.analysis import LifeAnalysis
@@ -20,40 +20,32 @@ if TYPE_CHECKING:
     from ..spec.model import Indexer, IndexingCam, Spec
 
 
-_T = TypeVar("_T")
-
-
-def _computed(spec: SpecLike, base_dir: str | os.PathLike[str] | None,
-              compute: Callable[[Spec, Path | None], _T]) -> _T:
-    """`compute(spec, base_dir)` over the validated spec, its messages naming the spec's file."""
-    src = open_spec(spec, base_dir)
-    with about(src.label):
-        return compute(src.spec, src.base_dir)
-
-
 def size(spec: SpecLike, *, base_dir: str | os.PathLike[str] | None = None, strict: bool = False) -> SizeResult:
     """Size the indexer (sections indexer, timing, load, life_h, catalogue; chapter 5). A value
-    beyond what an indexer plausibly has (spec.plausible) is a warning, with `strict` bad input."""
+    beyond what an indexer plausibly has (spec.plausible), and a renamed key the spec was read
+    with (Spec.deprecations), are warnings, with `strict` bad input."""
     from ..spec.plausible import implausible
 
     src = open_spec(spec, base_dir)
     with about(src.label):
         odd = implausible(src.spec)
-        if strict and odd:
-            raise BadInput(odd[0])
+        if strict and (src.spec.deprecations or odd):
+            raise BadInput((src.spec.deprecations + odd)[0])
         sizing = sizing_of(src.spec, src.base_dir)
     document = jsonable(sizing.as_dict())
     document["warnings"] = odd + list(document.get("warnings", []))
-    return SizeResult(failures=tuple(sizing.failures), warnings=tuple(odd) + tuple(sizing.warnings),
-                      document=document, sizing=sizing)
+    return noted(SizeResult(failures=tuple(sizing.failures), warnings=tuple(odd) + tuple(sizing.warnings),
+                            document=document, sizing=sizing), src.spec.deprecations)
 
 
 def life(spec: SpecLike, *, base_dir: str | os.PathLike[str] | None = None) -> LifeResult:
     """Follower, bearing, system and indexer life (section life, and the sizing sections for a
     follower's load history; chapter 4)."""
-    analysis = _computed(spec, base_dir, life_of_spec)
-    return LifeResult(failures=tuple(analysis.failures), warnings=tuple(analysis.warnings),
-                      document=jsonable(analysis.as_dict()), analysis=analysis)
+    src = open_spec(spec, base_dir)
+    with about(src.label):
+        analysis = life_of_spec(src.spec, src.base_dir)
+    return noted(LifeResult(failures=tuple(analysis.failures), warnings=tuple(analysis.warnings),
+                            document=jsonable(analysis.as_dict()), analysis=analysis), src.spec.deprecations)
 
 
 def sizing_of(spec: Spec, base_dir: Path | None) -> Sizing:
@@ -132,4 +124,4 @@ def profile(spec: SpecLike, *, base_dir: str | os.PathLike[str] | None = None, s
             raise BadInput(f"cam.kind: {kind.name} has no design (camtool profile)")
     made.check_artefacts(tuple(artefacts) + (("step",) if step else ()))  # the options', not the spec's
     with about(src.label):
-        return kind.profile(src.spec, src.base_dir, solid=solid, step=step)
+        return noted(kind.profile(src.spec, src.base_dir, solid=solid, step=step), src.spec.deprecations)

@@ -8,7 +8,7 @@ import os
 
 from ..jsondoc import jsonable
 from .results import ServoResult
-from .source import SpecLike, about, open_spec
+from .source import SpecLike, about, noted, open_spec
 
 
 def servo(spec: SpecLike, *, base_dir: str | os.PathLike[str] | None = None) -> ServoResult:
@@ -27,5 +27,5 @@ def servo(spec: SpecLike, *, base_dir: str | os.PathLike[str] | None = None) -> 
         assert feed is not None, "a servo section has a feed or a machining section (spec.model.Spec._sections_fit)"
         arc = registry.of_machining(m).contour_arc(src.spec, src.base_dir) if m is not None else None
         analysis = servo_analysis(section, feed / 60_000.0, arc)
-    return ServoResult(failures=tuple(analysis.failures), warnings=tuple(analysis.warnings),
-                       document=jsonable(analysis.as_dict()), analysis=analysis)
+    return noted(ServoResult(failures=tuple(analysis.failures), warnings=tuple(analysis.warnings),
+                             document=jsonable(analysis.as_dict()), analysis=analysis), src.spec.deprecations)

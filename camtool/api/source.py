@@ -3,17 +3,21 @@ relative names (the catalogue, a point list) are resolved in and the label its m
 
 from __future__ import annotations
 
+import dataclasses
 import os
-from collections.abc import Iterator, Mapping
+from collections.abc import Iterator, Mapping, Sequence
 from contextlib import contextmanager
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Any, Union
+from typing import TYPE_CHECKING, Any, TypeVar, Union
 
 from .. import kinds  # noqa: F401  (every kind's sections are in the spec's unions before a spec is read)
 from ..errors import BadInput
 from ..spec.load import load_spec, validate
 from ..spec.model import Spec
+
+if TYPE_CHECKING:
+    from ..kinds.results import JobResult
 
 #: What every job accepts as its spec.
 SpecLike = Union[str, "os.PathLike[str]", Mapping[str, Any], Spec]
@@ -49,6 +53,18 @@ def about(label: str) -> Iterator[None]:
         if str(exc).startswith(str(label)):
             raise
         raise BadInput(f"{label}: {exc}") from None
+
+
+_R = TypeVar("_R", bound="JobResult")
+
+
+def noted(result: _R, notes: Sequence[str]) -> _R:
+    """`result` with `notes` first among its warnings, in the document too: the renamed keys its
+    spec was read with (Spec.deprecations), an option that changed the section (gcode --dialect)."""
+    if not notes:
+        return result
+    document = {**result.document, "warnings": [*notes, *result.document.get("warnings", [])]}
+    return dataclasses.replace(result, warnings=(*notes, *result.warnings), document=document)
 
 
 def spec_schema() -> dict[str, object]:

@@ -21,9 +21,11 @@ def _spec_files(paths: tuple[str, ...]) -> list:
 @click.command()
 @click.argument("specs", nargs=-1, required=True, type=click.Path(path_type=str))
 @click.option("--strict", is_flag=True, help="A value beyond what an indexer plausibly has (a 40 m body, a "
-              "5000 r/min input) makes the spec invalid instead of a warning.")
+              "5000 r/min input) or a renamed key makes the spec invalid instead of a warning.")
+@click.option("--fix", is_flag=True, help="Rewrite each SPEC file with its renamed keys under their new names, "
+              "keeping its comments and layout.")
 @json_option
-def check(specs: tuple[str, ...], strict: bool, as_json: bool) -> None:
+def check(specs: tuple[str, ...], strict: bool, fix: bool, as_json: bool) -> None:
     """Validate one or more SPEC files (or folders of *.yaml): the schema, and every rule that
     size, life, profile and gcode enforce as bad input (catalogue, timing, cam geometry,
     contour, machining plan), without their heavy work.
@@ -31,7 +33,8 @@ def check(specs: tuple[str, ...], strict: bool, as_json: bool) -> None:
     Every error is listed with its file line and field path, for example
     `spec.yaml:14: load.bodies[1].mass_kg: must be > 0, got -3`. A value that is valid but
     implausible for an indexer (a diameter over 10 m, a mass over 100 t, an input over
-    3000 r/min) is a warning naming the field (an error with --strict).
+    3000 r/min), and a key of an earlier spec read under its new name, are warnings naming the
+    field (errors with --strict); --fix rewrites the renamed keys in the file.
     Exits 2 if any spec is invalid.
 
     \b
@@ -44,6 +47,7 @@ def check(specs: tuple[str, ...], strict: bool, as_json: bool) -> None:
     from ..api.preflight import preflight
     from ..errors import BadInput
     from ..spec import SpecInvalid, load_spec
+    from ..spec.fix import fix_renamed
     from ..spec.plausible import implausible
 
     results = []
@@ -51,13 +55,15 @@ def check(specs: tuple[str, ...], strict: bool, as_json: bool) -> None:
         entry: dict[str, Any] = {"spec": str(path), "valid": True, "name": None, "sections": [], "problems": [],
                                  "warnings": []}
         try:
-            spec = load_spec(path)
+            if fix:
+                entry["fixed"] = fix_renamed(path)
+            spec = load_spec(path, strict=strict)
             entry["name"] = spec.name
             entry["sections"] = [k for k, v in spec if v is not None and k != "name"]
             found = preflight(spec, Path(path).parent)
-            entry["warnings"] = [f"{path}: {w}" for w in implausible(spec)]
+            entry["warnings"] = spec.deprecations + [f"{path}: {w}" for w in implausible(spec)]
             if strict:
-                found, entry["warnings"] = found + [w.split(": ", 1)[1] for w in entry["warnings"]], []
+                found, entry["warnings"] = found + [w.split(": ", 1)[1] for w in entry["warnings"]], []  # implausible only
             if found:
                 entry["valid"] = False
                 entry["problems"] = [
@@ -82,6 +88,8 @@ def check(specs: tuple[str, ...], strict: bool, as_json: bool) -> None:
         emit_json({"valid": all(r["valid"] for r in results), "specs": results})
     else:
         for r in results:
+            for f in r.get("fixed", []):
+                click.echo(f"fixed {r['spec']}: {f}", err=True)
             for w in r["warnings"]:
                 click.echo(f"warning: {w}", err=True)
             if r["valid"]:

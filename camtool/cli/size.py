@@ -79,7 +79,7 @@ def _print_report(job, out) -> None:
 @click.command()
 @spec_argument
 @click.option("--strict", is_flag=True, help="Refuse a value beyond what an indexer plausibly has (a 40 m body, "
-              "a 5000 r/min input) instead of warning.")
+              "a 5000 r/min input), and a renamed key of an earlier spec, instead of warning.")
 @json_option
 def size(spec: str, strict: bool, as_json: bool) -> None:
     """Size an indexer: torques, input torque, power and catalogue size (book chapter 5).

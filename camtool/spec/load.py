@@ -11,7 +11,7 @@ import difflib
 import math
 import re
 import typing
-from collections.abc import Mapping
+from collections.abc import Iterator, Mapping
 from typing import Any
 from dataclasses import dataclass
 from pathlib import Path
@@ -290,24 +290,56 @@ CATALOGUE_RENAMES: Renames = {
 }
 
 
+def migrate(data: Any, node: yaml.Node | None, renames: Renames) -> tuple[Any, list[SpecProblem], list[SpecProblem]]:
+    """(the data with each key of `renames` renamed in its own section read under its new name,
+    the deprecations that say so, the problems: a key moved to another section, which a rename
+    cannot carry, or a key given under both names). The data is copied where it changes."""
+    import copy
+
+    pure = {k: v for k, v in renames.items() if "." not in v[0]}
+    deprecated = renamed_keys(data, node, pure)
+    problems = renamed_keys(data, node, {k: v for k, v in renames.items() if k not in pure})
+    if not deprecated:
+        return data, [], problems
+    data = copy.deepcopy(data)
+    notes = []
+    for (where, old), (new, why) in pure.items():
+        for section, path in _sections(data, (), where):
+            if not (isinstance(section, dict) and old in section):
+                continue
+            at = (*path, old)
+            line = _line_of(node, at) if node is not None else None
+            if new in section:
+                problems.append(SpecProblem(_format_path(at), f"the former name of {new}, which is given too; keep one",
+                                            line))
+                continue
+            items = list(section.items())
+            section.clear()
+            section.update((new if k == old else k, v) for k, v in items)
+            notes.append(SpecProblem(_format_path(at), f"renamed {new} ({why}); read as {new} (camtool check --fix "
+                                     "rewrites the file)", line))
+    return data, sorted(notes, key=lambda p: p.line or 0), sorted(problems, key=lambda p: p.line or 0)
+
+
+def _sections(value: Any, path: tuple, pattern: tuple[str, ...]) -> Iterator[tuple[Any, tuple]]:
+    """The sections of `value` at `pattern` ('*' for each list item), with their paths."""
+    if not pattern:
+        yield value, path
+        return
+    head, rest = pattern[0], pattern[1:]
+    if head == "*" and isinstance(value, list):
+        for i, item in enumerate(value):
+            yield from _sections(item, (*path, i), rest)
+    elif isinstance(value, dict) and head in value:
+        yield from _sections(value[head], (*path, head), rest)
+
+
 def renamed_keys(data: Any, node: yaml.Node | None, renames: Renames) -> list[SpecProblem]:
     """A problem for each old key of `renames` in the parsed document `data`: renamed in its
     section, or moved to another one (a new name with a dot is a path from the top)."""
     out = []
-
-    def sections(value, path, pattern):
-        if not pattern:
-            yield value, path
-            return
-        head, rest = pattern[0], pattern[1:]
-        if head == "*" and isinstance(value, list):
-            for i, item in enumerate(value):
-                yield from sections(item, (*path, i), rest)
-        elif isinstance(value, dict) and head in value:
-            yield from sections(value[head], (*path, head), rest)
-
     for (where, old), (new, why) in renames.items():
-        for section, path in sections(data, (), where):
+        for section, path in _sections(data, (), where):
             if isinstance(section, dict) and old in section:
                 at = (*path, old)
                 text = f"renamed {new} ({why}); write {new}" if "." not in new else f"now {new} ({why}); give it there"
@@ -456,24 +488,28 @@ def problems_from(exc: ValidationError, node: yaml.Node | None, root: type[BaseM
 # Entry points ---------------------------------------------------------------------------------
 
 
-def validate(data: Any, source: str = "spec", node: yaml.Node | None = None) -> Spec:
-    """Validate parsed YAML data into a Spec, or raise SpecInvalid listing every problem."""
+def validate(data: Any, source: str = "spec", node: yaml.Node | None = None, strict: bool = False) -> Spec:
+    """Validate parsed YAML data into a Spec, or raise SpecInvalid listing every problem. A key
+    renamed in its own section is read under its new name with a warning (`Spec.deprecations`;
+    with `strict` a problem); a key moved to another section is a problem."""
     if data is None:
         raise SpecInvalid(source, [SpecProblem("", "empty spec; start with `name: ...` (see specs/)")])
     if not isinstance(data, dict):
         raise SpecInvalid(source, [SpecProblem("", "a spec must be a mapping of sections (name:, indexer:, ...)")])
-    old = renamed_keys(data, node, SPEC_RENAMES)
-    if old:
-        raise SpecInvalid(source, old)
+    data, deprecated, old = migrate(data, node, SPEC_RENAMES)
+    if old or (strict and deprecated):
+        raise SpecInvalid(source, sorted(old + (deprecated if strict else []), key=lambda p: p.line or 0))
     try:
-        return Spec.model_validate(data)
+        spec = Spec.model_validate(data)
     except ValidationError as exc:
         raise SpecInvalid(source, problems_from(exc, node)) from None
+    spec._deprecations = [p.render(source) for p in deprecated]
+    return spec
 
 
-def load_spec(path: str | Path) -> Spec:
-    """Read and validate a spec file. All failures raise BadInput (exit 2)."""
+def load_spec(path: str | Path, strict: bool = False) -> Spec:
+    """Read and validate a spec file (`validate`). All failures raise BadInput (exit 2)."""
     path = Path(path)
     text = read_text_file(path, "spec")
     data, node = parse_yaml(text, str(path))
-    return validate(data, str(path), node)
+    return validate(data, str(path), node, strict)

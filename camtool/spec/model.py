@@ -14,7 +14,8 @@ from fractions import Fraction
 from typing import Annotated, Any, ClassVar, Literal, Union
 
 from pydantic import (
-    BaseModel, BeforeValidator, ConfigDict, Discriminator, Field, GetCoreSchemaHandler, Tag, WithJsonSchema,
+    BaseModel, BeforeValidator, ConfigDict, Discriminator, Field, GetCoreSchemaHandler, PrivateAttr, Tag,
+    WithJsonSchema,
     field_validator, model_validator,
 )
 from pydantic_core import CoreSchema
@@ -1370,6 +1371,14 @@ class Reference(Section):
 
 class Spec(Section):
     """A camtool design spec. Each command needs some sections; `require` names what is missing."""
+
+    #: Keys of an earlier spec read under their new names, as warnings (spec.load.migrate).
+    _deprecations: list[str] = PrivateAttr(default_factory=list)
+
+    @property
+    def deprecations(self) -> list[str]:
+        """The warnings of the renamed keys this spec was read with (none for a current spec)."""
+        return list(self._deprecations)
 
     name: str = Field(min_length=1, max_length=200, description="the design's name, in tables and program titles")
     indexer: Indexer | None = Field(None, description="what the indexer must do (5.1)")
