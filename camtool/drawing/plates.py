@@ -33,33 +33,41 @@ def fitted_plates(design: ParallelDesign, cam: ParallelCam, fit: bool = True) ->
     """Each plate's contour fitted within the cam's chord tolerance and measured both ways
     against the true profile, as a program is (verify.backplot.deviation). Without `fit`, the
     plates with their point contours only (the drawing's point form)."""
-    from ..fitting.path import Arc
-    from ..fitting.contour import plate_contour
-    from ..fitting.contour_fit import fit_contour
-    from ..verify.backplot import deviation as two_way_deviation
+    from .. import progress
 
     tol = cam.chord_tolerance_mm or DEFAULT_TOLERANCE_MM
     rollers = design.rollers_at_start()
     out = []
-    for plate in design.plates:
-        n = plate.number
-        if fit:
-            contour = plate_contour(design, n, tol)
-            P = contour.points
-            elements = fit_contour(contour, "arc_spline", tol)
-            deviation = two_way_deviation(elements, P, tol / 4.0)
-        else:
-            P, elements, deviation = design.drawn(design.contours[n]), [], 0.0
-        r = np.hypot(P[:, 0], P[:, 1])
-        k = int(np.argmax(r))
-        sheet = PlateSheet(
-            number=n, elements=elements, points=design.drawn(design.contours[n]),
-            pitch=[design.drawn(p) for p in design.pitch[n]], rollers=[tuple(p) for p in design.drawn(rollers[n])],
-            dwell_radius_mm=dwell_radius(design, n) * 1000.0, outer_radius_mm=float(r[k]),
-            outer_point=(float(P[k, 0]), float(P[k, 1])))
-        arcs = sum(isinstance(e, Arc) for e in elements)
-        out.append(FittedPlate(sheet, P, deviation, arcs, len(elements) - arcs))
+    with progress.task("fitting the plates' arcs for the drawing", total=len(design.plates)) as bar:
+        for plate in design.plates:
+            out.append(_fitted(design, plate.number, tol, fit, rollers))
+            bar.advance()
     return out
+
+
+def _fitted(design: ParallelDesign, n: int, tol: float, fit: bool, rollers: dict) -> FittedPlate:
+    """Plate `n` fitted (or with its points only) and measured: `fitted_plates`."""
+    from ..fitting.contour import plate_contour
+    from ..fitting.contour_fit import fit_contour
+    from ..fitting.path import Arc
+    from ..verify.backplot import deviation as two_way_deviation
+
+    if fit:
+        contour = plate_contour(design, n, tol)
+        P = contour.points
+        elements = fit_contour(contour, "arc_spline", tol)
+        deviation = two_way_deviation(elements, P, tol / 4.0)
+    else:
+        P, elements, deviation = design.drawn(design.contours[n]), [], 0.0
+    r = np.hypot(P[:, 0], P[:, 1])
+    k = int(np.argmax(r))
+    sheet = PlateSheet(
+        number=n, elements=elements, points=design.drawn(design.contours[n]),
+        pitch=[design.drawn(p) for p in design.pitch[n]], rollers=[tuple(p) for p in design.drawn(rollers[n])],
+        dwell_radius_mm=dwell_radius(design, n) * 1000.0, outer_radius_mm=float(r[k]),
+        outer_point=(float(P[k, 0]), float(P[k, 1])))
+    arcs = sum(isinstance(e, Arc) for e in elements)
+    return FittedPlate(sheet, P, deviation, arcs, len(elements) - arcs)
 
 
 def dwell_radius(design: ParallelDesign, number: int) -> float:

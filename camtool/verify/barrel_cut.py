@@ -149,10 +149,15 @@ def measure(g: b.BarrelGeometry, Gn: int, frame: ProgramFrame, path: np.ndarray,
     `frame`, against groove Gn's exact flanks: the largest material left and gouge [mm] and where,
     and the largest at the effective radius R_c alone (half the whole length's for an X-A cut,
     whose error grows from the radius it is developed at to the groove bottom)."""
-    poses = densify(path, g.outer_radius_m * 1000.0)
-    Q, d = frame.poses(poses[:, 0], poses[:, 1], poses[:, 2])
-    points, labels = flank_targets(g, Gn)
-    e = least_distances(points, Q, d) - cutter_radius_mm / 1000.0
+    from .. import progress
+
+    with progress.task("measuring the cut against the exact flanks", total=2) as bar:
+        poses = densify(path, g.outer_radius_m * 1000.0)
+        Q, d = frame.poses(poses[:, 0], poses[:, 1], poses[:, 2])
+        points, labels = flank_targets(g, Gn)
+        bar.advance()
+        e = least_distances(points, Q, d) - cutter_radius_mm / 1000.0
+        bar.advance()
     k = int(np.argmax(np.abs(e)))
     flank, T, l3 = labels[k]
     at_R_c = labels[:, 2] == g.effective_radius_m

@@ -150,7 +150,10 @@ def verify_roller_gear(text: str, job: RollerGearJob, g: rg.RollerGearGeometry) 
     got = [[(int(round(a * units[0])), int(round(b * units[1]))) for a, b in seg] for seg in segments]
     theta_h, tau_h = math.degrees(g.index_angle_rad), math.degrees(g.tau_h)
     home = bool(moves) and abs(moves[-1][1]["A"]) < 0.5 / units[0] and abs(moves[-1][1]["B"]) < 0.5 / units[1]
-    flanks = flank_clearance(g, job, segments, order) if got == want else None
+    from .. import progress
+
+    with progress.task("measuring the flanks the cutter leaves"):
+        flanks = flank_clearance(g, job, segments, order) if got == want else None
     report: dict = {
         "nodes_reached": got == want,
         "nodes_per_index": int(len(job.node_T)),
