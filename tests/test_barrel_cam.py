@@ -465,3 +465,33 @@ def test_flank_mesh_faces_out_of_the_material_onto_the_groove(runner, cli, tmp_p
     res = runner.invoke(cli, ["profile", str(SPEC), "--flanks-stl", str(path)])
     assert res.exit_code == 0, res.output
     assert freecad_reads_mesh(path)["facets"] == len(flanks.faces)
+
+
+def test_the_developed_groove_is_a_sheet_like_the_plates(tmp_path):
+    """The barrel cam's DXF (issue 'products'): the developed groove on a sheet with a frame, the
+    turn at R_c and the lift dimensioned, a data block with the spec's name, the law, R_c and the
+    pressure angle, and an A3 layout; ezdxf's audit finds nothing and LibreCAD prints it."""
+    import math
+
+    import ezdxf
+
+    from camtool import api
+    from conftest import librecad_renders
+
+    r = api.profile(SPEC, solid=False)
+    path = tmp_path / "groove.dxf"
+    path.write_bytes(r.dxf)
+    doc = ezdxf.readfile(path)
+    assert not doc.audit().has_errors
+    msp = doc.modelspace()
+    assert {"FRAME", "TEXT", "DIMENSIONS", "CENTRE"} <= {e.dxf.layer for e in msp}
+    assert "Developed groove" in [layout.name for layout in doc.layouts]
+    text = " ".join(e.text for e in msp if e.dxftype() == "MTEXT")
+    assert "barrel cam, 6 stops" in text and "Rc = 64 mm" in text and "modified_sine" in text and "49.29°" in text
+    dims = [e for e in msp if e.dxftype() == "DIMENSION"]
+    measured = sorted(round(e.get_measurement(), 3) for e in dims)
+    turn = 2 * math.pi * 64.0
+    lift = 2 * 80 * math.sin(math.pi / 6)  # h0 = 2 b2 sin(tau_h / 2) = 80 mm
+    assert len(measured) == 2
+    assert measured[1] == pytest.approx(turn, abs=1e-3) and measured[0] == pytest.approx(lift, rel=0.02)
+    librecad_renders(path)

@@ -213,10 +213,10 @@ def _sheet(block: Any, d: PlatesDrawing, plate: PlateSheet, points: bool) -> tup
     return left, right, half
 
 
-def _layout(doc: Any, number: int, low: tuple[float, float], high: tuple[float, float]) -> None:
+def _layout(doc: Any, name: int | str, low: tuple[float, float], high: tuple[float, float]) -> None:
     """A paperspace layout with one viewport onto a sheet's region of modelspace, scaled to fit
-    an A3 page."""
-    layout = doc.layouts.new(f"Plate {number}")
+    an A3 page: "Plate N" for a plate's number, else the name given."""
+    layout = doc.layouts.new(f"Plate {name}" if isinstance(name, int) else name)
     W, H = PAGE_MM
     m = PAGE_MARGIN_MM
     layout.page_setup(size=(W, H), margins=(m, m, m, m), units="mm")
@@ -231,11 +231,16 @@ def _layout(doc: Any, number: int, low: tuple[float, float], high: tuple[float, 
 BARREL_LAYERS = {"centre": ("CENTRE", 7), "pressing": ("FLANK_PRESSING", 1), "releasing": ("FLANK_RELEASING", 5)}
 
 
-def developed_groove_dxf(curves_mm: Mapping[str, Sequence[np.ndarray]], effective_radius_mm: float) -> bytes:
+def developed_groove_dxf(curves_mm: Mapping[str, Sequence[np.ndarray]], effective_radius_mm: float,
+                         title: str = "barrel cam", data: Sequence[str] = (),
+                         lift_mm: tuple[float, float] | None = None) -> bytes:
     """The developed (unrolled) groove of a barrel cam as the bytes of a DXF file (R2010, mm):
     u = R_c times the angle about the cam axis horizontally, x along the cam axis vertically.
     Layers CENTRE (the roller centre line), FLANK_PRESSING and FLANK_RELEASING (the contact
-    lines of the flanks at R_c), and OUTLINE (one turn of the cam at R_c)."""
+    lines of the flanks at R_c), OUTLINE (one turn of the cam at R_c); a sheet as the plates
+    have: DIMENSIONS (the turn at R_c, and the main groove's lift along the cam axis between its
+    x at the index's start and end, `lift_mm`), TEXT (the title and the data block `data`),
+    FRAME, and an A3 layout "Developed groove"."""
     import math
 
     import ezdxf
@@ -246,6 +251,9 @@ def developed_groove_dxf(curves_mm: Mapping[str, Sequence[np.ndarray]], effectiv
     for name, color in BARREL_LAYERS.values():
         doc.layers.add(name, color=color)
     doc.layers.add("OUTLINE", color=8)
+    for name, (color, linetype) in LAYERS.items():
+        if name in ("DIMENSIONS", "TEXT", "FRAME"):
+            doc.layers.add(name, color=color, linetype=linetype)
     msp = doc.modelspace()
     for curve, polylines in curves_mm.items():
         for pts in polylines:
@@ -256,6 +264,27 @@ def developed_groove_dxf(curves_mm: Mapping[str, Sequence[np.ndarray]], effectiv
         lo, hi = min(xs), max(xs)
         for u in (0.0, turn):
             msp.add_line((u, lo), (u, hi), dxfattribs={"layer": "OUTLINE"})
+        c_lo, c_hi = sorted(lift_mm) if lift_mm is not None else (lo, hi)
+        text_h = max(2.5, 0.015 * turn)
+        dim: dict[str, Any] = {"dimstyle": "Standard", "dxfattribs": {"layer": "DIMENSIONS"},
+               "override": {"dimtxt": text_h, "dimasz": text_h, "dimdec": 3, "dimdsep": ord("."),
+                            "dimexe": 0.5 * text_h, "dimexo": 0.5 * text_h, "dimgap": 0.3 * text_h}}
+        span = hi - lo
+        msp.add_linear_dim(base=(0.5 * turn, lo - 0.15 * span - 4 * text_h), p1=(0.0, lo), p2=(turn, lo),
+                           **dim).render()  # one turn at R_c
+        msp.add_linear_dim(base=(-0.06 * turn - 4 * text_h, 0.5 * (c_lo + c_hi)), p1=(0.0, c_lo), p2=(0.0, c_hi),
+                           angle=90.0, **dim).render()  # the main groove's lift along the cam axis
+        lines = [title, *data]
+        width = 0.8 * text_h * max(len(line) for line in lines)
+        left, right = -0.12 * turn - 8 * text_h, turn + 0.05 * turn + width
+        bottom, top = lo - 0.3 * span - 8 * text_h, hi + 0.15 * span + 4 * text_h
+        msp.add_mtext("\\P".join(lines), dxfattribs={"layer": "TEXT", "char_height": text_h, "width": width}
+                      ).set_location((turn + 0.03 * turn, top - 2 * text_h))
+        msp.add_lwpolyline([(left, bottom), (right, bottom), (right, top), (left, top)], close=True,
+                           dxfattribs={"layer": "FRAME"})
+        _layout(doc, "Developed groove", (left, bottom), (right, top))
+    if "Layout1" in doc.layouts:
+        doc.layouts.delete("Layout1")
     stream = io.StringIO()
     doc.write(stream)
     return stream.getvalue().encode(doc.output_encoding)

@@ -35,6 +35,7 @@ class BarrelProfileResult(SolidCamResult):
     """`profile` of a barrel cam: its groove checked (3.3.2-3.3.4), and its solid."""
 
     design: BarrelDesign
+    name: str = "barrel cam"  # the spec's name, the drawing's title
     LABEL = "barrel cam"
     MAKES = ("dxf", "csv", "plot", "stl", "flanks_stl", "step")
     BATCH_FILES = {"profile.dxf": "dxf", "cam.stl": "stl", "cam.step": "step"}
@@ -50,8 +51,23 @@ class BarrelProfileResult(SolidCamResult):
         from ..drawing.dxf import developed_groove_dxf
         from ..geometry.barrel_design import developed_groove
 
-        g = self.design.geometry
-        return developed_groove_dxf(developed_groove(g), g.effective_radius_m * 1000.0)
+        from .. import __version__
+
+        g, d = self.design.geometry, self.document
+        data = (f"n = {d['stops']}, Gm = {d['threads']}, θh = {d['index_angle_deg']:g}°, {d['hand']} hand, "
+                f"law {d['motion_law']}",
+                f"developed at Rc = {g.effective_radius_m * 1000.0:g} mm; kp = {d['kp']:.4f}",
+                f"groove {2000.0 * g.roller_radius_m:g} mm wide, {d['groove_depth_mm']:g} mm deep in the "
+                f"{2.0 * d['outer_radius_mm']:g} mm cylinder",
+                f"largest pressure angle {d['max_pressure_angle_deg']['exact']:.2f}° (Eq 3-23; limit "
+                f"{d['pressure_angle_limit_deg']:g}°)",
+                f"camtool {__version__}")
+        from ..geometry import barrel as b
+
+        tau_0 = float(g.start_angle(int(g.main_grooves[0])))
+        lift = tuple(float(b.roller_centre(g, T, 0.0, tau_0)[0]) * 1000.0 for T in (0.0, 1.0))
+        return developed_groove_dxf(developed_groove(g), g.effective_radius_m * 1000.0, self.name, data,
+                                    (lift[0], lift[1]))
 
     @cached_property
     def csv(self) -> str:
@@ -140,7 +156,7 @@ class Barrel(KindBase):
 
         parts = solid_fields(barrel, solid or step, lambda: cam_body(g, barrel.mesh_tolerance_m),
                              lambda: Turret.of(g), brep if step else None, "docs/barrel.md")
-        return BarrelProfileResult(design=barrel, **parts)
+        return BarrelProfileResult(design=barrel, name=spec.name, **parts)
 
     def follower_pressure(self, cam: CamSection) -> Callable[[], PressureAngle | None] | None:
         """The main groove's exact pressure angle at the effective radius R_c (Eq 3-23)."""
