@@ -9,7 +9,8 @@ from __future__ import annotations
 #: point form); every other one is an option that takes the file to write.
 ARTEFACTS = {
     "dxf": "Write a DXF drawing (mm, R2010): the plates (the assembly, and a sheet per plate with its layout; "
-           "contours as fitted arcs), or a barrel cam's developed groove.",
+           "contours as fitted arcs), a barrel cam's developed groove, or a roller-gear cam in the turret's plane "
+           "with its ribs developed; each on a sheet with a data block.",
     "dxf_points": "With --dxf: a parallel cam's contours as point polylines instead of fitted arcs.",
     "pdf": "Write the plates' sheets as a PDF, one page per plate (needs matplotlib).",
     "csv": "Write the contour points (mm), or a barrel cam's machining coordinates (Eq 3-13, 3-14).",

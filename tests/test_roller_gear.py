@@ -235,12 +235,51 @@ def test_impossible_roller_gear_cams_are_bad_input(runner, cli, tmp_path, old, n
     assert r.exit_code == 2 and name in r.output and len(r.output.strip().splitlines()) == 1, r.output
 
 
-@pytest.mark.slow
-@pytest.mark.parametrize("option", ["--dxf", "--csv"])
-def test_roller_gear_outputs_are_refused_until_built(runner, cli, tmp_path, option):
+def test_roller_gear_table_is_refused_until_built_and_before_the_work(runner, cli, tmp_path):
+    import time
+
     out = tmp_path / "out"
-    r = runner.invoke(cli, ["profile", str(SPEC), option, str(out)])
+    start = time.perf_counter()
+    r = runner.invoke(cli, ["profile", str(SPEC), "--csv", str(out)])
     assert r.exit_code == 2 and "not built yet" in r.output and not out.exists(), r.output
+    assert time.perf_counter() - start < 2.0  # refused before the ribs are checked (issue 'products')
+
+
+def test_the_roller_gear_drawing(tmp_path):
+    """The roller-gear cam's DXF (issue 'products'): the cam's section in the turret's plane with
+    the turret's pitch circle and its Gm n rollers, the ribs developed on the pitch surface
+    (each rising by l tau_h = 65 mm x 45 deg over the index), a data block and an A3 layout;
+    ezdxf's audit finds nothing and LibreCAD prints it."""
+    import math
+
+    import ezdxf
+
+    from camtool import api
+    from conftest import librecad_renders
+
+    r = api.profile(SPEC, solid=False)
+    path = tmp_path / "rg.dxf"
+    path.write_bytes(r.dxf)
+    doc = ezdxf.readfile(path)
+    assert not doc.audit().has_errors and "Roller-gear cam" in [layout.name for layout in doc.layouts]
+    msp = doc.modelspace()
+    rollers = [e for e in msp if e.dxf.layer == "ROLLERS1"]
+    assert len(rollers) == 8
+    for e in rollers:  # each roller's inner and outer ends 58 and 72 mm from the turret axis
+        pts = [(p[0], p[1] + 130.0) for p in e.get_points()]
+        reach = sorted(math.hypot(*q) for q in pts)
+        assert reach[0] == pytest.approx(math.hypot(58, 12), abs=1e-6) and reach[-1] == pytest.approx(math.hypot(72, 12), abs=1e-6)
+    ribs = [e for e in msp if e.dxf.layer == "CENTRE"]
+    assert len(ribs) == len(r.design.ribs)
+    index_u = 2 * math.pi / 3 * (130 - 65)  # theta_h (c1 - l)
+    for e in ribs:
+        pts = [(p[0], p[1]) for p in e.get_points()]
+        u0 = pts[0][0]
+        rise = min(pts, key=lambda q: abs(q[0] - u0 - index_u))[1] - pts[0][1]
+        assert rise == pytest.approx(65 * math.pi / 4, rel=2e-3)
+    text = " ".join(e.text for e in msp if e.dxftype() == "MTEXT")
+    assert "roller-gear cam, 8 stops" in text and "l/c1 = 0.5000" in text
+    librecad_renders(path)
 
 
 @pytest.mark.slow

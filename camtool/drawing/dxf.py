@@ -76,12 +76,7 @@ class PlatesDrawing:
 def plates_dxf(d: PlatesDrawing, points: bool = False) -> bytes:
     """The plates' drawing as the bytes of a DXF file; `points`: the contours as point polylines
     (the form before fitted arcs), everything else the same."""
-    import ezdxf
-
-    doc = ezdxf.new("R2010", setup=True)
-    doc.header["$INSUNITS"] = 4  # millimetres
-    doc.header["$MEASUREMENT"] = 1  # metric
-    doc.header["$LUNITS"] = 2  # decimal
+    doc = _document()
     for name, (color, linetype) in LAYERS.items():
         doc.layers.add(name, color=color, linetype=linetype)
     msp = doc.modelspace()
@@ -107,11 +102,7 @@ def plates_dxf(d: PlatesDrawing, points: bool = False) -> bytes:
         msp.add_blockref(block.name, (x - left, 0.0), dxfattribs={"layer": "SHEETS"})
         _layout(doc, plate.number, (x, -half), (x + right - left, half))
         x += right - left + 0.5 * size
-    if "Layout1" in doc.layouts:
-        doc.layouts.delete("Layout1")
-    stream = io.StringIO()
-    doc.write(stream)
-    return stream.getvalue().encode(doc.output_encoding)
+    return _bytes(doc)
 
 
 def _contour(space: Any, plate: PlateSheet, layer: str, points: bool) -> None:
@@ -183,9 +174,7 @@ def _sheet(block: Any, d: PlatesDrawing, plate: PlateSheet, points: bool) -> tup
     half = max(1.3 * R, reach + 0.15 * R)
     c, l = d.center_distance_mm, d.pitch_radius_mm
     text_h = max(2.5, 0.035 * R)
-    dim = {"dimstyle": "Standard", "dxfattribs": {"layer": "DIMENSIONS"},
-           "override": {"dimtxt": text_h, "dimasz": text_h, "dimdec": 3, "dimdsep": ord("."), "dimexe": 0.5 * text_h,
-                        "dimexo": 0.5 * text_h, "dimgap": 0.3 * text_h}}
+    dim = _dimension(text_h)
     # the circles first, so that a viewer draws the contour over the dwell circle it runs along
     block.add_circle((0.0, 0.0), plate.dwell_radius_mm, dxfattribs={"layer": "CIRCLES"})
     block.add_circle((c, 0.0), l, dxfattribs={"layer": "CIRCLES"})
@@ -211,6 +200,46 @@ def _sheet(block: Any, d: PlatesDrawing, plate: PlateSheet, points: bool) -> tup
     block.add_lwpolyline([(left, bottom), (right, bottom), (right, top), (left, top)], close=True,
                          dxfattribs={"layer": "FRAME"})
     return left, right, half
+
+
+def _document() -> Any:
+    """A new R2010 drawing in millimetres, metric, decimal units."""
+    import ezdxf
+
+    doc = ezdxf.new("R2010", setup=True)
+    doc.header["$INSUNITS"] = 4  # millimetres
+    doc.header["$MEASUREMENT"] = 1  # metric
+    doc.header["$LUNITS"] = 2  # decimal
+    return doc
+
+
+def _dimension(text_h: float) -> dict[str, Any]:
+    """The keywords of a dimension on layer DIMENSIONS with text `text_h` high, 3 decimals."""
+    return {"dimstyle": "Standard", "dxfattribs": {"layer": "DIMENSIONS"},
+            "override": {"dimtxt": text_h, "dimasz": text_h, "dimdec": 3, "dimdsep": ord("."), "dimexe": 0.5 * text_h,
+                         "dimexo": 0.5 * text_h, "dimgap": 0.3 * text_h}}
+
+
+def _data_and_frame(doc: Any, lines: Sequence[str], text_h: float, width: float, at: tuple[float, float],
+                    box: tuple[float, float, float, float], layout: str) -> None:
+    """A sheet in modelspace: the data block `lines` at `at`, the frame `box` (left, bottom,
+    right, top) and an A3 layout of that name onto it."""
+    msp = doc.modelspace()
+    msp.add_mtext("\\P".join(lines), dxfattribs={"layer": "TEXT", "char_height": text_h, "width": width}
+                  ).set_location(at)
+    left, bottom, right, top = box
+    msp.add_lwpolyline([(left, bottom), (right, bottom), (right, top), (left, top)], close=True,
+                       dxfattribs={"layer": "FRAME"})
+    _layout(doc, layout, (left, bottom), (right, top))
+
+
+def _bytes(doc: Any) -> bytes:
+    """The drawing as the bytes of its DXF file, without ezdxf's empty default layout."""
+    if "Layout1" in doc.layouts:
+        doc.layouts.delete("Layout1")
+    stream = io.StringIO()
+    doc.write(stream)
+    return stream.getvalue().encode(doc.output_encoding)
 
 
 def _layout(doc: Any, name: int | str, low: tuple[float, float], high: tuple[float, float]) -> None:
@@ -243,11 +272,7 @@ def developed_groove_dxf(curves_mm: Mapping[str, Sequence[np.ndarray]], effectiv
     FRAME, and an A3 layout "Developed groove"."""
     import math
 
-    import ezdxf
-
-    doc = ezdxf.new("R2010", setup=True)
-    doc.header["$INSUNITS"] = 4
-    doc.header["$MEASUREMENT"] = 1
+    doc = _document()
     for name, color in BARREL_LAYERS.values():
         doc.layers.add(name, color=color)
     doc.layers.add("OUTLINE", color=8)
@@ -266,9 +291,7 @@ def developed_groove_dxf(curves_mm: Mapping[str, Sequence[np.ndarray]], effectiv
             msp.add_line((u, lo), (u, hi), dxfattribs={"layer": "OUTLINE"})
         c_lo, c_hi = sorted(lift_mm) if lift_mm is not None else (lo, hi)
         text_h = max(2.5, 0.015 * turn)
-        dim: dict[str, Any] = {"dimstyle": "Standard", "dxfattribs": {"layer": "DIMENSIONS"},
-               "override": {"dimtxt": text_h, "dimasz": text_h, "dimdec": 3, "dimdsep": ord("."),
-                            "dimexe": 0.5 * text_h, "dimexo": 0.5 * text_h, "dimgap": 0.3 * text_h}}
+        dim = _dimension(text_h)
         span = hi - lo
         msp.add_linear_dim(base=(0.5 * turn, lo - 0.15 * span - 4 * text_h), p1=(0.0, lo), p2=(turn, lo),
                            **dim).render()  # one turn at R_c
@@ -278,16 +301,9 @@ def developed_groove_dxf(curves_mm: Mapping[str, Sequence[np.ndarray]], effectiv
         width = 0.8 * text_h * max(len(line) for line in lines)
         left, right = -0.12 * turn - 8 * text_h, turn + 0.05 * turn + width
         bottom, top = lo - 0.3 * span - 8 * text_h, hi + 0.15 * span + 4 * text_h
-        msp.add_mtext("\\P".join(lines), dxfattribs={"layer": "TEXT", "char_height": text_h, "width": width}
-                      ).set_location((turn + 0.03 * turn, top - 2 * text_h))
-        msp.add_lwpolyline([(left, bottom), (right, bottom), (right, top), (left, top)], close=True,
-                           dxfattribs={"layer": "FRAME"})
-        _layout(doc, "Developed groove", (left, bottom), (right, top))
-    if "Layout1" in doc.layouts:
-        doc.layouts.delete("Layout1")
-    stream = io.StringIO()
-    doc.write(stream)
-    return stream.getvalue().encode(doc.output_encoding)
+        _data_and_frame(doc, lines, text_h, width, (turn + 0.03 * turn, top - 2 * text_h), (left, bottom, right, top),
+                        "Developed groove")
+    return _bytes(doc)
 
 
 def audit(path: Path) -> tuple[int, int]:
@@ -297,3 +313,70 @@ def audit(path: Path) -> tuple[int, int]:
     doc = ezdxf.readfile(path)
     auditor = doc.audit()
     return len(auditor.errors), len(auditor.fixes)
+
+
+@dataclass(frozen=True)
+class RollerGearSheet:
+    """What the roller-gear cam's drawing shows, in mm: the cam's section in the turret's plane
+    (the blank's outline: `outline`, a closed polyline), the turret's centre and pitch circle, the
+    rollers at the index's start (each a closed outline), and the rib centre lines developed on
+    the pitch surface (`developed`: polylines of u = the pitch point's travel round the cam axis,
+    v = its travel round the turret axis), with the index's ends, and the data block."""
+
+    title: str
+    data: tuple[str, ...]
+    outline: np.ndarray
+    turret_centre: tuple[float, float]
+    pitch_radius_mm: float
+    rollers: tuple[np.ndarray, ...]
+    developed: tuple[np.ndarray, ...]
+    index_u_mm: tuple[float, float]
+
+
+def roller_gear_dxf(s: RollerGearSheet) -> bytes:
+    """The roller-gear cam's drawing as the bytes of a DXF file (R2010, mm): left, the cam in the
+    turret's plane (layers OUTLINE, CIRCLES, ROLLERS1, CENTRES); right, the ribs developed on the
+    pitch surface (CENTRE, with the index's start and end on OUTLINE); DIMENSIONS (the centre
+    distance, the cam's length), TEXT (the data block), FRAME, and an A3 layout "Roller-gear cam"."""
+    import numpy as np
+
+    doc = _document()
+    for name, (color, linetype) in LAYERS.items():
+        doc.layers.add(name, color=color, linetype=linetype)
+    doc.layers.add("OUTLINE", color=8)
+    doc.layers.add("CENTRE", color=7)
+    msp = doc.modelspace()
+    msp.add_lwpolyline([tuple(map(float, p)) for p in s.outline], close=True, dxfattribs={"layer": "OUTLINE"})
+    cx, cy = s.turret_centre
+    msp.add_circle((cx, cy), s.pitch_radius_mm, dxfattribs={"layer": "CIRCLES"})
+    for r in s.rollers:
+        msp.add_lwpolyline([tuple(map(float, p)) for p in r], close=True, dxfattribs={"layer": "ROLLERS1"})
+    size = float(np.ptp(s.outline[:, 0])) + 1.0
+    _centre_mark(msp, (0.0, 0.0), 0.3 * size)
+    _centre_mark(msp, (cx, cy), 0.3 * size)
+    text_h = max(2.5, 0.03 * size)
+    dim = _dimension(text_h)
+    x_lo, x_hi = float(s.outline[:, 0].min()), float(s.outline[:, 0].max())
+    y_hi = float(s.outline[:, 1].max())
+    msp.add_linear_dim(base=(0.5 * (x_lo + x_hi), y_hi + 6 * text_h), p1=(x_lo, y_hi), p2=(x_hi, y_hi),
+                       **dim).render()  # the cam's length
+    msp.add_linear_dim(base=(x_hi + 0.4 * size, 0.5 * cy), p1=(0.0, 0.0), p2=(cx, cy), angle=90.0,
+                       **dim).render()  # the centre distance
+    # the developed ribs to the right of the turret
+    left_of_ribs = max(cx + s.pitch_radius_mm, x_hi) + 0.6 * size
+    dev = [p + [left_of_ribs, cy] for p in s.developed]
+    for p in dev:
+        msp.add_lwpolyline([tuple(map(float, q)) for q in p], dxfattribs={"layer": "CENTRE"})
+    v = np.concatenate([p[:, 1] for p in dev]) if dev else np.array([cy])
+    for u in s.index_u_mm:
+        msp.add_line((left_of_ribs + u, float(v.min())), (left_of_ribs + u, float(v.max())), dxfattribs={"layer": "OUTLINE"})
+    u_hi = max(float(p[:, 0].max()) for p in dev) if dev else left_of_ribs
+    lines = [s.title, *s.data]
+    width = 0.8 * text_h * max(len(line) for line in lines)
+    right = u_hi + 0.1 * size + width
+    bottom = min(cy - s.pitch_radius_mm, float(v.min())) - 0.3 * size
+    top = max(y_hi + 10 * text_h, float(v.max())) + 0.2 * size
+    left = min(x_lo, cx - s.pitch_radius_mm) - 0.3 * size
+    _data_and_frame(doc, lines, text_h, width, (u_hi + 0.05 * size, top - 2 * text_h), (left, bottom, right, top),
+                    "Roller-gear cam")
+    return _bytes(doc)

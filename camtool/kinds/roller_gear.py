@@ -8,6 +8,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
+from functools import cached_property
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
@@ -36,14 +37,62 @@ class RollerGearProfileResult(SolidCamResult):
     """`profile` of a roller-gear cam: its ribs checked (3.3.5-3.3.6), and its solid."""
 
     design: RollerGearDesign
+    name: str = "roller-gear cam"  # the spec's name, the drawing's title
     LABEL = "roller-gear cam"
+    MAKES = ("dxf", "plot", "stl", "flanks_stl", "step")
+    BATCH_FILES = {"profile.dxf": "dxf", "cam.stl": "stl", "cam.step": "step"}
 
     @classmethod
     def not_made(cls, artefact: str) -> str:
-        if artefact in ("dxf", "csv"):
-            return ("a roller-gear cam's drawing and tables are not built yet; camtool profile checks its ribs and "
-                    "makes its solid (--stl, --flanks-stl)")
+        if artefact == "csv":
+            return ("a roller-gear cam's table is not built yet; camtool profile checks its ribs, draws them (--dxf) "
+                    "and makes its solid (--stl, --flanks-stl)")
         return super().not_made(artefact)
+
+    @cached_property
+    def dxf(self) -> bytes:
+        """The cam in the turret's plane with the turret and its rollers at the index's start, and
+        the ribs developed on the pitch surface (R2010, mm; drawing.dxf.roller_gear_dxf)."""
+        import numpy as np
+
+        from .. import __version__
+        from ..drawing.dxf import RollerGearSheet, roller_gear_dxf
+        from ..geometry import roller_gear as rg
+
+        g, d = self.design.geometry, self.document
+        mm = 1000.0
+        half = g.length_m / 2.0
+        x = np.linspace(-half, half, 121)
+        r = g.blank_radius(x)
+        outline = np.vstack([np.column_stack([x, r]), np.column_stack([x[::-1], -r[::-1]])]) * mm
+        c1, l, b6 = g.center_distance_m, g.pitch_radius_m, g.roller_radius_m
+        lo, hi = g.roller_span_m
+        rollers = []
+        for Gn in range(1, g.threads * g.stops + 1):
+            tau = float(g.start_angle(Gn))
+            axis, side = np.array([-np.sin(tau), np.cos(tau)]), np.array([np.cos(tau), np.sin(tau)])
+            centre = np.array([0.0, -c1])
+            rollers.append(np.array([centre + a * axis + s * b6 * side for a, s in ((lo, -1), (hi, -1), (hi, 1), (lo, 1))])
+                           * mm)
+        T = np.linspace(0.0, g.turn_T, 721)
+        waist = c1 - l  # the pitch point's radius about the cam axis on the line of centres
+        developed = []
+        for rib in self.design.ribs:
+            P = rg.follower(g, T, rib.tau_0_rad).tau_p
+            developed.append(np.column_stack([g.index_angle_rad * T * waist, P * l]) * mm)
+        data = (f"n = {d['stops']}, Gm = {d['threads']}, θh = {d['index_angle_deg']:g}°, {d['hand']} hand, "
+                f"law {d['motion_law']}",
+                f"c1 = {c1 * mm:g} mm, l = {l * mm:g} mm (l/c1 = {d['l_over_c']:.4f}), rollers {2 * b6 * mm:g} x "
+                f"{(hi - lo) * mm:g} mm",
+                f"cam: outer radius {d['outer_radius_mm']:.3f} mm at the waist, length {d['length_mm']:.3f} mm",
+                f"largest pressure angle {d['max_pressure_angle_deg']['exact']:.2f}° (Eq 3-38; limit "
+                f"{d['pressure_angle_limit_deg']:g}°)",
+                "right: the ribs developed on the pitch surface (round the cam axis at c1 - l, round the turret at l)",
+                f"camtool {__version__}")
+        sheet = RollerGearSheet(title=self.name, data=data, outline=outline, turret_centre=(0.0, -c1 * mm),
+                                pitch_radius_mm=l * mm, rollers=tuple(rollers), developed=tuple(developed),
+                                index_u_mm=(0.0, g.index_angle_rad * waist * mm))
+        return roller_gear_dxf(sheet)
 
     def flank_mesh(self) -> FlankMesh:
         from ..geometry.roller_gear_body import flank_mesh
@@ -117,7 +166,7 @@ class RollerGear(KindBase):
 
         parts = solid_fields(ribs, solid or step, lambda: cam_body(g, ribs.mesh_tolerance_m),
                              lambda: GloboidTurret.of(g), brep if step else None, "docs/roller-gear.md")
-        return RollerGearProfileResult(design=ribs, **parts)
+        return RollerGearProfileResult(design=ribs, name=spec.name, **parts)
 
     def follower_pressure(self, cam: CamSection) -> Callable[[], PressureAngle | None] | None:
         """The main rib's exact pressure angle at the rollers' pitch point (Eq 3-38 at r2 = l)."""
