@@ -144,7 +144,9 @@ class ParallelProfileResult(ProfileResult):
             headline=f"parallel cam: n = {g.stops}, Gm = {g.rollers_per_index}, "
                      f"θh = {math.degrees(g.index_angle_rad):g}°, l/c = {d['l_over_c']:.4f}, law {g.law.label()}",
             tables=(Table("Design checks", rows),
-                    Table("Flanks: which roller carries which torque", flanks,
+                    Table("Flanks: which roller carries which torque (each flank's largest angle over its stretch; "
+                          "where two flanks of one sense touch, the smaller angle governs (3.3.1 (3)), and the "
+                          "governing one's largest is the largest pressure angle above)", flanks,
                           ("plate", "roller", "torque", "T from", "T to", "max pressure angle"))),
             advice=advice)
 
