@@ -21,13 +21,12 @@ from .solid import SolidCamResult, brep_of, flank_table, solid_fields, solid_rep
 if TYPE_CHECKING:
     from collections.abc import Callable
 
-    from ..life.load import PressureAngle
-    from ..spec.model import CamSection
+    from ..drawing.step import StepSolid
     from ..geometry.barrel_design import BarrelDesign
     from ..geometry.solid_mesh import BodyMesh, FlankMesh
-    from ..drawing.step import StepSolid
+    from ..life.load import PressureAngle
     from ..nc.barrel import BarrelJob
-    from ..spec.model import Spec
+    from ..spec.model import CamSection, Spec
 
 
 @dataclass(frozen=True, kw_only=True)
@@ -35,7 +34,6 @@ class BarrelProfileResult(SolidCamResult):
     """`profile` of a barrel cam: its groove checked (3.3.2-3.3.4), and its solid."""
 
     design: BarrelDesign
-    name: str = "barrel cam"  # the spec's name, the drawing's title
     LABEL = "barrel cam"
     MAKES = ("dxf", "csv", "plot", "stl", "flanks_stl", "step")
     BATCH_FILES = {"profile.dxf": "dxf", "cam.stl": "stl", "cam.step": "step"}

@@ -22,14 +22,13 @@ from .solid import SolidCamResult, brep_of, flank_table, solid_fields, solid_rep
 if TYPE_CHECKING:
     from collections.abc import Callable
 
-    from ..life.load import PressureAngle
-    from ..spec.model import CamSection
     from ..drawing.step import StepSolid
     from ..geometry.roller_gear import RollerGearGeometry
     from ..geometry.roller_gear_design import RollerGearDesign
     from ..geometry.solid_mesh import BodyMesh, FlankMesh
+    from ..life.load import PressureAngle
     from ..nc.roller_gear import RollerGearJob
-    from ..spec.model import Spec
+    from ..spec.model import CamSection, Spec
 
 
 @dataclass(frozen=True, kw_only=True)
@@ -37,7 +36,6 @@ class RollerGearProfileResult(SolidCamResult):
     """`profile` of a roller-gear cam: its ribs checked (3.3.5-3.3.6), and its solid."""
 
     design: RollerGearDesign
-    name: str = "roller-gear cam"  # the spec's name, the drawing's title
     LABEL = "roller-gear cam"
     MAKES = ("dxf", "plot", "stl", "flanks_stl", "step")
     BATCH_FILES = {"profile.dxf": "dxf", "cam.stl": "stl", "cam.step": "step"}

@@ -38,6 +38,7 @@ class SolidCamResult(ProfileResult):
     brep: StepSolid | None = None  # when the B-rep was asked for and passed its checks
     solid_problem: str | None = None  # why the solid is not written (None: it may be)
     step_problem: str | None = None  # why the B-rep is not written
+    name: str = "cam"  # the spec's name, the drawing's title
 
     LABEL: ClassVar[str] = "cam"
     MAKES: ClassVar[tuple[str, ...]] = ("plot", "stl", "flanks_stl", "step")

@@ -512,6 +512,14 @@ class _SolidCam(IndexingCam):
         0.02, description="how far the cam's solid (--stl) may lie from its true surfaces (mm), 0.001 to 1; the "
         "simulated rollers are held to it, and the B-rep's flanks (--step) to a tenth of it"
     )
+    hand: Literal["right", "left"] = Field(
+        "right", description="right (LH = 0): a right-hand groove or rib, tau_h > 0, the turret turns "
+        "counter-clockwise seen from +z; left (LH = 1): its mirror (3.3.4 (1), Eq 3-32)"
+    )
+    pressure_angle_limit_deg: Annotated[float, Field(gt=0, lt=90)] = Field(
+        50.0, description="largest pressure angle allowed on the main groove or rib (deg); the book: about 50 "
+        "(3.3.2)"
+    )
 
 
 class BarrelCam(_SolidCam):
@@ -535,13 +543,6 @@ class BarrelCam(_SolidCam):
     )
     groove_depth_mm: CamLength | None = Field(
         None, description="groove depth from the cylinder (mm); default the roller's length inside the cam"
-    )
-    hand: Literal["right", "left"] = Field(
-        "right", description="right: the groove is a right-hand helix, the turret turns counter-clockwise seen "
-        "from +z (tau_h > 0); left: its mirror (3.3.4 (1))"
-    )
-    pressure_angle_limit_deg: Annotated[float, Field(gt=0, lt=90)] = Field(
-        50.0, description="largest pressure angle allowed on a flank (deg); the book: about 50 (3.3.2)"
     )
 
     @property
@@ -615,13 +616,6 @@ class RollerGearCam(_SolidCam):
         None, description="the cam's length along its axis, centred on the turret's plane (mm); default where a "
         "roller stands half a roller pitch beyond the main rollers' travel, 2 (c1 - r_c) sin(tau_h/2 + tau_h/(2 Gm)), "
         "at most 75 deg from the line of centres"
-    )
-    hand: Literal["right", "left"] = Field(
-        "right", description="right (LH = 0): tau_h > 0, the turret turns counter-clockwise seen from +z; left "
-        "(LH = 1): its mirror (Eq 3-32)"
-    )
-    pressure_angle_limit_deg: Annotated[float, Field(gt=0, lt=90)] = Field(
-        50.0, description="largest pressure angle allowed on the main rib (deg), as for the barrel cam (3.3.2)"
     )
 
     @property
