@@ -178,10 +178,6 @@ class Barrel(KindBase):
             return build_barrel_xya_job(spec.name, m, cyl, law, barrel_geometry(cam))
         return build_barrel_job(spec.name, m, cyl, law)
 
-    def option_problem(self, options: GcodeOptions) -> str | None:
-        """The exact program writes decimal words."""
-        return None
-
     def check_machining(self, spec: Spec, base_dir: Path | None) -> None:
         self._job(spec, own(spec.machining, BarrelMachining).dialect)
 
