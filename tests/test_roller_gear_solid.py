@@ -262,8 +262,8 @@ def test_a_solid_with_a_roller_in_it_is_not_written(runner, cli, tmp_path):
     assert r.exit_code == 3 and "infeasible: the simulated rollers against the solid" in r.output, r.output
 
 
-#: A 6-stop roller-gear cam the B-rep builder cannot close (issue 'products': "1 shells, 4 free
-#: edges"): a sound design, its mesh solid verified, only its B-rep fails.
+#: A 6-stop roller-gear cam whose B-rep the kernel does not make valid: a sound design, its mesh
+#: solid verified, only its B-rep fails (docs/roller-gear.md, "The B-rep").
 SIX_STOPS = {"name": "roller-gear 6 stops", "cam": {
     "kind": "roller_gear", "stops": 6, "threads": 1, "index_angle_deg": 120, "center_distance_mm": 130,
     "roller_pitch_radius_mm": 65, "roller_radius_mm": 12, "roller_length_mm": 14, "motion": {"law": "modified_sine"}}}
@@ -283,7 +283,7 @@ def test_a_b_rep_the_builder_cannot_close_is_its_fault_not_the_designs(tmp_path)
 
     r = api.profile(SIX_STOPS, step=True)
     assert r.passed, r.failures
-    assert r.brep is None and r.step_problem and "free edges" in r.step_problem
+    assert r.brep is None and r.step_problem and "(--step)" in r.step_problem
     assert r.fault("step") and "not of the design" in r.fault("step") and r.problem("stl") is None
     spec = tmp_path / "rg6.yaml"
     spec.write_text(yaml.safe_dump(SIX_STOPS))
@@ -318,3 +318,85 @@ def test_allow_infeasible_writes_every_output_that_can_be_made(tmp_path):
     assert r.exit_code == 0, r.output
     assert (tmp_path / "c.png").exists() and not (tmp_path / "c.stl").exists()
     assert "--stl not written: the solid is not written" in r.output
+
+
+def _six_stops() -> rg.RollerGearGeometry:
+    cam = load_spec(SPEC).cam.model_copy(update={"stops": 6})
+    return roller_gear_geometry(type(cam).model_validate(cam.model_dump()))
+
+
+def test_a_station_square_to_the_cam_axis_gives_one_section_from_either_index():
+    """At tau_p = +-90 deg at rest the end disc slides in its own plane and every chord of it is
+    on the envelope: the section takes the index's limit, so the index that ends at the station
+    and the one that starts there (the station reached by two sums of angles, 1e-16 rad apart)
+    give the same bottom, turned through the dwell; before, the quotient of two roundings chose
+    the chord, and the B-rep's faces left 4 free edges there."""
+    g = _six_stops()
+    chain = rb.threads(g)[0]
+    dwell = 2.0 * math.pi - g.index_angle_rad
+    turn = np.array([[1.0, 0.0, 0.0], [0.0, math.cos(dwell), math.sin(dwell)], [0.0, -math.sin(dwell), math.cos(dwell)]])
+    square = 0
+    for a, b in zip(chain, chain[1:]):
+        end = rb.section(g, np.array([1.0]), float(g.start_angle(a)), 24).bottom[0]
+        start = rb.section(g, np.array([0.0]), float(g.start_angle(b)), 24).bottom[0]
+        square += abs(math.cos(float(g.start_angle(b)))) < 1e-9
+        turned = min((end @ M.T for M in (turn, turn.T)), key=lambda p: float(np.max(np.abs(p - start))))
+        assert np.max(np.linalg.norm(turned - start, axis=-1)) < 1e-12
+    assert square == 2  # the stations at -90 and +90 deg are in the chain
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("make", [geometry, _six_stops], ids=["8 stops", "6 stops"])
+def test_no_point_of_the_cutters_end_disc_is_left_in_material(make):
+    """The groove's bottom, against the swept volume itself rather than the envelope it is built
+    from: points of the cutter's end disc (r2 = r2u, 0.03 mm inside the cutter), at random over
+    its face at 121 instants of every index of every rib, carried into the cam frame: none that
+    lies in the blank lies in the solid's material (ray parity). A bottom built from the flat
+    chord along B6 instead (checked here to be caught) leaves a quarter of them in material."""
+    import dataclasses
+
+    import manifold3d as m3
+
+    from camtool.geometry.indexing import to_cam_frame, vec
+
+    g = make()
+
+    def disc_points_in_material(section) -> tuple[int, int]:
+        original = rb.section
+        rb.section = section
+        try:
+            body = rb.cam_body(g, TOL)
+        finally:
+            rb.section = original
+        solid = m3.Manifold(m3.Mesh64(vert_properties=np.ascontiguousarray(body.vertices),
+                                      tri_verts=np.ascontiguousarray(body.faces, dtype=np.uint32)))
+        rng = np.random.default_rng(0)
+        T = np.linspace(0.0, 1.0, 121)
+        k = np.array([0.0, 0.0, 1.0])
+        found = total = 0
+        for Gn in ribs(g):
+            tau_0 = float(g.start_angle(Gn))
+            f = rg.follower(g, T, tau_0)
+            w = np.cross(k, vec(-np.sin(f.tau_p), np.cos(f.tau_p), 0.0))
+            angle = rng.uniform(0.0, 2.0 * math.pi, (len(T), 12))
+            radius = 0.999 * g.roller_radius_m * np.sqrt(rng.uniform(0.0, 1.0, (len(T), 12)))
+            centre = rg.roller_point(g, T, g.roller_span_m[1] - 3e-5, tau_0)[:, None, :]
+            P = centre + radius[..., None] * (np.cos(angle)[..., None] * k + np.sin(angle)[..., None] * w[:, None, :])
+            P = to_cam_frame(g.index_angle_rad * T[:, None], P)
+            for p in P[g.inside_blank(P * [1.0 - 1e-4, 1.0, 1.0])]:
+                total += 1
+                found += len(solid.ray_cast(p.tolist(), [1.0, float(p[1]), float(p[2])])) % 2 == 1
+        return found, total
+
+    found, total = disc_points_in_material(rb.section)
+    assert total > 1000 and found == 0
+
+    def flat(g, T, tau_0, rim_steps, flank_samples=rb.FLANK_SAMPLES):
+        sec = original_section(g, T, tau_0, rim_steps, flank_samples)
+        Q, P = sec.bottom[:, :1], sec.bottom[:, -1:]
+        share = (1.0 - np.cos(sec.rim))[None, :, None] / 2.0
+        return dataclasses.replace(sec, bottom=Q + share * (P - Q))
+
+    original_section = rb.section
+    found, total = disc_points_in_material(flat)
+    assert found > 0.1 * total

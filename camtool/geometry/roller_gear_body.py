@@ -66,7 +66,8 @@ def section(g: rg.RollerGearGeometry, T: np.ndarray, tau_0: float, rim_steps: in
     u2 = vec(-np.sin(f.tau_p), np.cos(f.tau_p), 0.0)[:, None, :]
     k = np.array([0.0, 0.0, 1.0])
     w = np.cross(k, u2)
-    alpha = g.index_angle_rad * np.cos(f.tau_p)[:, None, None] * k - f.rate[:, None, None] * w  # v . u2 = alpha . o
+    c, r = _disc_motion(g, f).T[:, :, None, None]
+    alpha = c * k + r * w  # v . u2 = alpha . o
     e = B6[:, :1] / g.roller_radius_m  # at the outer end, (n, 1, 3)
     d = np.cross(u2, e)  # across the disc, normal to B6
     rim = np.linspace(0.0, math.pi, rim_steps + 1)
@@ -83,6 +84,27 @@ def section(g: rg.RollerGearGeometry, T: np.ndarray, tau_0: float, rim_steps: in
     theta = g.index_angle_rad * TT
     bottom, pressing, top_run, releasing = (to_cam_frame(theta, run) for run in (bottom, P, over, Q[:, ::-1]))
     return Section(bottom=bottom, pressing=pressing, top=top_run, releasing=releasing, rim=rim, along=-r2)
+
+
+#: A share of a rate (per unit T) or of cos tau_p below which it is taken as nil: rounding's, far
+#: below any sample's (a roller's rate vanishes at an index's ends as (1 - T)^2 or slower).
+STILL = 1e-9
+
+
+def _disc_motion(g: rg.RollerGearGeometry, f: Any) -> np.ndarray:
+    """The end disc's motion against the cam along the roller axis, alpha = c k - r w with
+    (c, r) = (theta_h cos tau_p, tau') per instant, (n, 2); alpha . o is the axial speed of the
+    disc's point o. Where both vanish (a roller parallel to the cam axis, tau_p = +-90 deg, at
+    rest: the disc slides in its own plane and every chord of it is on the envelope) the section
+    takes the limit from the index on either side, alpha along w: there tau_end - tau_p, the
+    integral of the rate, vanishes faster than the rate. Each term below STILL of its scale is
+    rounding and taken as nil, so that an index's last section and the next one's first (the
+    same station reached by two sums of angles) are the same chord, not two noises' quotient."""
+    cos = np.cos(f.tau_p)
+    c = np.where(np.abs(cos) <= STILL, 0.0, g.index_angle_rad * cos)
+    rate = np.where(np.abs(f.rate) <= STILL * abs(g.tau_h), 0.0, f.rate)
+    still = (np.abs(cos) <= STILL) & (np.abs(f.rate) <= STILL * abs(g.tau_h))
+    return np.stack([c, np.where(still, -1.0, -rate)], -1)
 
 
 def ring(g: rg.RollerGearGeometry, T: np.ndarray, tau_0: float, rim_steps: int) -> np.ndarray:
