@@ -342,3 +342,39 @@ def test_a_mapping_as_pyyaml_gives_it_keeps_its_exponent_numbers():
     data = yaml.safe_load((SPECS / "book-5.12-ex1.yaml").read_text().replace("index_time_s: 0.21", "index_time_s: 21e-2"))
     assert isinstance(data["timing"]["index_time_s"], str)
     assert validate(data, "spec").timing.index_time_s == pytest.approx(0.21)
+
+
+def _shown(path) -> str:
+    """A path as camtool's messages name it: load.bodies[0].mass_kg."""
+    out = ""
+    for p in path:
+        out += f"[{p}]" if isinstance(p, int) else (f".{p}" if out else p)
+    return out
+
+
+def test_every_number_field_of_every_bundled_spec_refuses_a_boolean_and_a_quoted_number(tmp_path):
+    """The rule behind the issue's fuzz finding (8 booleans and quoted numbers passed through
+    check), over every number of every bundled spec, in lists and choices too: written as true,
+    as false and as the number in quotes, the file is refused (BadInput) naming that field. (A
+    fraction field still takes the text of a fraction, "1/6": test_numbers_are_numbers_as_written.)"""
+    import yaml
+
+    from fuzzlib import _paths, _set
+
+    from camtool.errors import BadInput
+
+    checked = 0
+    for spec in sorted(SPECS.glob("*.yaml")):
+        data = yaml.safe_load(spec.read_text())
+        numbers = [(path, v) for path, v in _paths(data) if isinstance(v, (int, float)) and not isinstance(v, bool)]
+        for path, original in numbers:
+            for value, written in ((True, "true"), (False, "false"), (str(original), repr(str(original)))):
+                _set(data, path, value)
+                target = tmp_path / spec.name
+                target.write_text(yaml.safe_dump(data, sort_keys=False))
+                with pytest.raises(BadInput) as caught:
+                    load_spec(target)
+                assert _shown(path) in str(caught.value), (spec.name, path, written, str(caught.value))
+                checked += 1
+            _set(data, path, original)
+    assert checked > 500

@@ -23,7 +23,10 @@ from pydantic_core import CoreSchema
 from .laws import bind
 
 def _fraction(value):
-    """Accept ratios written as fractions, e.g. `ratio: 1/6`."""
+    """Accept ratios written as fractions, e.g. `ratio: 1/6`; not true, false or a plain number
+    in quotes (`NotANumber`)."""
+    if isinstance(value, (bool, QuotedNumber)) and not (isinstance(value, str) and "/" in value):
+        return NotANumber(value)
     if isinstance(value, str) and "/" in value:
         try:
             return float(Fraction(value.replace(" ", "")))
@@ -114,16 +117,20 @@ def _is_number_field(field: Any) -> bool:
     fraction field (`PositiveRatio`, "1/6") takes text by design."""
     if any(isinstance(m, BeforeValidator) for m in field.metadata):
         return False
+    return _is_number_type(field.annotation)
 
-    def numeric(t: Any) -> bool:
-        if t in (int, float):
-            return True
-        args = [a for a in typing.get_args(t) if a is not type(None)]
-        if typing.get_origin(t) is Annotated:
-            return numeric(args[0])
-        return bool(args) and typing.get_origin(t) in (Union, types.UnionType) and all(numeric(a) for a in args)
 
-    return numeric(field.annotation)
+def _is_number_type(t: Any) -> bool:
+    """Whether a type is a number (int or float, optional or constrained, or a choice of whole
+    numbers: Literal[1, 2, 4], which true would pass as 1)."""
+    if t in (int, float):
+        return True
+    if typing.get_origin(t) is Literal:
+        return all(isinstance(a, int) and not isinstance(a, bool) for a in typing.get_args(t))
+    args = [a for a in typing.get_args(t) if a is not type(None)]
+    if typing.get_origin(t) is Annotated:
+        return _is_number_type(args[0])
+    return bool(args) and typing.get_origin(t) in (Union, types.UnionType) and all(_is_number_type(a) for a in args)
 
 
 class Section(BaseModel):
@@ -146,21 +153,31 @@ class Section(BaseModel):
         out = None
         for name, value in data.items():
             field = cls.model_fields.get(name)
-            if field is None or not isinstance(value, (bool, QuotedNumber)) or not _is_number_field(field):
+            if field is None:
+                continue
+            if isinstance(value, (bool, QuotedNumber)) and _is_number_field(field):
+                marked: Any = NotANumber(value)
+            elif isinstance(value, (list, tuple)) and _holds_numbers(field.annotation):
+                marked = [NotANumber(v) if isinstance(v, (bool, QuotedNumber)) else v for v in value]
+                if all(a is b for a, b in zip(marked, value)):
+                    continue
+            else:
                 continue
             out = dict(data) if out is None else out
-            out[name] = NotANumber(value)
+            out[name] = marked
         return data if out is None else out
-        if isinstance(value, bool):
-            raise ValueError(f"must be a number, not {str(value).lower()}")
-        if isinstance(value, str):
-            try:
-                finite = math.isfinite(float(value))
-            except ValueError:
-                finite = True
-            if finite:  # "nan" and "inf" are refused as every non-finite number is, by pydantic
-                raise ValueError(f"must be a number, not the text {value!r}: write it without quotes")
-        return value
+
+
+def _holds_numbers(annotation: Any) -> bool:
+    """Whether a field is a list or tuple of numbers (optional or constrained): each item is
+    held to the rule of a number field."""
+    args = [a for a in typing.get_args(annotation) if a is not type(None) and a is not Ellipsis]
+    origin = typing.get_origin(annotation)
+    if origin is Annotated or origin in (Union, types.UnionType):
+        return any(_holds_numbers(a) for a in args)
+    if origin in (list, tuple) and args:
+        return all(_is_number_type(a) for a in args)
+    return False
 
 
 class MotionSpec(BaseModel):
