@@ -99,19 +99,28 @@ DOUBLE = {"threads": 2, "roller_radius_mm": 6, "effective_radius_mm": 100, "inde
           "pressure_angle_limit_deg": 52}
 
 
+#: bench/brep_survey.py 5 8's barrel design that failed: the cut returned the blank whole.
+SEAM = {"stops": 12, "threads": 1, "index_angle_deg": 124.05574564895974, "center_distance_mm": 130.88822331392376,
+        "roller_pitch_radius_mm": 121.96864759240917, "roller_radius_mm": 9.842827404536806,
+        "roller_length_mm": 17.528552924352244, "motion": {"law": "simple_harmonic"}, "hand": "left",
+        "effective_radius_mm": 56.89649824817437}
+
+
 @needs_kernel
 @pytest.mark.slow
-@pytest.mark.parametrize("spec", ["barrel-6stop.yaml", "book-11.1-barrel-cam.yaml", "double"])
+@pytest.mark.parametrize("spec", ["barrel-6stop.yaml", "book-11.1-barrel-cam.yaml", "double", "seam"])
 def test_step_is_one_valid_solid_in_freecad_with_the_mesh_volume(runner, cli, tmp_path, spec):
     """FreeCAD reads the STEP file as one valid solid, of the volume of the STL written beside it
-    within 0.5 %, within the cam's cylinder."""
+    within 0.5 %, within the cam's cylinder. "seam": a 12-stop cam from bench/brep_survey.py whose
+    cut the kernel made silently as the whole blank (12.7 % over the mesh's volume) while the
+    blank's seam crossed the index faces (drawing.step.seam_angle)."""
     import trimesh
     import yaml
 
-    if spec == "double":
+    if spec in ("double", "seam"):
         data = yaml.safe_load(SPEC.read_text())
-        data["cam"].update(DOUBLE)
-        path = tmp_path / "double.yaml"
+        data["cam"].update(DOUBLE if spec == "double" else SEAM)
+        path = tmp_path / f"{spec}.yaml"
         path.write_text(yaml.safe_dump(data))
     else:
         path = SPECS / spec

@@ -6,7 +6,7 @@ surfaces of fitting.groove_surfaces, each dwell is the last edges of the index b
 about the cam axis (exact surfaces of revolution), and both ends of the chain, off the cam, are
 closed by Coons patches on their four edges. The faces share their edges by construction and are
 sewn; the blank (a cylinder, or a globoid) less every groove, one thread after another, is the
-cam.
+cam, the blank's seam laid across the dwells (`seam_angle`).
 """
 
 from __future__ import annotations
@@ -129,21 +129,56 @@ def _groove_shell(chain: list, dwell_angle_rad: float) -> Any:
 
 
 #: A blank as a function of how far [mm] it is grown on every side (the groove is trimmed to the
-#: blank grown by TRIM_MM).
-Blank = Callable[[float], Any]
+#: blank grown by TRIM_MM) and of the angle about the cam axis [rad, from y towards z] of its
+#: seam (`seam_angle`).
+Blank = Callable[[float, float], Any]
+
+
+def seam_angle(surfaces: GrooveSurfaces, blank: Blank) -> float:
+    """Where the blank's seam goes: the middle of the widest angle about the cam axis [rad, from y
+    towards z] that no index face crosses within the blank grown by TRIM_MM. Through the B-spline
+    faces the seam line of the blank's surface is an edge the kernel has to intersect with them,
+    and there (a 12-stop barrel cam, its seam where the kernel puts it) the cut can fail silently,
+    returning the blank whole; across the dwells the groove's faces are surfaces of revolution
+    about the cam's own axis, which meet the seam in exact circles. 0 where no face is on the
+    blank."""
+    from OCP.Bnd import Bnd_Box
+    from OCP.BRepBndLib import BRepBndLib
+
+    box = Bnd_Box()
+    BRepBndLib.Add_s(blank(TRIM_MM, 0.0), box)
+    lo, hi = box.CornerMin(), box.CornerMax()
+    reach = max(abs(lo.Y()), abs(hi.Y()), abs(lo.Z()), abs(hi.Z()))
+    u = np.linspace(0.0, 1.0, 65)[:, None]
+    points = []
+    for chain in surfaces.chains:
+        for index in chain:
+            for face in index.faces:
+                v = np.linspace(face.v_knots[0], face.v_knots[-1], 17)[None, :]
+                points.append(face(u, v).reshape(-1, 3) * MM_PER_M)
+    P = np.concatenate(points)
+    near = (P[:, 0] >= lo.X()) & (P[:, 0] <= hi.X()) & (np.hypot(P[:, 1], P[:, 2]) <= reach)
+    if not np.any(near):
+        return 0.0
+    angles = np.sort(np.arctan2(P[near, 2], P[near, 1]))
+    gaps = np.diff(np.append(angles, angles[0] + 2.0 * np.pi))
+    widest = int(np.argmax(gaps))
+    return float(angles[widest] + gaps[widest] / 2.0)
 
 
 def cylinder_blank(outer_radius_m: float, x_range_m: tuple[float, float]) -> Blank:
     """A barrel cam's blank: the cylinder of `outer_radius_m` along x over `x_range_m`."""
+    import math
+
     from OCP.BRepPrimAPI import BRepPrimAPI_MakeCylinder
     from OCP.gp import gp_Ax2, gp_Dir, gp_Pnt
 
     x_lo, x_hi = (x * MM_PER_M for x in x_range_m)
     radius = outer_radius_m * MM_PER_M
 
-    def blank(grow: float) -> Any:
-        return BRepPrimAPI_MakeCylinder(gp_Ax2(gp_Pnt(x_lo - grow, 0.0, 0.0), gp_Dir(1.0, 0.0, 0.0)), radius + grow,
-                                        x_hi - x_lo + 2.0 * grow).Shape()
+    def blank(grow: float, seam: float) -> Any:
+        frame = gp_Ax2(gp_Pnt(x_lo - grow, 0.0, 0.0), gp_Dir(1.0, 0.0, 0.0), gp_Dir(0.0, math.cos(seam), math.sin(seam)))
+        return BRepPrimAPI_MakeCylinder(frame, radius + grow, x_hi - x_lo + 2.0 * grow).Shape()
 
     return blank
 
@@ -164,13 +199,13 @@ def globoid_blank(center_distance_m: float, waist_radius_m: float, length_m: flo
 
     c1, r2c, half = center_distance_m * MM_PER_M, waist_radius_m * MM_PER_M, length_m / 2.0 * MM_PER_M
 
-    def blank(grow: float) -> Any:
+    def blank(grow: float, seam: float) -> Any:
         h, r = half + grow, r2c - grow
         x_arc = min(h, r * math.sin(GROWN_ARC))
         R_arc = c1 - math.sqrt(r * r - x_arc * x_arc)
         R_rim = max(R_arc, c1 - math.sqrt(max(r2c * r2c - half * half, 0.0)) + grow)
         corners = [(-h, 0.0), (h, 0.0), (h, R_rim), (x_arc, R_arc), (0.0, c1 - r), (-x_arc, R_arc), (-h, R_rim)]
-        p = [gp_Pnt(x, y, 0.0) for x, y in corners]
+        p = [gp_Pnt(x, y * math.cos(seam), y * math.sin(seam)) for x, y in corners]  # the profile on the seam
         wire = BRepBuilderAPI_MakeWire()
         curves = [GC_MakeSegment(p[0], p[1]).Value(), GC_MakeSegment(p[1], p[2]).Value()]
         if p[2].Distance(p[3]) > SEWING_MM:
@@ -202,9 +237,10 @@ def cam_step(surfaces: GrooveSurfaces, blank: Blank, name: str) -> StepSolid:
     # each groove trimmed first to the blank grown a little: where the grooves of two threads run
     # side by side beyond the cam, their shells would meet, and the kernel would spend minutes on
     # intersections that the blank takes away anyway
-    shape = blank(0.0)
+    seam = seam_angle(surfaces, blank)
+    shape = blank(0.0, seam)
     for chain in surfaces.chains:
-        groove = BRepAlgoAPI_Common(_groove_shell(chain, surfaces.dwell_angle_rad), blank(TRIM_MM))
+        groove = BRepAlgoAPI_Common(_groove_shell(chain, surfaces.dwell_angle_rad), blank(TRIM_MM, seam))
         cut = BRepAlgoAPI_Cut(shape, groove.Shape())
         if not (groove.IsDone() and cut.IsDone()):
             raise ValueError("the CAD kernel could not take the groove from the blank")
