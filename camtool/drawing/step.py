@@ -136,7 +136,7 @@ Blank = Callable[[float, float], Any]
 
 def seam_angle(surfaces: GrooveSurfaces, blank: Blank) -> float:
     """Where the blank's seam goes: the middle of the widest angle about the cam axis [rad, from y
-    towards z] that no index face crosses within the blank grown by TRIM_MM. Through the B-spline
+    towards z] that no index face crosses within the bounds of the blank grown by TRIM_MM. Through the B-spline
     faces the seam line of the blank's surface is an edge the kernel has to intersect with them,
     and there (a 12-stop barrel cam, its seam where the kernel puts it) the cut can fail silently,
     returning the blank whole; across the dwells the groove's faces are surfaces of revolution

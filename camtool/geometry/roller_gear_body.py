@@ -92,9 +92,9 @@ STILL = 1e-9
 
 
 def _disc_motion(g: rg.RollerGearGeometry, f: Any) -> np.ndarray:
-    """The end disc's motion against the cam along the roller axis, alpha = c k - r w with
-    (c, r) = (theta_h cos tau_p, tau') per instant, (n, 2); alpha . o is the axial speed of the
-    disc's point o. Where both vanish (a roller parallel to the cam axis, tau_p = +-90 deg, at
+    """The end disc's motion against the cam along the roller axis, alpha = theta_h cos tau_p k
+    - tau' w, as its coefficients of k and w per instant (n, 2); alpha . o is the axial speed of
+    the disc's point o. Where both vanish (a roller parallel to the cam axis, tau_p = +-90 deg, at
     rest: the disc slides in its own plane and every chord of it is on the envelope) the section
     takes the limit from the index on either side, alpha along w: there tau_end - tau_p, the
     integral of the rate, vanishes faster than the rate. Each term below STILL of its scale is
