@@ -24,4 +24,4 @@ if [ ${#missing[@]} -gt 0 ]; then
   fi
 fi
 python3 -m pip install --quiet --disable-pip-version-check --root-user-action=ignore -e '.[test,plot,cad,dask]'
-python3 -m pytest -q "$@"
+python3 -m pytest -q -n 2 "$@"  # both cores (pytest-xdist, in the test extra)
