@@ -320,18 +320,13 @@ def test_allow_infeasible_writes_every_output_that_can_be_made(tmp_path):
     assert "--stl not written: the solid is not written" in r.output
 
 
-def _six_stops() -> rg.RollerGearGeometry:
-    cam = load_spec(SPEC).cam.model_copy(update={"stops": 6})
-    return roller_gear_geometry(type(cam).model_validate(cam.model_dump()))
-
-
 def test_a_station_square_to_the_cam_axis_gives_one_section_from_either_index():
     """At tau_p = +-90 deg at rest the end disc slides in its own plane and every chord of it is
     on the envelope: the section takes the index's limit, so the index that ends at the station
     and the one that starts there (the station reached by two sums of angles, 1e-16 rad apart)
     give the same bottom, turned through the dwell; before, the quotient of two roundings chose
     the chord, and the B-rep's faces left 4 free edges there."""
-    g = _six_stops()
+    g = geometry(stops=6)
     chain = rb.threads(g)[0]
     dwell = 2.0 * math.pi - g.index_angle_rad
     turn = np.array([[1.0, 0.0, 0.0], [0.0, math.cos(dwell), math.sin(dwell)], [0.0, -math.sin(dwell), math.cos(dwell)]])
@@ -346,8 +341,8 @@ def test_a_station_square_to_the_cam_axis_gives_one_section_from_either_index():
 
 
 @pytest.mark.slow
-@pytest.mark.parametrize("make", [geometry, _six_stops], ids=["8 stops", "6 stops"])
-def test_no_point_of_the_cutters_end_disc_is_left_in_material(make):
+@pytest.mark.parametrize("stops", [8, 6])
+def test_no_point_of_the_cutters_end_disc_is_left_in_material(stops):
     """The groove's bottom, against the swept volume itself rather than the envelope it is built
     from: points of the cutter's end disc (r2 = r2u, 0.03 mm inside the cutter), at random over
     its face at 121 instants of every index of every rib, carried into the cam frame: none that
@@ -355,11 +350,9 @@ def test_no_point_of_the_cutters_end_disc_is_left_in_material(make):
     chord along B6 instead (checked here to be caught) leaves a quarter of them in material."""
     import dataclasses
 
-    import manifold3d as m3
-
     from camtool.geometry.indexing import to_cam_frame, vec
 
-    g = make()
+    g = geometry(stops=stops)
 
     def disc_points_in_material(section) -> tuple[int, int]:
         original = rb.section
@@ -368,8 +361,7 @@ def test_no_point_of_the_cutters_end_disc_is_left_in_material(make):
             body = rb.cam_body(g, TOL)
         finally:
             rb.section = original
-        solid = m3.Manifold(m3.Mesh64(vert_properties=np.ascontiguousarray(body.vertices),
-                                      tri_verts=np.ascontiguousarray(body.faces, dtype=np.uint32)))
+        solid = _manifold(body)
         rng = np.random.default_rng(0)
         T = np.linspace(0.0, 1.0, 121)
         k = np.array([0.0, 0.0, 1.0])
@@ -385,7 +377,7 @@ def test_no_point_of_the_cutters_end_disc_is_left_in_material(make):
             P = to_cam_frame(g.index_angle_rad * T[:, None], P)
             for p in P[g.inside_blank(P * [1.0 - 1e-4, 1.0, 1.0])]:
                 total += 1
-                found += len(solid.ray_cast(p.tolist(), [1.0, float(p[1]), float(p[2])])) % 2 == 1
+                found += _inside(solid, p)
         return found, total
 
     found, total = disc_points_in_material(rb.section)

@@ -101,10 +101,9 @@ def _disc_motion(g: rg.RollerGearGeometry, f: Any) -> np.ndarray:
     rounding and taken as nil, so that an index's last section and the next one's first (the
     same station reached by two sums of angles) are the same chord, not two noises' quotient."""
     cos = np.cos(f.tau_p)
-    c = np.where(np.abs(cos) <= STILL, 0.0, g.index_angle_rad * cos)
-    rate = np.where(np.abs(f.rate) <= STILL * abs(g.tau_h), 0.0, f.rate)
-    still = (np.abs(cos) <= STILL) & (np.abs(f.rate) <= STILL * abs(g.tau_h))
-    return np.stack([c, np.where(still, -1.0, -rate)], -1)
+    square, rest = np.abs(cos) <= STILL, np.abs(f.rate) <= STILL * abs(g.tau_h)
+    c = np.where(square, 0.0, g.index_angle_rad * cos)
+    return np.stack([c, np.where(square & rest, -1.0, np.where(rest, 0.0, -f.rate))], -1)
 
 
 def ring(g: rg.RollerGearGeometry, T: np.ndarray, tau_0: float, rim_steps: int) -> np.ndarray:
